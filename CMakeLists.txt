@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.25)
+project(tandem VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TANDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TANDEM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(muparser REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED)
+
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wno-restrict)
+
+# --- framework: the runtime (block API, registry, loader, compiler, simulator, solvers, logs)
+file(GLOB TANDEM_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/src/*.cpp)
+add_library(tandem_framework STATIC ${TANDEM_FRAMEWORK_SOURCES})
+add_library(tandem::framework ALIAS tandem_framework)
+target_include_directories(tandem_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/framework/include>)
+target_link_libraries(tandem_framework
+  PUBLIC Eigen3::Eigen yaml-cpp
+  PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+set_target_properties(tandem_framework PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# --- blocks: the built-in library; registered by static initialisers, so linked whole
+file(GLOB_RECURSE TANDEM_BLOCK_SOURCES CONFIGURE_DEPENDS blocks/*.cpp)
+add_library(tandem_blocks STATIC ${TANDEM_BLOCK_SOURCES})
+target_link_libraries(tandem_blocks PUBLIC tandem_framework PRIVATE muparser::muparser)
+target_include_directories(tandem_blocks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/blocks)
+add_library(tandem_blocks_whole INTERFACE)
+target_link_libraries(tandem_blocks_whole INTERFACE
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,tandem_blocks>" muparser::muparser tandem_framework)
+
+# --- the command line
+file(GLOB TANDEM_CLI_SOURCES CONFIGURE_DEPENDS tools/tandem/*.cpp)
+add_executable(tandem ${TANDEM_CLI_SOURCES})
+target_link_libraries(tandem PRIVATE tandem_blocks_whole CLI11::CLI11 spdlog::spdlog fmt::fmt)
+
+if(TANDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TANDEM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tools/bench)
+endif()

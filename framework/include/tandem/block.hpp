@@ -1,0 +1,70 @@
+#pragma once
+/// The block API: what a block declares (ports, states, sample time, feed-through) and the
+/// hooks the simulator calls. A block is built once from its parameters and is constant after;
+/// its values live in a Context (the Drake model).
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tandem/context.hpp"
+#include "tandem/sample_time.hpp"
+
+namespace tandem {
+
+/// Width of a port that takes its width from the wiring (resolved by the compiler).
+inline constexpr int kInheritedWidth = -1;
+
+/// A declared input or output port.
+struct PortDeclaration {
+  std::string name;
+  int width = 1;                  ///< number of doubles, or kInheritedWidth
+  bool direct_feedthrough = true; ///< inputs only: output() reads this input
+};
+
+/// Base class of every block. Derived classes declare their ports and states in the
+/// constructor and implement output(); stateful blocks implement derivatives() or update().
+class Block {
+ public:
+  virtual ~Block() = default;
+
+  /// Sets initial continuous and discrete states. Called once before the first step.
+  virtual void initialize(const Context& context) const { (void)context; }
+  /// Computes the outputs from inputs, states and time. Called at every hit of the block's
+  /// rate and, for continuous blocks, at every minor step of the solver.
+  virtual void output(const Context& context) const = 0;
+  /// Advances the discrete state, after all outputs of the tick have been computed and logged.
+  virtual void update(const Context& context) const { (void)context; }
+  /// Writes the derivative of the continuous state.
+  virtual void derivatives(const Context& context) const { (void)context; }
+
+  /// Resolves inherited port widths given the known ones (kInheritedWidth where unknown).
+  /// The default gives every inherited port the width of any known inherited port, which is
+  /// right for element-wise blocks. Returns false if the known widths contradict the block.
+  virtual bool infer_widths(std::span<int> inputs, std::span<int> outputs) const;
+
+  const std::vector<PortDeclaration>& inputs() const { return inputs_; }
+  const std::vector<PortDeclaration>& outputs() const { return outputs_; }
+  int continuous_state_size() const { return continuous_state_size_; }
+  int discrete_state_size() const { return discrete_state_size_; }
+  SampleTime sample_time() const { return sample_time_; }
+  /// Overrides the declared sample time (the common `period:` parameter).
+  void set_sample_time(SampleTime sample_time) { sample_time_ = sample_time; }
+
+ protected:
+  /// Declares an input port and returns its index.
+  int declare_input(std::string name, int width = kInheritedWidth, bool direct_feedthrough = true);
+  /// Declares an output port and returns its index.
+  int declare_output(std::string name, int width = kInheritedWidth);
+  void declare_continuous_state(int size) { continuous_state_size_ = size; }
+  void declare_discrete_state(int size) { discrete_state_size_ = size; }
+
+ private:
+  std::vector<PortDeclaration> inputs_;
+  std::vector<PortDeclaration> outputs_;
+  int continuous_state_size_ = 0;
+  int discrete_state_size_ = 0;
+  SampleTime sample_time_ = SampleTime::inherited();
+};
+
+}  // namespace tandem

@@ -1,0 +1,59 @@
+#pragma once
+/// The result of compilation: built blocks in execution order, their resolved rates and widths,
+/// and the layout of the contiguous signal and state buffers.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tandem/block.hpp"
+#include "tandem/diagram_spec.hpp"
+
+namespace tandem {
+
+/// A block's rate after inheritance is resolved.
+enum class Rate { kContinuous, kDiscrete, kConstant };
+
+/// One built block and where its values live.
+struct CompiledBlock {
+  std::string name;
+  std::string type;
+  SourceLocation location;
+  std::unique_ptr<Block> block;
+  std::vector<int> input_offsets;   ///< offset of each input's driver slice in the signal buffer
+  std::vector<int> input_widths;
+  std::vector<int> output_offsets;  ///< offset of each output in the signal buffer
+  std::vector<int> output_widths;
+  int state_offset = 0;             ///< into the continuous state vector
+  int discrete_offset = 0;          ///< into the discrete state vector
+  Rate rate = Rate::kContinuous;
+  std::int64_t period_ticks = 1;    ///< kDiscrete: runs when tick % period_ticks == 0
+};
+
+/// A signal named in the diagram's `log:` section, resolved to its slice of the signal buffer.
+struct LoggedSignal {
+  std::string name;  ///< block.port
+  int offset = 0;
+  int width = 1;
+};
+
+/// A diagram ready to run.
+struct CompiledDiagram {
+  DiagramSpec spec;
+  std::vector<CompiledBlock> blocks;  ///< in the order of the diagram file
+  std::vector<int> order;             ///< execution order (indices into blocks)
+  int signal_size = 0;
+  int state_size = 0;
+  int discrete_state_size = 0;
+  double step = 1.0e-3;               ///< base step, s
+  std::vector<LoggedSignal> logged;
+
+  /// "block.port" of each output slice, for messages (outputs in signal-buffer order).
+  std::string signal_name(int offset) const;
+
+  /// Index of block `name`, or -1.
+  int find_block(const std::string& name) const;
+};
+
+}  // namespace tandem

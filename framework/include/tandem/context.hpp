@@ -1,0 +1,74 @@
+#pragma once
+/// The run-time values one block sees: its inputs, outputs and states, and the time. A block is
+/// constant once built; everything that changes while it runs lives behind its Context.
+
+#include <Eigen/Core>
+
+namespace tandem {
+
+/// A slice of one of the simulator's contiguous buffers.
+struct Span {
+  double* data = nullptr;
+  int size = 0;
+};
+
+/// Values shared by every block's Context during one evaluation: the time and where the
+/// continuous state and its derivative currently are (the solver may hand over its own vectors).
+struct EvaluationPoint {
+  double time = 0.0;             ///< s
+  const double* state = nullptr; ///< continuous state of the whole diagram
+  double* derivative = nullptr;  ///< its time derivative, written by derivatives()
+};
+
+/// One block's view of the run-time values. Maps are created on demand and never allocate.
+class Context {
+ public:
+  using ConstVector = Eigen::Map<const Eigen::VectorXd>;
+  using Vector = Eigen::Map<Eigen::VectorXd>;
+
+  Context() = default;
+  Context(const EvaluationPoint* point, const Span* inputs, const Span* outputs, int state_offset,
+          int state_size, Span discrete_state, double period)
+      : point_(point),
+        inputs_(inputs),
+        outputs_(outputs),
+        state_offset_(state_offset),
+        state_size_(state_size),
+        discrete_state_(discrete_state),
+        period_(period) {}
+
+  /// Simulation time, s.
+  double time() const { return point_->time; }
+  /// The block's sample period, s (the base step for continuous and inherited blocks).
+  double period() const { return period_; }
+
+  /// Input port `port` (in declaration order), read from its driver's output slice.
+  ConstVector input(int port) const { return {inputs_[port].data, inputs_[port].size}; }
+  /// Output port `port`; written by Block::output().
+  Vector output(int port) const { return {outputs_[port].data, outputs_[port].size}; }
+
+  /// Continuous state of this block.
+  ConstVector continuous_state() const {
+    return {point_->state + state_offset_, state_size_};
+  }
+  /// Time derivative of the continuous state; written by Block::derivatives().
+  Vector derivative() const { return {point_->derivative + state_offset_, state_size_}; }
+  /// Writable continuous state; valid only in Block::initialize().
+  Vector initial_continuous_state() const {
+    return {const_cast<double*>(point_->state) + state_offset_, state_size_};
+  }
+
+  /// Discrete state of this block; read by output(), written by update() and initialize().
+  Vector discrete_state() const { return {discrete_state_.data, discrete_state_.size}; }
+
+ private:
+  const EvaluationPoint* point_ = nullptr;
+  const Span* inputs_ = nullptr;
+  const Span* outputs_ = nullptr;
+  int state_offset_ = 0;
+  int state_size_ = 0;
+  Span discrete_state_;
+  double period_ = 0.0;
+};
+
+}  // namespace tandem

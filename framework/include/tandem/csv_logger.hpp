@@ -1,0 +1,36 @@
+#pragma once
+/// Writes logged signals to CSV as the run goes: header `t`, then `block.port` (width 1) or
+/// `block.port[i]`. Numbers are printed in their shortest round-trip form, so the same run
+/// gives the same bytes. Rows are formatted into a preallocated buffer (no allocation per row).
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "tandem/compiled_diagram.hpp"
+
+namespace tandem {
+
+/// A CSV file of logged signals.
+class CsvLogger {
+ public:
+  /// Opens `path` and writes the header. Throws RuntimeFailure if it cannot be opened.
+  CsvLogger(const std::string& path, const std::vector<LoggedSignal>& signals);
+  ~CsvLogger();
+  CsvLogger(const CsvLogger&) = delete;
+  CsvLogger& operator=(const CsvLogger&) = delete;
+
+  /// Appends one row at time t (s) from the signal buffer.
+  void write(double t, const double* signals);
+  /// Flushes and closes; safe to call twice.
+  void close();
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::vector<LoggedSignal> signals_;
+  std::vector<char> row_;
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace tandem

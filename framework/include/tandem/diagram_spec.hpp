@@ -1,0 +1,75 @@
+#pragma once
+/// A diagram as loaded from YAML, before anything is built: plain data with source locations.
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tandem/error.hpp"
+
+namespace tandem {
+
+/// One entry of `blocks:`. `parameters` holds every key beside `type:` as written
+/// (`$name` references not yet resolved).
+struct BlockSpec {
+  std::string name;
+  std::string type;
+  YAML::Node parameters;
+  SourceLocation location;        ///< the block's name
+  SourceLocation type_location;   ///< its `type:` value
+};
+
+/// One wire `"from.port -> to.port"`.
+struct WireSpec {
+  std::string from_block, from_port, to_block, to_port;
+  SourceLocation location;
+};
+
+/// The `solver:` section.
+struct SolverSpec {
+  std::string method = "cvode-bdf";  ///< "cvode-bdf" or "arkode-erk"
+  double rtol = 1.0e-6;              ///< cvode-bdf
+  double atol = 1.0e-8;              ///< cvode-bdf
+  int order = 4;                     ///< arkode-erk: 2, 3, 4, 5, 6 or 8
+  int substeps = 1;                  ///< arkode-erk: fixed steps per base step
+  int max_steps = 100000;            ///< cvode-bdf: internal steps per base step
+  SourceLocation location;
+};
+
+/// One logged signal `block.port`.
+struct LogSignalSpec {
+  std::string block, port;
+  SourceLocation location;
+};
+
+/// The `log:` section.
+struct LogSpec {
+  std::string file;
+  std::vector<LogSignalSpec> signals;
+  SourceLocation location;
+};
+
+/// A diagram parameter of `parameters:`.
+struct DiagramParameter {
+  std::string name;
+  YAML::Node value;
+  SourceLocation location;
+};
+
+/// A whole diagram file.
+struct DiagramSpec {
+  std::string file;
+  std::string name;
+  double rate = 1000.0;    ///< base rate, Hz
+  double duration = 10.0;  ///< simulated time, s
+  SourceLocation duration_location;
+  SolverSpec solver;
+  std::vector<DiagramParameter> parameters;
+  std::vector<BlockSpec> blocks;
+  std::vector<WireSpec> wires;
+  LogSpec log;
+};
+
+}  // namespace tandem

@@ -1,0 +1,33 @@
+#pragma once
+/// The continuous-time solver interface: advances the diagram's continuous state over one base
+/// step. Implementations wrap SUNDIALS (ARKODE ERKStep, CVODE BDF).
+
+#include <memory>
+
+#include "tandem/diagram_spec.hpp"
+
+namespace tandem {
+
+/// What a solver integrates: xdot = f(t, x). Returns false if f is not finite at (t, x).
+class ContinuousSystem {
+ public:
+  virtual ~ContinuousSystem() = default;
+  virtual bool evaluate_derivatives(double t, const double* x, double* xdot) = 0;
+};
+
+/// Advances x over [t, t_next]. The state vector is owned by the caller and wrapped, not
+/// copied; nothing is allocated after construction.
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Restarts at (t, x), discarding history: used at t = 0 and after a discontinuity.
+  virtual void reset(double t) = 0;
+  /// Integrates to t_next; x is updated in place. Throws RuntimeFailure on solver failure.
+  virtual void advance(double t_next) = 0;
+
+  /// Creates the solver named by `solver.method` for `size` states stored at `x`.
+  static std::unique_ptr<Integrator> create(const SolverSpec& solver, ContinuousSystem& system,
+                                            double* x, int size, double base_step);
+};
+
+}  // namespace tandem

@@ -1,0 +1,21 @@
+#pragma once
+/// The loader: YAML text to DiagramSpec, and `--set` overrides. Every error is a DiagramError
+/// with the file, line and column of the offending text.
+
+#include <string>
+
+#include "tandem/diagram_spec.hpp"
+
+namespace tandem {
+
+/// Loads and checks the structure of a diagram file.
+DiagramSpec load_diagram_file(const std::string& path);
+/// Loads a diagram from text; `file_name` is used in error locations.
+DiagramSpec load_diagram_text(const std::string& text, const std::string& file_name);
+
+/// Applies one `NAME=VALUE` override: a diagram parameter (`k=60`) or a block parameter
+/// (`spring.k=60`). VALUE is parsed as YAML. Throws DiagramError (located at `where`) if the
+/// name does not exist.
+void apply_override(DiagramSpec& spec, const std::string& assignment);
+
+}  // namespace tandem

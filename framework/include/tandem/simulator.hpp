@@ -1,0 +1,92 @@
+#pragma once
+/// The simulator: runs a compiled diagram at its base rate. Each major step computes the
+/// outputs of the blocks whose rate hits, logs, runs discrete updates, then integrates the
+/// continuous states over the step with the chosen solver while discrete outputs are held.
+/// Nothing is allocated on the heap after construction.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tandem/compiled_diagram.hpp"
+#include "tandem/context.hpp"
+#include "tandem/integrator.hpp"
+
+namespace tandem {
+
+class CsvLogger;
+
+/// Options of one run that are not part of the diagram.
+struct SimulatorOptions {
+  std::string log_file;        ///< overrides the diagram's log file when not empty
+  bool write_log = true;       ///< false: ignore the diagram's `log:` section
+  bool realtime = false;       ///< pace major steps to the wall clock
+};
+
+/// Runs one compiled diagram. Construction allocates everything; initialize() and step()
+/// do not allocate.
+class Simulator final : public ContinuousSystem {
+ public:
+  explicit Simulator(CompiledDiagram diagram, SimulatorOptions options = {});
+  ~Simulator() override;
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Sets initial states, computes the outputs at t = 0 and logs them.
+  void initialize();
+  /// Advances one base step: discrete updates, integration, then outputs and log at the new
+  /// time. Throws RuntimeFailure on a solver failure or a non-finite signal.
+  void step();
+  /// initialize() (if not done) and step() until the diagram's duration is reached.
+  void run();
+  /// Steps until time() >= t (s).
+  void advance_to(double t);
+  /// Flushes and closes the log; called by the destructor too.
+  void finish();
+
+  /// Current time, s.
+  double time() const { return point_.time; }
+  /// Current major step index.
+  std::int64_t tick() const { return tick_; }
+  /// Number of major steps for the diagram's duration.
+  std::int64_t total_ticks() const { return total_ticks_; }
+  /// Value of output `block.port`; throws DiagramError if there is no such output.
+  Context::ConstVector signal(const std::string& block_port) const;
+  /// Number of times the solver was reset at a discontinuity of held inputs.
+  std::int64_t solver_resets() const { return solver_resets_; }
+  const CompiledDiagram& diagram() const { return diagram_; }
+
+  /// Evaluates the continuous part at (t, x) and writes xdot; called by the solver.
+  /// Returns false if a derivative is not finite.
+  bool evaluate_derivatives(double t, const double* x, double* xdot) override;
+
+ private:
+  void compute_outputs(bool major);
+  void check_finite() const;
+  bool held_inputs_changed();
+
+  CompiledDiagram diagram_;
+  SimulatorOptions options_;
+  std::vector<double> signals_;
+  std::vector<double> state_;
+  std::vector<double> derivative_;
+  std::vector<double> discrete_state_;
+  std::vector<double> held_snapshot_;
+  std::vector<Span> spans_;
+  std::vector<Context> contexts_;
+  std::vector<int> continuous_order_;  ///< continuous blocks in execution order
+  std::vector<int> stateful_;          ///< blocks with continuous states
+  std::vector<std::pair<int, int>> held_ranges_;  ///< (offset, width) of discrete outputs
+  int nonfinite_block_ = -1;
+  EvaluationPoint point_;
+  std::unique_ptr<Integrator> integrator_;
+  std::unique_ptr<CsvLogger> logger_;
+  std::int64_t tick_ = 0;
+  std::int64_t total_ticks_ = 0;
+  std::int64_t solver_resets_ = 0;
+  bool initialized_ = false;
+  std::int64_t realtime_start_ns_ = 0;
+};
+
+}  // namespace tandem

@@ -1,0 +1,66 @@
+#include "cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cstdio>
+
+namespace tandem {
+
+namespace {
+int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
+  auto* system = static_cast<ContinuousSystem*>(user);
+  return system->evaluate_derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0
+                                                                                           : -1;
+}
+
+void quiet(int, const char*, const char*, char* message, void* user) {
+  std::snprintf(static_cast<char*>(user), 512, "%s", message);
+}
+}  // namespace
+
+CvodeIntegrator::CvodeIntegrator(const SolverSpec& solver, ContinuousSystem& system, double* x,
+                                 int size, double base_step)
+    : state_(x, size) {
+  memory_ = CVodeCreate(CV_BDF, state_.context());
+  if (memory_ == nullptr) throw RuntimeFailure("cannot create the CVODE solver");
+  CVodeSetErrHandlerFn(memory_, quiet, message_);
+  if (CVodeInit(memory_, cvode_rhs, 0.0, state_.vector()) != CV_SUCCESS)
+    throw RuntimeFailure("cannot initialise CVODE");
+  CVodeSetUserData(memory_, &system);
+  CVodeSStolerances(memory_, solver.rtol, solver.atol);
+  CVodeSetMaxNumSteps(memory_, solver.max_steps);
+  CVodeSetMaxStep(memory_, base_step);
+  jacobian_ = SUNDenseMatrix(size, size, state_.context());
+  linear_solver_ = SUNLinSol_Dense(state_.vector(), jacobian_, state_.context());
+  if (jacobian_ == nullptr || linear_solver_ == nullptr ||
+      CVodeSetLinearSolver(memory_, linear_solver_, jacobian_) != CV_SUCCESS)
+    throw RuntimeFailure("cannot attach the dense linear solver to CVODE");
+}
+
+CvodeIntegrator::~CvodeIntegrator() {
+  CVodeFree(&memory_);
+  SUNLinSolFree(linear_solver_);
+  SUNMatDestroy(jacobian_);
+}
+
+void CvodeIntegrator::reset(double t) {
+  t_ = t;
+  CVodeReInit(memory_, t, state_.vector());
+}
+
+void CvodeIntegrator::advance(double t_next) {
+  CVodeSetStopTime(memory_, t_next);
+  realtype reached = t_;
+  const int flag = CVode(memory_, t_next, state_.vector(), &reached, CV_NORMAL);
+  if (flag < 0) {
+    char text[700];
+    std::snprintf(text, sizeof text, "cvode-bdf failed at t = %.9g s (flag %d): %s", t_, flag,
+                  message_);
+    throw RuntimeFailure(text);
+  }
+  t_ = t_next;
+}
+
+}  // namespace tandem

@@ -1,0 +1,30 @@
+#pragma once
+// CVODE BDF with a dense direct linear solver, for stiff plants. Variable step inside each base
+// step, stopped exactly at the tick; restarted only when held inputs jump.
+
+#include <sundials/sundials_linearsolver.h>
+#include <sundials/sundials_matrix.h>
+
+#include "sundials_vector.hpp"
+#include "tandem/integrator.hpp"
+
+namespace tandem {
+
+class CvodeIntegrator final : public Integrator {
+ public:
+  CvodeIntegrator(const SolverSpec& solver, ContinuousSystem& system, double* x, int size,
+                  double base_step);
+  ~CvodeIntegrator() override;
+  void reset(double t) override;
+  void advance(double t_next) override;
+
+ private:
+  SundialsVector state_;
+  SUNMatrix jacobian_ = nullptr;
+  SUNLinearSolver linear_solver_ = nullptr;
+  void* memory_ = nullptr;
+  double t_ = 0.0;
+  char message_[512] = {};
+};
+
+}  // namespace tandem

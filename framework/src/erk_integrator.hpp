@@ -1,0 +1,25 @@
+#pragma once
+// ARKODE ERKStep at a fixed step per base step (order and substeps from the solver section).
+
+#include "sundials_vector.hpp"
+#include "tandem/integrator.hpp"
+
+namespace tandem {
+
+class ErkIntegrator final : public Integrator {
+ public:
+  ErkIntegrator(const SolverSpec& solver, ContinuousSystem& system, double* x, int size,
+                double base_step);
+  ~ErkIntegrator() override;
+  void reset(double t) override;
+  void advance(double t_next) override;
+
+ private:
+  SundialsVector state_;
+  void* memory_ = nullptr;
+  double substep_;
+  double t_ = 0.0;
+  char message_[512] = {};
+};
+
+}  // namespace tandem

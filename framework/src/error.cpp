@@ -1,0 +1,19 @@
+#include "tandem/error.hpp"
+
+namespace tandem {
+
+std::string SourceLocation::str() const {
+  std::string s = file.empty() ? std::string("<input>") : file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  return s;
+}
+
+DiagramError::DiagramError(SourceLocation where, const std::string& message)
+    : std::runtime_error(where.str() + ": error: " + message),
+      where_(std::move(where)),
+      message_(message) {}
+
+}  // namespace tandem

@@ -1,0 +1,15 @@
+#include "tandem/integrator.hpp"
+
+#include "cvode_integrator.hpp"
+#include "erk_integrator.hpp"
+
+namespace tandem {
+
+std::unique_ptr<Integrator> Integrator::create(const SolverSpec& solver, ContinuousSystem& system,
+                                               double* x, int size, double base_step) {
+  if (solver.method == "arkode-erk")
+    return std::make_unique<ErkIntegrator>(solver, system, x, size, base_step);
+  return std::make_unique<CvodeIntegrator>(solver, system, x, size, base_step);
+}
+
+}  // namespace tandem

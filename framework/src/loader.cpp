@@ -1,0 +1,281 @@
+#include "tandem/loader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "tandem/suggest.hpp"
+#include "yaml_location.hpp"
+
+namespace tandem {
+namespace {
+
+const std::vector<std::string> kTopLevelKeys = {"name",       "rate",  "duration", "solver",
+                                                "parameters", "blocks", "wires",   "log"};
+const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
+                                              "order",  "substeps", "max_steps"};
+const std::vector<std::string> kSolverMethods = {"cvode-bdf", "arkode-erk"};
+
+bool is_identifier(const std::string& s) {
+  if (s.empty()) return false;
+  for (char ch : s)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+  return !std::isdigit(static_cast<unsigned char>(s[0]));
+}
+
+std::string trim(const std::string& s) {
+  const auto begin = s.find_first_not_of(" \t");
+  if (begin == std::string::npos) return {};
+  const auto end = s.find_last_not_of(" \t");
+  return s.substr(begin, end - begin + 1);
+}
+
+/// Reads a diagram section by section; each reader knows the file name for locations.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  DiagramSpec read(const YAML::Node& root) {
+    DiagramSpec spec;
+    spec.file = file_;
+    if (!root.IsMap()) fail(root, "a diagram must be a map with a 'blocks:' section");
+    for (auto it = root.begin(); it != root.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      const auto known = std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key);
+      if (known == kTopLevelKeys.end())
+        fail(it->first, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
+    }
+    spec.name = root["name"] ? scalar(root["name"], "name") : std::string("diagram");
+    if (root["rate"]) {
+      spec.rate = positive(root["rate"], "rate");
+      const double step = 1.0 / spec.rate;
+      if (!std::isfinite(step)) fail(root["rate"], "rate must be a positive number of Hz");
+    }
+    if (root["duration"]) {
+      spec.duration = number(root["duration"], "duration");
+      spec.duration_location = location_of(file_, root["duration"]);
+      if (spec.duration < 0) fail(root["duration"], "duration must not be negative");
+    }
+    if (root["solver"]) spec.solver = read_solver(root["solver"]);
+    if (root["parameters"]) spec.parameters = read_parameters(root["parameters"]);
+    if (!root["blocks"]) fail(root, "the diagram has no 'blocks:' section");
+    spec.blocks = read_blocks(root["blocks"]);
+    if (root["wires"]) spec.wires = read_wires(root["wires"]);
+    if (root["log"]) spec.log = read_log(root["log"]);
+    return spec;
+  }
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
+    throw DiagramError(location_of(file_, node), message);
+  }
+
+  std::string scalar(const YAML::Node& node, const std::string& what) const {
+    if (!node.IsScalar()) fail(node, "'" + what + "' must be a single value");
+    return node.Scalar();
+  }
+
+  double number(const YAML::Node& node, const std::string& what) const {
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
+      fail(node, "'" + what + "' must be a number");
+    return value;
+  }
+
+  double positive(const YAML::Node& node, const std::string& what) const {
+    const double value = number(node, what);
+    if (value <= 0) fail(node, "'" + what + "' must be positive");
+    return value;
+  }
+
+  int integer(const YAML::Node& node, const std::string& what) const {
+    const double value = number(node, what);
+    if (value != std::floor(value)) fail(node, "'" + what + "' must be an integer");
+    return static_cast<int>(value);
+  }
+
+  SolverSpec read_solver(const YAML::Node& node) const {
+    if (!node.IsMap()) fail(node, "'solver' must be a map such as {method: cvode-bdf}");
+    SolverSpec solver;
+    solver.location = location_of(file_, node);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      if (std::find(kSolverKeys.begin(), kSolverKeys.end(), key) == kSolverKeys.end())
+        fail(it->first, "unknown solver setting '" + key + "'" + did_you_mean(key, kSolverKeys));
+    }
+    if (node["method"]) {
+      solver.method = scalar(node["method"], "method");
+      if (std::find(kSolverMethods.begin(), kSolverMethods.end(), solver.method) ==
+          kSolverMethods.end())
+        fail(node["method"], "unknown solver method '" + solver.method +
+                                 "', expected cvode-bdf or arkode-erk" +
+                                 did_you_mean(solver.method, kSolverMethods));
+    }
+    if (node["rtol"]) solver.rtol = positive(node["rtol"], "rtol");
+    if (node["atol"]) solver.atol = positive(node["atol"], "atol");
+    if (node["order"]) {
+      solver.order = integer(node["order"], "order");
+      if (solver.order < 2 || solver.order > 8 || solver.order == 7)
+        fail(node["order"], "arkode-erk order must be 2, 3, 4, 5, 6 or 8");
+    }
+    if (node["substeps"]) {
+      solver.substeps = integer(node["substeps"], "substeps");
+      if (solver.substeps < 1) fail(node["substeps"], "'substeps' must be at least 1");
+    }
+    if (node["max_steps"]) {
+      solver.max_steps = integer(node["max_steps"], "max_steps");
+      if (solver.max_steps < 1) fail(node["max_steps"], "'max_steps' must be at least 1");
+    }
+    return solver;
+  }
+
+  std::vector<DiagramParameter> read_parameters(const YAML::Node& node) const {
+    if (!node.IsMap()) fail(node, "'parameters' must be a map of names to values");
+    std::vector<DiagramParameter> parameters;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.as<std::string>();
+      if (!is_identifier(name)) fail(it->first, "parameter name '" + name + "' is not an identifier");
+      parameters.push_back({name, it->second, location_of(file_, it->first)});
+    }
+    return parameters;
+  }
+
+  std::vector<BlockSpec> read_blocks(const YAML::Node& node) const {
+    if (!node.IsMap()) fail(node, "'blocks' must be a map of block names to {type: ...}");
+    std::vector<BlockSpec> blocks;
+    std::set<std::string> names;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      BlockSpec block;
+      block.name = it->first.as<std::string>();
+      block.location = location_of(file_, it->first);
+      if (!is_identifier(block.name))
+        fail(it->first, "block name '" + block.name +
+                            "' must be an identifier (letters, digits, underscores)");
+      if (!names.insert(block.name).second)
+        fail(it->first, "block '" + block.name + "' is defined twice");
+      const YAML::Node body = it->second;
+      if (!body.IsMap() || !body["type"])
+        fail(body.IsNull() ? it->first : body, "block '" + block.name + "' needs a 'type:'");
+      block.type = scalar(body["type"], "type");
+      block.type_location = location_of(file_, body["type"]);
+      block.parameters = YAML::Clone(body);
+      block.parameters.remove("type");
+      blocks.push_back(std::move(block));
+    }
+    return blocks;
+  }
+
+  WireSpec read_wire(const YAML::Node& node) const {
+    const std::string text = scalar(node, "wire");
+    const auto arrow = text.find("->");
+    const std::string usage = "a wire is written \"block.port -> block.port\", got '" + text + "'";
+    if (arrow == std::string::npos) fail(node, usage);
+    const std::string from = trim(text.substr(0, arrow));
+    const std::string to = trim(text.substr(arrow + 2));
+    const auto from_dot = from.find('.');
+    const auto to_dot = to.find('.');
+    if (from_dot == std::string::npos || to_dot == std::string::npos) fail(node, usage);
+    WireSpec wire{from.substr(0, from_dot), from.substr(from_dot + 1), to.substr(0, to_dot),
+                  to.substr(to_dot + 1), location_of(file_, node)};
+    if (wire.from_block.empty() || wire.from_port.empty() || wire.to_block.empty() ||
+        wire.to_port.empty())
+      fail(node, usage);
+    return wire;
+  }
+
+  std::vector<WireSpec> read_wires(const YAML::Node& node) const {
+    if (!node.IsSequence()) fail(node, "'wires' must be a list of \"block.port -> block.port\"");
+    std::vector<WireSpec> wires;
+    for (const auto& entry : node) wires.push_back(read_wire(entry));
+    return wires;
+  }
+
+  LogSpec read_log(const YAML::Node& node) const {
+    if (!node.IsMap()) fail(node, "'log' must be a map {file: out.csv, signals: [block.port]}");
+    LogSpec log;
+    log.location = location_of(file_, node);
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      if (key != "file" && key != "signals")
+        fail(it->first, "unknown log setting '" + key + "'" +
+                            did_you_mean(key, {"file", "signals"}));
+    }
+    if (node["file"]) log.file = scalar(node["file"], "file");
+    if (node["signals"]) {
+      if (!node["signals"].IsSequence()) fail(node["signals"], "'signals' must be a list");
+      for (const auto& entry : node["signals"]) {
+        const std::string text = scalar(entry, "signal");
+        const auto dot = text.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
+          fail(entry, "a logged signal is written block.port, got '" + text + "'");
+        log.signals.push_back({text.substr(0, dot), text.substr(dot + 1), location_of(file_, entry)});
+      }
+    }
+    return log;
+  }
+
+  std::string file_;
+};
+
+}  // namespace
+
+DiagramSpec load_diagram_text(const std::string& text, const std::string& file_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw DiagramError(location_of(file_name, e.mark), "malformed YAML: " + e.msg);
+  }
+  return Reader(file_name).read(root);
+}
+
+DiagramSpec load_diagram_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_diagram_text(buffer.str(), path);
+}
+
+void apply_override(DiagramSpec& spec, const std::string& assignment) {
+  const SourceLocation where{"--set " + assignment, 0, 0};
+  const auto equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw DiagramError(where, "expected NAME=VALUE or BLOCK.PARAMETER=VALUE");
+  const std::string name = trim(assignment.substr(0, equals));
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(equals + 1));
+  } catch (const YAML::ParserException& e) {
+    throw DiagramError(where, "value is not valid YAML: " + e.msg);
+  }
+  const auto dot = name.find('.');
+  if (dot == std::string::npos) {
+    std::vector<std::string> names;
+    for (auto& parameter : spec.parameters) {
+      if (parameter.name == name) {
+        parameter.value = value;
+        return;
+      }
+      names.push_back(parameter.name);
+    }
+    throw DiagramError(where, "the diagram has no parameter '" + name + "'" +
+                                  did_you_mean(name, names));
+  }
+  const std::string block_name = name.substr(0, dot);
+  const std::string parameter = name.substr(dot + 1);
+  std::vector<std::string> names;
+  for (auto& block : spec.blocks) {
+    if (block.name == block_name) {
+      if (parameter == "type") throw DiagramError(where, "a block's type cannot be overridden");
+      block.parameters[parameter] = value;
+      return;
+    }
+    names.push_back(block.name);
+  }
+  throw DiagramError(where, "the diagram has no block '" + block_name + "'" +
+                                did_you_mean(block_name, names));
+}
+
+}  // namespace tandem

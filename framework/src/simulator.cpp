@@ -1,0 +1,216 @@
+#include "tandem/simulator.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "tandem/csv_logger.hpp"
+#include "tandem/error.hpp"
+
+namespace tandem {
+
+namespace {
+std::int64_t monotonic_ns() {
+  timespec now{};
+  clock_gettime(CLOCK_MONOTONIC, &now);
+  return static_cast<std::int64_t>(now.tv_sec) * 1000000000LL + now.tv_nsec;
+}
+}  // namespace
+
+Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
+    : diagram_(std::move(diagram)), options_(std::move(options)) {
+  const auto& spec = diagram_.spec;
+  total_ticks_ = static_cast<std::int64_t>(std::llround(spec.duration * spec.rate));
+  signals_.assign(static_cast<std::size_t>(diagram_.signal_size), 0.0);
+  state_.assign(static_cast<std::size_t>(diagram_.state_size), 0.0);
+  derivative_.assign(static_cast<std::size_t>(diagram_.state_size), 0.0);
+  discrete_state_.assign(static_cast<std::size_t>(diagram_.discrete_state_size), 0.0);
+
+  // Spans first (their storage must not move), then one Context per block pointing at them.
+  std::size_t span_count = 0;
+  for (const auto& block : diagram_.blocks)
+    span_count += block.input_offsets.size() + block.output_offsets.size();
+  spans_.reserve(span_count);
+  std::vector<std::pair<std::size_t, std::size_t>> first_span;
+  for (const auto& block : diagram_.blocks) {
+    const std::size_t inputs = spans_.size();
+    for (std::size_t i = 0; i < block.input_offsets.size(); ++i)
+      spans_.push_back({signals_.data() + block.input_offsets[i], block.input_widths[i]});
+    const std::size_t outputs = spans_.size();
+    for (std::size_t o = 0; o < block.output_offsets.size(); ++o)
+      spans_.push_back({signals_.data() + block.output_offsets[o], block.output_widths[o]});
+    first_span.emplace_back(inputs, outputs);
+  }
+  for (std::size_t b = 0; b < diagram_.blocks.size(); ++b) {
+    const auto& block = diagram_.blocks[b];
+    const double period =
+        block.rate == Rate::kDiscrete ? diagram_.step * static_cast<double>(block.period_ticks)
+                                      : diagram_.step;
+    contexts_.emplace_back(&point_, spans_.data() + first_span[b].first,
+                           spans_.data() + first_span[b].second, block.state_offset,
+                           block.block->continuous_state_size(),
+                           Span{discrete_state_.data() + block.discrete_offset,
+                                block.block->discrete_state_size()},
+                           period);
+  }
+  for (int b : diagram_.order) {
+    const auto& block = diagram_.blocks[b];
+    if (block.rate == Rate::kContinuous) continuous_order_.push_back(b);
+    if (block.block->continuous_state_size() > 0) stateful_.push_back(b);
+    if (block.rate != Rate::kContinuous)
+      for (std::size_t o = 0; o < block.output_offsets.size(); ++o)
+        held_ranges_.emplace_back(block.output_offsets[o], block.output_widths[o]);
+  }
+  std::size_t held = 0;
+  for (const auto& range : held_ranges_) held += static_cast<std::size_t>(range.second);
+  held_snapshot_.assign(held, 0.0);
+
+  if (diagram_.state_size > 0)
+    integrator_ = Integrator::create(spec.solver, *this, state_.data(), diagram_.state_size,
+                                     diagram_.step);
+  if (options_.write_log && !diagram_.logged.empty()) {
+    std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
+    if (path.empty()) path = spec.name + ".csv";
+    logger_ = std::make_unique<CsvLogger>(path, diagram_.logged);
+  }
+}
+
+Simulator::~Simulator() { finish(); }
+
+void Simulator::finish() {
+  if (logger_) logger_->close();
+}
+
+void Simulator::compute_outputs(bool first) {
+  point_.state = state_.data();
+  point_.derivative = derivative_.data();
+  for (int b : diagram_.order) {
+    const auto& block = diagram_.blocks[b];
+    const bool hit = block.rate == Rate::kContinuous ||
+                     (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0) ||
+                     (block.rate == Rate::kConstant && first);
+    if (hit) block.block->output(contexts_[b]);
+  }
+}
+
+void Simulator::check_finite() const {
+  for (std::size_t i = 0; i < signals_.size(); ++i) {
+    if (!std::isfinite(signals_[i]))
+      throw RuntimeFailure("non-finite signal " + diagram_.signal_name(static_cast<int>(i)) +
+                           " = " + std::to_string(signals_[i]) + " at t = " +
+                           std::to_string(point_.time) + " s");
+  }
+}
+
+bool Simulator::held_inputs_changed() {
+  bool changed = false;
+  double* snapshot = held_snapshot_.data();
+  for (const auto& [offset, width] : held_ranges_) {
+    const std::size_t bytes = static_cast<std::size_t>(width) * sizeof(double);
+    if (std::memcmp(snapshot, signals_.data() + offset, bytes) != 0) {
+      std::memcpy(snapshot, signals_.data() + offset, bytes);
+      changed = true;
+    }
+    snapshot += width;
+  }
+  return changed;
+}
+
+void Simulator::initialize() {
+  tick_ = 0;
+  point_.time = 0.0;
+  point_.state = state_.data();
+  point_.derivative = derivative_.data();
+  std::fill(state_.begin(), state_.end(), 0.0);
+  std::fill(discrete_state_.begin(), discrete_state_.end(), 0.0);
+  for (int b : diagram_.order) diagram_.blocks[b].block->initialize(contexts_[b]);
+  compute_outputs(true);
+  check_finite();
+  if (logger_) logger_->write(point_.time, signals_.data());
+  held_inputs_changed();
+  if (integrator_) integrator_->reset(0.0);
+  initialized_ = true;
+  realtime_start_ns_ = monotonic_ns();
+}
+
+void Simulator::step() {
+  if (!initialized_) initialize();
+  for (int b : diagram_.order) {
+    const auto& block = diagram_.blocks[b];
+    if (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0)
+      block.block->update(contexts_[b]);
+  }
+  const double t_next = static_cast<double>(tick_ + 1) / diagram_.spec.rate;
+  if (integrator_) {
+    if (held_inputs_changed()) {
+      integrator_->reset(point_.time);
+      ++solver_resets_;
+    }
+    nonfinite_block_ = -1;
+    try {
+      integrator_->advance(t_next);
+    } catch (const RuntimeFailure& failure) {
+      if (nonfinite_block_ >= 0)
+        throw RuntimeFailure("block '" + diagram_.blocks[nonfinite_block_].name +
+                             "' produced a non-finite derivative; " + failure.what());
+      throw;
+    }
+  }
+  ++tick_;
+  point_.time = t_next;
+  compute_outputs(false);
+  check_finite();
+  if (logger_) logger_->write(point_.time, signals_.data());
+  if (options_.realtime) {
+    const std::int64_t due =
+        realtime_start_ns_ + static_cast<std::int64_t>(std::llround(point_.time * 1e9));
+    timespec wake{static_cast<time_t>(due / 1000000000LL), static_cast<long>(due % 1000000000LL)};
+    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
+  }
+}
+
+void Simulator::run() {
+  if (!initialized_) initialize();
+  while (tick_ < total_ticks_) step();
+  finish();
+}
+
+void Simulator::advance_to(double t) {
+  if (!initialized_) initialize();
+  const auto target = static_cast<std::int64_t>(std::llround(t * diagram_.spec.rate));
+  while (tick_ < target) step();
+}
+
+bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
+  point_.time = t;
+  point_.state = x;
+  point_.derivative = xdot;
+  for (int b : continuous_order_) diagram_.blocks[b].block->output(contexts_[b]);
+  for (int b : stateful_) {
+    const auto& block = diagram_.blocks[b];
+    block.block->derivatives(contexts_[b]);
+    for (int i = 0; i < block.block->continuous_state_size(); ++i)
+      if (!std::isfinite(xdot[block.state_offset + i])) {
+        nonfinite_block_ = b;
+        return false;
+      }
+  }
+  return true;
+}
+
+Context::ConstVector Simulator::signal(const std::string& block_port) const {
+  const auto dot = block_port.find('.');
+  const int b = diagram_.find_block(block_port.substr(0, dot));
+  if (dot != std::string::npos && b >= 0) {
+    const auto& block = diagram_.blocks[b];
+    const auto& outputs = block.block->outputs();
+    for (std::size_t o = 0; o < outputs.size(); ++o)
+      if (outputs[o].name == block_port.substr(dot + 1))
+        return {signals_.data() + block.output_offsets[o], block.output_widths[o]};
+  }
+  throw DiagramError({}, "no output '" + block_port + "' in the diagram");
+}
+
+}  // namespace tandem

@@ -1,0 +1,204 @@
+// The `tandem` command line: run, check, graph and list block diagrams.
+// Exit codes: 0 success, 2 bad input (diagram or arguments), 1 failure while running.
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+
+#include "tandem/block_catalog.hpp"
+#include "tandem/compiler.hpp"
+#include "tandem/graph_writer.hpp"
+#include "tandem/json.hpp"
+#include "tandem/loader.hpp"
+#include "tandem/simulator.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitRunFailure = 1;
+
+/// Options shared by the commands that read a diagram.
+struct DiagramOptions {
+  std::string path;
+  std::vector<std::string> overrides;
+};
+
+tandem::DiagramSpec load(const DiagramOptions& options) {
+  tandem::DiagramSpec spec = tandem::load_diagram_file(options.path);
+  for (const auto& assignment : options.overrides) tandem::apply_override(spec, assignment);
+  return spec;
+}
+
+const char* rate_text(tandem::Rate rate) {
+  switch (rate) {
+    case tandem::Rate::kContinuous:
+      return "continuous";
+    case tandem::Rate::kDiscrete:
+      return "discrete";
+    case tandem::Rate::kConstant:
+      return "constant";
+  }
+  return "?";
+}
+
+int check(const DiagramOptions& options) {
+  const tandem::CompiledDiagram diagram = tandem::compile(load(options));
+  fmt::print("{}: {} blocks, {} continuous states, {} discrete states, base step {} s, solver {}\n",
+             diagram.spec.name, diagram.blocks.size(), diagram.state_size,
+             diagram.discrete_state_size, diagram.step, diagram.spec.solver.method);
+  fmt::print("{:>5}  {:<24} {:<20} {}\n", "order", "block", "type", "sample time");
+  int position = 1;
+  for (int b : diagram.order) {
+    const auto& block = diagram.blocks[b];
+    std::string rate = rate_text(block.rate);
+    if (block.rate == tandem::Rate::kDiscrete)
+      rate += fmt::format(" {} s (every {} ticks)",
+                          diagram.step * static_cast<double>(block.period_ticks),
+                          block.period_ticks);
+    fmt::print("{:>5}  {:<24} {:<20} {}\n", position++, block.name, block.type, rate);
+  }
+  return 0;
+}
+
+int graph(const DiagramOptions& options, const std::string& output) {
+  const std::string dot = tandem::to_dot(tandem::compile(load(options)));
+  if (output.empty()) {
+    std::cout << dot;
+  } else {
+    std::ofstream out(output);
+    out << dot;
+    if (!out) throw tandem::RuntimeFailure("cannot write '" + output + "'");
+  }
+  return 0;
+}
+
+struct RunOptions {
+  double duration = -1.0;
+  std::string log;
+  std::string summary;
+  bool realtime = false;
+  bool no_log = false;
+};
+
+int run(const DiagramOptions& options, const RunOptions& run_options) {
+  tandem::DiagramSpec spec = load(options);
+  if (run_options.duration >= 0) spec.duration = run_options.duration;
+  tandem::SimulatorOptions simulator_options;
+  simulator_options.log_file = run_options.log;
+  simulator_options.write_log = !run_options.no_log;
+  simulator_options.realtime = run_options.realtime;
+  tandem::Simulator simulator(tandem::compile(spec), simulator_options);
+
+  const auto start = std::chrono::steady_clock::now();
+  simulator.run();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double simulated = simulator.time();
+  const double factor = wall > 0 ? simulated / wall : 0.0;
+  const auto& diagram = simulator.diagram();
+  fmt::print("{}: {} steps, {} s simulated in {:.3f} s wall, real-time factor {:.1f}\n",
+             diagram.spec.name, simulator.tick(), simulated, wall, factor);
+  fmt::print("solver {} ({} continuous states, {} restarts at held-input changes)\n",
+             diagram.spec.solver.method, diagram.state_size, simulator.solver_resets());
+  if (!diagram.logged.empty() && !run_options.no_log) {
+    const std::string path = !run_options.log.empty() ? run_options.log : diagram.spec.log.file;
+    fmt::print("log: {} ({} signals)\n", path.empty() ? diagram.spec.name + ".csv" : path,
+               diagram.logged.size());
+  }
+  for (const auto& signal : diagram.logged) {
+    const auto value = simulator.signal(signal.name);
+    std::string text;
+    for (Eigen::Index i = 0; i < value.size(); ++i)
+      text += (i ? " " : "") + fmt::format("{:.6g}", value(i));
+    fmt::print("  {} = {}\n", signal.name, text);
+  }
+  if (!run_options.summary.empty()) {
+    std::ofstream out(run_options.summary);
+    out << "{\n  \"diagram\": " << tandem::json_quote(diagram.spec.name)
+        << ",\n  \"file\": " << tandem::json_quote(diagram.spec.file)
+        << ",\n  \"steps\": " << simulator.tick()
+        << ",\n  \"simulated_time\": " << tandem::json_number(simulated)
+        << ",\n  \"wall_time\": " << tandem::json_number(wall)
+        << ",\n  \"realtime_factor\": " << tandem::json_number(factor)
+        << ",\n  \"solver\": " << tandem::json_quote(diagram.spec.solver.method)
+        << ",\n  \"solver_restarts\": " << simulator.solver_resets() << ",\n  \"final\": {";
+    for (std::size_t s = 0; s < diagram.logged.size(); ++s) {
+      const auto value = simulator.signal(diagram.logged[s].name);
+      out << (s ? ", " : "") << tandem::json_quote(diagram.logged[s].name) << ": [";
+      for (Eigen::Index i = 0; i < value.size(); ++i)
+        out << (i ? ", " : "") << tandem::json_number(value(i));
+      out << "]";
+    }
+    out << "}\n}\n";
+    if (!out) throw tandem::RuntimeFailure("cannot write summary '" + run_options.summary + "'");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tandem: block diagrams from YAML, compiled and run at a fixed base rate"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "tandem 0.1.0");
+
+  DiagramOptions diagram;
+  RunOptions run_options;
+  std::string graph_output;
+  bool json = false;
+
+  auto add_diagram = [&](CLI::App* command) {
+    command->add_option("diagram", diagram.path, "diagram file (YAML)")->required();
+    command->add_option("--set", diagram.overrides,
+                        "override a diagram parameter (NAME=VALUE) or a block parameter "
+                        "(BLOCK.PARAMETER=VALUE); repeatable");
+  };
+  CLI::App* run_command = app.add_subcommand("run", "run a diagram and print its summary");
+  add_diagram(run_command);
+  run_command->add_option("--duration", run_options.duration, "simulated time, s")
+      ->check(CLI::NonNegativeNumber);
+  run_command->add_option("--log", run_options.log, "CSV file for the logged signals");
+  run_command->add_flag("--no-log", run_options.no_log, "do not write the log");
+  run_command->add_option("--summary", run_options.summary, "write a JSON summary to FILE");
+  run_command->add_flag("--realtime", run_options.realtime, "pace major steps to the wall clock");
+  CLI::App* check_command =
+      app.add_subcommand("check", "check a diagram and print its execution order");
+  add_diagram(check_command);
+  CLI::App* graph_command = app.add_subcommand("graph", "print the wiring as Graphviz DOT");
+  add_diagram(graph_command);
+  graph_command->add_option("-o,--output", graph_output, "write DOT to FILE instead of stdout");
+  CLI::App* blocks_command = app.add_subcommand("blocks", "list the registered block types");
+  blocks_command->add_flag("--json", json, "as JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+
+  try {
+    if (*run_command) return run(diagram, run_options);
+    if (*check_command) return check(diagram);
+    if (*graph_command) return graph(diagram, graph_output);
+    if (*blocks_command) {
+      const auto& registry = tandem::BlockRegistry::instance();
+      std::cout << (json ? tandem::block_catalog_json(registry)
+                         : tandem::block_catalog_text(registry));
+      return 0;
+    }
+  } catch (const tandem::DiagramError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const tandem::RuntimeFailure& e) {
+    std::cerr << diagram.path << ": error: " << e.what() << "\n";
+    return kExitRunFailure;
+  } catch (const std::exception& e) {
+    std::cerr << diagram.path << ": error: " << e.what() << "\n";
+    return kExitRunFailure;
+  }
+  return 0;
+}
