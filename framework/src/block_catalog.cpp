@@ -50,13 +50,13 @@ std::string block_catalog_json(const BlockRegistry& registry) {
       return text + "]";
     };
     out << "  {\"type\": " << json_quote(type) << ", \"summary\": " << json_quote(info.summary)
-        << ",\n   \"inputs\": " << ports(info.inputs) << ",\n   \"outputs\": " << ports(info.outputs)
-        << ",\n   \"parameters\": [";
+        << ",\n   \"inputs\": " << ports(info.inputs)
+        << ",\n   \"outputs\": " << ports(info.outputs) << ",\n   \"parameters\": [";
     for (std::size_t i = 0; i < info.parameters.size(); ++i) {
       const auto& p = info.parameters[i];
       out << (i ? ", " : "") << "{\"name\": " << json_quote(p.name)
-          << ", \"type\": " << json_quote(p.type) << ", \"required\": "
-          << (p.default_value.empty() ? "true" : "false");
+          << ", \"type\": " << json_quote(p.type)
+          << ", \"required\": " << (p.default_value.empty() ? "true" : "false");
       if (!p.default_value.empty()) out << ", \"default\": " << json_quote(p.default_value);
       out << ", \"description\": " << json_quote(p.description) << "}";
     }

@@ -1,5 +1,6 @@
 #include "tandem/compiler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -60,8 +61,8 @@ class Compiler {
         if (parameter.name == name) return resolve_references(parameter.value, where, depth + 1);
         names.push_back(parameter.name);
       }
-      throw DiagramError(where, "unknown diagram parameter '$" + name + "'" +
-                                    did_you_mean(name, names));
+      throw DiagramError(where,
+                         "unknown diagram parameter '$" + name + "'" + did_you_mean(name, names));
     }
     if (node.IsSequence()) {
       YAML::Node copy(YAML::NodeType::Sequence);
@@ -83,9 +84,9 @@ class Compiler {
     for (const auto& block_spec : spec_.blocks) {
       const BlockRegistry::Entry* entry = registry_.find(block_spec.type);
       if (entry == nullptr)
-        throw DiagramError(block_spec.type_location, "unknown block type '" + block_spec.type +
-                                                         "'" +
-                                                         did_you_mean(block_spec.type, types));
+        throw DiagramError(
+            block_spec.type_location,
+            "unknown block type '" + block_spec.type + "'" + did_you_mean(block_spec.type, types));
       std::vector<std::string> allowed{"period"};
       for (const auto& parameter : entry->info.parameters) allowed.push_back(parameter.name);
 
@@ -93,13 +94,15 @@ class Compiler {
       std::map<std::string, SourceLocation> locations;
       for (auto it = block_spec.parameters.begin(); it != block_spec.parameters.end(); ++it) {
         const std::string key = it->first.Scalar();
+        if (key == "type") continue;
         SourceLocation where = location_of(spec_.file, it->second);
         if (where.line == 0) where = location_of(spec_.file, it->first);
         if (where.line == 0) where = block_spec.location;
         if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-          throw DiagramError(where, "block '" + block_spec.name + "' (" + block_spec.type +
-                                        ") has no parameter '" + key + "'" +
-                                        did_you_mean(key, allowed));
+          throw DiagramError(
+              location_of(spec_.file, it->first).line ? location_of(spec_.file, it->first) : where,
+              "block '" + block_spec.name + "' (" + block_spec.type + ") has no parameter '" + key +
+                  "'" + did_you_mean(key, allowed));
         values[key] = resolve_references(it->second, where);
         locations[key] = where;
       }
@@ -162,7 +165,8 @@ class Compiler {
       const CompiledBlock& sink = out_.blocks[to];
       const int out_port =
           find_port(source, source.block->outputs(), wire.from_port, "output", wire.location);
-      const int in_port = find_port(sink, sink.block->inputs(), wire.to_port, "input", wire.location);
+      const int in_port =
+          find_port(sink, sink.block->inputs(), wire.to_port, "input", wire.location);
       if (driver_[to][in_port].block >= 0) {
         const WireSpec& first = spec_.wires[driver_wire_[to][in_port]];
         throw DiagramError(wire.location, "input '" + wire.to_block + "." + wire.to_port +
@@ -178,9 +182,9 @@ class Compiler {
       const auto& inputs = out_.blocks[b].block->inputs();
       for (std::size_t i = 0; i < inputs.size(); ++i)
         if (driver_[b][i].block < 0)
-          throw DiagramError(out_.blocks[b].location,
-                             "input '" + out_.blocks[b].name + "." + inputs[i].name +
-                                 "' is not driven by any wire");
+          throw DiagramError(out_.blocks[b].location, "input '" + out_.blocks[b].name + "." +
+                                                          inputs[i].name +
+                                                          "' is not driven by any wire");
     }
   }
 
@@ -207,10 +211,10 @@ class Compiler {
       }
       if (driving != driven) {
         const WireSpec& wire = spec_.wires[driver_wire_[b][i]];
-        throw DiagramError(wire.location,
-                           "width mismatch: " + wire.from_block + "." + wire.from_port + " has " +
-                               std::to_string(driving) + " element(s) but " + wire.to_block + "." +
-                               wire.to_port + " expects " + std::to_string(driven));
+        throw DiagramError(wire.location, "width mismatch: " + wire.from_block + "." +
+                                              wire.from_port + " has " + std::to_string(driving) +
+                                              " element(s) but " + wire.to_block + "." +
+                                              wire.to_port + " expects " + std::to_string(driven));
       }
       return false;
     };
@@ -238,9 +242,8 @@ class Compiler {
       CompiledBlock& block = out_.blocks[b];
       for (std::size_t o = 0; o < out[b].size(); ++o)
         if (out[b][o] == kInheritedWidth || out[b][o] <= 0)
-          throw DiagramError(block.location, "cannot determine the width of output '" +
-                                                 block.name + "." +
-                                                 block.block->outputs()[o].name +
+          throw DiagramError(block.location, "cannot determine the width of output '" + block.name +
+                                                 "." + block.block->outputs()[o].name +
                                                  "'; give the block an explicit width");
       block.input_widths = in[b];
       block.output_widths = out[b];
@@ -255,12 +258,11 @@ class Compiler {
     const double rounded = std::round(ratio);
     if (rounded < 1 || std::abs(ratio - rounded) > 1e-9 * std::max(1.0, ratio)) {
       const auto it = period_locations_.find(static_cast<int>(b));
-      const SourceLocation where = it != period_locations_.end() ? it->second
-                                                                 : out_.blocks[b].location;
-      throw DiagramError(where, "block '" + out_.blocks[b].name + "': period " +
-                                    std::to_string(period) +
-                                    " s is not a multiple of the base step " +
-                                    std::to_string(out_.step) + " s");
+      const SourceLocation where =
+          it != period_locations_.end() ? it->second : out_.blocks[b].location;
+      throw DiagramError(
+          where, "block '" + out_.blocks[b].name + "': period " + std::to_string(period) +
+                     " s is not a multiple of the base step " + std::to_string(out_.step) + " s");
     }
     return static_cast<std::int64_t>(rounded);
   }
@@ -308,7 +310,7 @@ class Compiler {
           if (driver.rate == Rate::kDiscrete) ticks = std::gcd(ticks, driver.period_ticks);
         }
         if (!any) continue;
-        const Rate rate = continuous ? Rate::kContinuous
+        const Rate rate = continuous  ? Rate::kContinuous
                           : ticks > 0 ? Rate::kDiscrete
                                       : Rate::kConstant;
         const std::int64_t period = rate == Rate::kDiscrete ? ticks : 1;
@@ -376,6 +378,8 @@ class Compiler {
     }
     std::vector<int> cycle(path.begin() + seen[b], path.end());
     std::reverse(cycle.begin(), cycle.end());
+    // Start at the block declared first, so the message reads in file order.
+    std::rotate(cycle.begin(), std::min_element(cycle.begin(), cycle.end()), cycle.end());
     std::string chain;
     for (int c : cycle) chain += out_.blocks[c].name + " -> ";
     chain += out_.blocks[cycle.front()].name;
@@ -407,8 +411,8 @@ class Compiler {
     for (const auto& signal : spec_.log.signals) {
       const int b = find_block(signal.block, signal.location);
       const CompiledBlock& block = out_.blocks[b];
-      const int port = find_port(block, block.block->outputs(), signal.port, "output",
-                                 signal.location);
+      const int port =
+          find_port(block, block.block->outputs(), signal.port, "output", signal.location);
       out_.logged.push_back({signal.block + "." + signal.port, block.output_offsets[port],
                              block.output_widths[port]});
     }

@@ -4,15 +4,50 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace tandem {
 
 namespace {
 int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
-  auto* system = static_cast<ContinuousSystem*>(user);
-  return system->evaluate_derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0
-                                                                                           : -1;
+  auto* system = &static_cast<CvodeIntegrator*>(user)->system();
+  return system->evaluate_derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
+}
+
+// A finite-difference dense Jacobian like CVODE's own (same increments), but working in the
+// vectors CVODE hands over: its built-in one allocates a vector header on every call, and the
+// step loop must not allocate.
+int cvode_jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user,
+                   N_Vector ewt, N_Vector perturbed, N_Vector f_perturbed) {
+  auto* self = static_cast<CvodeIntegrator*>(user);
+  void* memory = self->memory();
+  CVodeGetErrWeights(memory, ewt);
+  realtype h = 0.0;
+  CVodeGetCurrentStep(memory, &h);
+  const sunindextype n = N_VGetLength(y);
+  const realtype round = std::numeric_limits<realtype>::epsilon();
+  const realtype srur = std::sqrt(round);
+  const realtype fnorm = N_VWrmsNorm(fy, ewt);
+  const realtype min_inc =
+      fnorm != 0.0 ? 1000.0 * std::abs(h) * round * static_cast<realtype>(n) * fnorm : 1.0;
+  N_VScale(1.0, y, perturbed);
+  double* yp = N_VGetArrayPointer(perturbed);
+  const double* w = N_VGetArrayPointer(ewt);
+  const double* f0 = N_VGetArrayPointer(fy);
+  const double* f1 = N_VGetArrayPointer(f_perturbed);
+  for (sunindextype j = 0; j < n; ++j) {
+    const realtype y_j = yp[j];
+    const realtype inc = std::max(srur * std::abs(y_j), min_inc / w[j]);
+    yp[j] = y_j + inc;
+    if (!self->system().evaluate_derivatives(t, yp, N_VGetArrayPointer(f_perturbed))) return -1;
+    yp[j] = y_j;
+    double* column = SUNDenseMatrix_Column(jacobian, j);
+    for (sunindextype i = 0; i < n; ++i) column[i] = (f1[i] - f0[i]) / inc;
+  }
+  return 0;
 }
 
 void quiet(int, const char*, const char*, char* message, void* user) {
@@ -22,13 +57,13 @@ void quiet(int, const char*, const char*, char* message, void* user) {
 
 CvodeIntegrator::CvodeIntegrator(const SolverSpec& solver, ContinuousSystem& system, double* x,
                                  int size, double base_step)
-    : state_(x, size) {
+    : state_(x, size), system_(system) {
   memory_ = CVodeCreate(CV_BDF, state_.context());
   if (memory_ == nullptr) throw RuntimeFailure("cannot create the CVODE solver");
   CVodeSetErrHandlerFn(memory_, quiet, message_);
   if (CVodeInit(memory_, cvode_rhs, 0.0, state_.vector()) != CV_SUCCESS)
     throw RuntimeFailure("cannot initialise CVODE");
-  CVodeSetUserData(memory_, &system);
+  CVodeSetUserData(memory_, this);
   CVodeSStolerances(memory_, solver.rtol, solver.atol);
   CVodeSetMaxNumSteps(memory_, solver.max_steps);
   CVodeSetMaxStep(memory_, base_step);
@@ -37,6 +72,7 @@ CvodeIntegrator::CvodeIntegrator(const SolverSpec& solver, ContinuousSystem& sys
   if (jacobian_ == nullptr || linear_solver_ == nullptr ||
       CVodeSetLinearSolver(memory_, linear_solver_, jacobian_) != CV_SUCCESS)
     throw RuntimeFailure("cannot attach the dense linear solver to CVODE");
+  CVodeSetJacFn(memory_, cvode_jacobian);
 }
 
 CvodeIntegrator::~CvodeIntegrator() {

@@ -18,8 +18,12 @@ class CvodeIntegrator final : public Integrator {
   void reset(double t) override;
   void advance(double t_next) override;
 
+  ContinuousSystem& system() { return system_; }
+  void* memory() { return memory_; }
+
  private:
   SundialsVector state_;
+  ContinuousSystem& system_;
   SUNMatrix jacobian_ = nullptr;
   SUNLinearSolver linear_solver_ = nullptr;
   void* memory_ = nullptr;

@@ -1,19 +1,18 @@
 // ARKODE ERKStep at a fixed step: explicit Runge-Kutta, `substeps` steps per base step.
 // The real-time choice: a fixed, known amount of work per tick.
 
+#include "erk_integrator.hpp"
+
 #include <arkode/arkode_erkstep.h>
 
 #include <cstdio>
-
-#include "erk_integrator.hpp"
 
 namespace tandem {
 
 namespace {
 int erk_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* system = static_cast<ContinuousSystem*>(user);
-  return system->evaluate_derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0
-                                                                                           : -1;
+  return system->evaluate_derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
 }
 
 void quiet(int, const char*, const char*, char* message, void* user) {

@@ -47,8 +47,8 @@ std::string to_dot(const CompiledDiagram& diagram) {
     const auto& inputs = diagram.blocks[to].block->inputs();
     for (std::size_t i = 0; i < inputs.size(); ++i)
       if (inputs[i].name == wire.to_port) width = diagram.blocks[to].input_widths[i];
-    dot << "  \"" << wire.from_block << "\":\"out_" << wire.from_port << "\" -> \""
-        << wire.to_block << "\":\"in_" << wire.to_port << "\"";
+    dot << "  \"" << wire.from_block << "\":\"out_" << wire.from_port << "\" -> \"" << wire.to_block
+        << "\":\"in_" << wire.to_port << "\"";
     if (width != 1) dot << " [label=\"" << width << "\"]";
     dot << ";\n";
   }

@@ -11,8 +11,8 @@
 namespace tandem {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"name",       "rate",  "duration", "solver",
-                                                "parameters", "blocks", "wires",   "log"};
+const std::vector<std::string> kTopLevelKeys = {"name",       "rate",   "duration", "solver",
+                                                "parameters", "blocks", "wires",    "log"};
 const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
                                               "order",  "substeps", "max_steps"};
 const std::vector<std::string> kSolverMethods = {"cvode-bdf", "arkode-erk"};
@@ -135,7 +135,8 @@ class Reader {
     std::vector<DiagramParameter> parameters;
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string name = it->first.as<std::string>();
-      if (!is_identifier(name)) fail(it->first, "parameter name '" + name + "' is not an identifier");
+      if (!is_identifier(name))
+        fail(it->first, "parameter name '" + name + "' is not an identifier");
       parameters.push_back({name, it->second, location_of(file_, it->first)});
     }
     return parameters;
@@ -159,8 +160,7 @@ class Reader {
         fail(body.IsNull() ? it->first : body, "block '" + block.name + "' needs a 'type:'");
       block.type = scalar(body["type"], "type");
       block.type_location = location_of(file_, body["type"]);
-      block.parameters = YAML::Clone(body);
-      block.parameters.remove("type");
+      block.parameters = body;  // keeps source marks; `type` is skipped by the compiler
       blocks.push_back(std::move(block));
     }
     return blocks;
@@ -198,8 +198,8 @@ class Reader {
     for (auto it = node.begin(); it != node.end(); ++it) {
       const std::string key = it->first.as<std::string>();
       if (key != "file" && key != "signals")
-        fail(it->first, "unknown log setting '" + key + "'" +
-                            did_you_mean(key, {"file", "signals"}));
+        fail(it->first,
+             "unknown log setting '" + key + "'" + did_you_mean(key, {"file", "signals"}));
     }
     if (node["file"]) log.file = scalar(node["file"], "file");
     if (node["signals"]) {
@@ -209,7 +209,8 @@ class Reader {
         const auto dot = text.find('.');
         if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
           fail(entry, "a logged signal is written block.port, got '" + text + "'");
-        log.signals.push_back({text.substr(0, dot), text.substr(dot + 1), location_of(file_, entry)});
+        log.signals.push_back(
+            {text.substr(0, dot), text.substr(dot + 1), location_of(file_, entry)});
       }
     }
     return log;
@@ -260,8 +261,8 @@ void apply_override(DiagramSpec& spec, const std::string& assignment) {
       }
       names.push_back(parameter.name);
     }
-    throw DiagramError(where, "the diagram has no parameter '" + name + "'" +
-                                  did_you_mean(name, names));
+    throw DiagramError(where,
+                       "the diagram has no parameter '" + name + "'" + did_you_mean(name, names));
   }
   const std::string block_name = name.substr(0, dot);
   const std::string parameter = name.substr(dot + 1);
@@ -274,8 +275,8 @@ void apply_override(DiagramSpec& spec, const std::string& assignment) {
     }
     names.push_back(block.name);
   }
-  throw DiagramError(where, "the diagram has no block '" + block_name + "'" +
-                                did_you_mean(block_name, names));
+  throw DiagramError(
+      where, "the diagram has no block '" + block_name + "'" + did_you_mean(block_name, names));
 }
 
 }  // namespace tandem

@@ -116,8 +116,7 @@ Eigen::VectorXd Parameters::vector(const std::string& name, const Eigen::VectorX
 Eigen::MatrixXd Parameters::matrix(const std::string& name) const {
   const YAML::Node node = require(name);
   if (node.IsScalar()) return Eigen::MatrixXd::Constant(1, 1, to_number(name, node));
-  if (!node.IsSequence() || node.size() == 0)
-    fail(name, "expected a number or a list of rows");
+  if (!node.IsSequence() || node.size() == 0) fail(name, "expected a number or a list of rows");
   if (node[0].IsScalar()) return vector(name).transpose();
   const auto rows = static_cast<Eigen::Index>(node.size());
   const auto cols = static_cast<Eigen::Index>(node[0].size());
@@ -127,7 +126,8 @@ Eigen::MatrixXd Parameters::matrix(const std::string& name) const {
     if (!row.IsSequence() || static_cast<Eigen::Index>(row.size()) != cols)
       fail(name, "row " + std::to_string(r) + " does not have " + std::to_string(cols) +
                      " elements like row 0");
-    for (Eigen::Index c = 0; c < cols; ++c) m(r, c) = to_number(name, row[static_cast<std::size_t>(c)]);
+    for (Eigen::Index c = 0; c < cols; ++c)
+      m(r, c) = to_number(name, row[static_cast<std::size_t>(c)]);
   }
   return m;
 }

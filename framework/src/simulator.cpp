@@ -45,15 +45,14 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
   }
   for (std::size_t b = 0; b < diagram_.blocks.size(); ++b) {
     const auto& block = diagram_.blocks[b];
-    const double period =
-        block.rate == Rate::kDiscrete ? diagram_.step * static_cast<double>(block.period_ticks)
-                                      : diagram_.step;
-    contexts_.emplace_back(&point_, spans_.data() + first_span[b].first,
-                           spans_.data() + first_span[b].second, block.state_offset,
-                           block.block->continuous_state_size(),
-                           Span{discrete_state_.data() + block.discrete_offset,
-                                block.block->discrete_state_size()},
-                           period);
+    const double period = block.rate == Rate::kDiscrete
+                              ? diagram_.step * static_cast<double>(block.period_ticks)
+                              : diagram_.step;
+    contexts_.emplace_back(
+        &point_, spans_.data() + first_span[b].first, spans_.data() + first_span[b].second,
+        block.state_offset, block.block->continuous_state_size(),
+        Span{discrete_state_.data() + block.discrete_offset, block.block->discrete_state_size()},
+        period);
   }
   for (int b : diagram_.order) {
     const auto& block = diagram_.blocks[b];
@@ -68,8 +67,8 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
   held_snapshot_.assign(held, 0.0);
 
   if (diagram_.state_size > 0)
-    integrator_ = Integrator::create(spec.solver, *this, state_.data(), diagram_.state_size,
-                                     diagram_.step);
+    integrator_ =
+        Integrator::create(spec.solver, *this, state_.data(), diagram_.state_size, diagram_.step);
   if (options_.write_log && !diagram_.logged.empty()) {
     std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
     if (path.empty()) path = spec.name + ".csv";
@@ -99,8 +98,8 @@ void Simulator::check_finite() const {
   for (std::size_t i = 0; i < signals_.size(); ++i) {
     if (!std::isfinite(signals_[i]))
       throw RuntimeFailure("non-finite signal " + diagram_.signal_name(static_cast<int>(i)) +
-                           " = " + std::to_string(signals_[i]) + " at t = " +
-                           std::to_string(point_.time) + " s");
+                           " = " + std::to_string(signals_[i]) +
+                           " at t = " + std::to_string(point_.time) + " s");
   }
 }
 

@@ -18,8 +18,8 @@ inline constexpr int kInheritedWidth = -1;
 /// A declared input or output port.
 struct PortDeclaration {
   std::string name;
-  int width = 1;                  ///< number of doubles, or kInheritedWidth
-  bool direct_feedthrough = true; ///< inputs only: output() reads this input
+  int width = 1;                   ///< number of doubles, or kInheritedWidth
+  bool direct_feedthrough = true;  ///< inputs only: output() reads this input
 };
 
 /// Base class of every block. Derived classes declare their ports and states in the

@@ -21,14 +21,14 @@ struct CompiledBlock {
   std::string type;
   SourceLocation location;
   std::unique_ptr<Block> block;
-  std::vector<int> input_offsets;   ///< offset of each input's driver slice in the signal buffer
+  std::vector<int> input_offsets;  ///< offset of each input's driver slice in the signal buffer
   std::vector<int> input_widths;
   std::vector<int> output_offsets;  ///< offset of each output in the signal buffer
   std::vector<int> output_widths;
-  int state_offset = 0;             ///< into the continuous state vector
-  int discrete_offset = 0;          ///< into the discrete state vector
+  int state_offset = 0;     ///< into the continuous state vector
+  int discrete_offset = 0;  ///< into the discrete state vector
   Rate rate = Rate::kContinuous;
-  std::int64_t period_ticks = 1;    ///< kDiscrete: runs when tick % period_ticks == 0
+  std::int64_t period_ticks = 1;  ///< kDiscrete: runs when tick % period_ticks == 0
 };
 
 /// A signal named in the diagram's `log:` section, resolved to its slice of the signal buffer.
@@ -46,7 +46,7 @@ struct CompiledDiagram {
   int signal_size = 0;
   int state_size = 0;
   int discrete_state_size = 0;
-  double step = 1.0e-3;               ///< base step, s
+  double step = 1.0e-3;  ///< base step, s
   std::vector<LoggedSignal> logged;
 
   /// "block.port" of each output slice, for messages (outputs in signal-buffer order).

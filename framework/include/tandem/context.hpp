@@ -15,9 +15,9 @@ struct Span {
 /// Values shared by every block's Context during one evaluation: the time and where the
 /// continuous state and its derivative currently are (the solver may hand over its own vectors).
 struct EvaluationPoint {
-  double time = 0.0;             ///< s
-  const double* state = nullptr; ///< continuous state of the whole diagram
-  double* derivative = nullptr;  ///< its time derivative, written by derivatives()
+  double time = 0.0;              ///< s
+  const double* state = nullptr;  ///< continuous state of the whole diagram
+  double* derivative = nullptr;   ///< its time derivative, written by derivatives()
 };
 
 /// One block's view of the run-time values. Maps are created on demand and never allocate.
@@ -48,9 +48,7 @@ class Context {
   Vector output(int port) const { return {outputs_[port].data, outputs_[port].size}; }
 
   /// Continuous state of this block.
-  ConstVector continuous_state() const {
-    return {point_->state + state_offset_, state_size_};
-  }
+  ConstVector continuous_state() const { return {point_->state + state_offset_, state_size_}; }
   /// Time derivative of the continuous state; written by Block::derivatives().
   Vector derivative() const { return {point_->derivative + state_offset_, state_size_}; }
   /// Writable continuous state; valid only in Block::initialize().

@@ -11,14 +11,14 @@
 
 namespace tandem {
 
-/// One entry of `blocks:`. `parameters` holds every key beside `type:` as written
+/// One entry of `blocks:`. `parameters` is the block's map as written, `type:` included
 /// (`$name` references not yet resolved).
 struct BlockSpec {
   std::string name;
   std::string type;
   YAML::Node parameters;
-  SourceLocation location;        ///< the block's name
-  SourceLocation type_location;   ///< its `type:` value
+  SourceLocation location;       ///< the block's name
+  SourceLocation type_location;  ///< its `type:` value
 };
 
 /// One wire `"from.port -> to.port"`.

@@ -67,11 +67,12 @@ class BlockRegistry {
 #define TANDEM_REGISTRY_CONCAT(a, b) TANDEM_REGISTRY_CONCAT_INNER(a, b)
 
 /// Registers block class `Class` under the type name given by `Class::info().type`.
-#define TANDEM_REGISTER_BLOCK(Class)                                                      \
-  namespace {                                                                             \
-  [[maybe_unused]] const bool TANDEM_REGISTRY_CONCAT(tandem_registered_, __LINE__) =      \
-      ::tandem::BlockRegistry::instance().add(                                            \
-          Class::info(), [](const ::tandem::Parameters& parameters) {                     \
-            return std::unique_ptr<::tandem::Block>(std::make_unique<Class>(parameters)); \
-          });                                                                             \
+#define TANDEM_REGISTER_BLOCK(Class)                                                       \
+  namespace {                                                                              \
+  [[maybe_unused]] const bool TANDEM_REGISTRY_CONCAT(tandem_registered_, __LINE__) =       \
+      ::tandem::BlockRegistry::instance().add(Class::info(),                               \
+                                              [](const ::tandem::Parameters& parameters) { \
+                                                return std::unique_ptr<::tandem::Block>(   \
+                                                    std::make_unique<Class>(parameters));  \
+                                              });                                          \
   }

@@ -19,9 +19,9 @@ class CsvLogger;
 
 /// Options of one run that are not part of the diagram.
 struct SimulatorOptions {
-  std::string log_file;        ///< overrides the diagram's log file when not empty
-  bool write_log = true;       ///< false: ignore the diagram's `log:` section
-  bool realtime = false;       ///< pace major steps to the wall clock
+  std::string log_file;   ///< overrides the diagram's log file when not empty
+  bool write_log = true;  ///< false: ignore the diagram's `log:` section
+  bool realtime = false;  ///< pace major steps to the wall clock
 };
 
 /// Runs one compiled diagram. Construction allocates everything; initialize() and step()
@@ -75,8 +75,8 @@ class Simulator final : public ContinuousSystem {
   std::vector<double> held_snapshot_;
   std::vector<Span> spans_;
   std::vector<Context> contexts_;
-  std::vector<int> continuous_order_;  ///< continuous blocks in execution order
-  std::vector<int> stateful_;          ///< blocks with continuous states
+  std::vector<int> continuous_order_;             ///< continuous blocks in execution order
+  std::vector<int> stateful_;                     ///< blocks with continuous states
   std::vector<std::pair<int, int>> held_ranges_;  ///< (offset, width) of discrete outputs
   int nonfinite_block_ = -1;
   EvaluationPoint point_;

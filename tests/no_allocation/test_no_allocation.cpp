@@ -1,0 +1,149 @@
+// No heap allocation after compile: malloc and friends are interposed (glibc's __libc_*
+// entry points do the work) and counted while a diagram steps. Its own executable, so that the
+// interposition touches no other test.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+
+#include "tandem/compiler.hpp"
+#include "tandem/loader.hpp"
+#include "tandem/simulator.hpp"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+}
+
+namespace {
+std::atomic<long> g_allocations{0};
+bool g_counting = false;
+void note() {
+  if (g_counting) g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C" {
+void* malloc(std::size_t size) {
+  note();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  note();
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  note();
+  return __libc_realloc(p, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  note();
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  note();
+  *out = __libc_memalign(alignment, size);
+  return *out ? 0 : 12;
+}
+}
+
+namespace tandem {
+namespace {
+
+/// Steps `yaml` for 2 s (after its first step, which may warm up lazily built solver data)
+/// and returns the number of allocations seen.
+long allocations_while_stepping(const std::string& yaml) {
+  SimulatorOptions options;
+  options.log_file = (std::filesystem::temp_directory_path() / "tandem_noalloc.csv").string();
+  Simulator sim(compile(load_diagram_text(yaml, "noalloc.yaml")), options);
+  sim.initialize();
+  sim.step();
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 2000; ++i) sim.step();
+  g_counting = false;
+  return g_allocations.load();
+}
+
+const char* kEveryKindOfBlock = R"(
+duration: 3
+blocks:
+  force: {type: step, time: 0.5, after: 1.0}
+  wave: {type: sine, amplitude: 0.3, frequency: 2}
+  ramp: {type: ramp, slope: 0.1}
+  clock: {type: clock}
+  both: {type: mux, widths: [1, 1]}
+  first: {type: selector, indices: [0]}
+  split: {type: demux, widths: [1, 1]}
+  accel: {type: sum, signs: "+--++"}
+  inv_m: {type: gain, k: 0.5}
+  v: {type: integrator}
+  x: {type: integrator}
+  spring: {type: gain, k: 50}
+  damper: {type: gain, k: 1}
+  friction: {type: expression, expr: "0.1*tanh(u1/0.01) + 0*t", inputs: 1}
+  filter: {type: low_pass, cutoff: 15}
+  tf: {type: transfer_function, num: [1], den: [1, 2, 1]}
+  ss: {type: state_space, A: [[0, 1], [-1, 0]], B: [[0], [1]], C: [[1, 0]]}
+  sat: {type: saturation, lower: -0.01, upper: 0.01}
+  dz: {type: dead_zone, lower: -0.001, upper: 0.001}
+  prod: {type: product}
+  hold: {type: zero_order_hold, period: 0.01}
+  delay: {type: unit_delay}
+  acc: {type: discrete_integrator, period: 0.005}
+wires:
+  - force.y -> accel.u1
+  - spring.y -> accel.u2
+  - damper.y -> accel.u3
+  - wave.y -> both.u1
+  - ramp.y -> both.u2
+  - both.y -> split.u
+  - split.y1 -> first.u
+  - first.y -> accel.u4
+  - split.y2 -> friction.u1
+  - friction.y -> accel.u5
+  - accel.y -> inv_m.u
+  - inv_m.y -> v.u
+  - v.y -> x.u
+  - x.y -> spring.u
+  - v.y -> damper.u
+  - x.y -> filter.u
+  - filter.y -> tf.u
+  - tf.y -> ss.u
+  - ss.y -> sat.u
+  - sat.y -> dz.u
+  - dz.y -> prod.u1
+  - clock.y -> prod.u2
+  - prod.y -> hold.u
+  - hold.y -> delay.u
+  - delay.y -> acc.u
+log: {signals: [x.y, v.y, filter.y, acc.y, split.y2]}
+)";
+
+TEST(NoAllocation, CvodeBdfStepLoopDoesNotAllocate) {
+  EXPECT_EQ(allocations_while_stepping(std::string(kEveryKindOfBlock) +
+                                       "solver: {method: cvode-bdf, rtol: 1.0e-8}\n"),
+            0);
+}
+
+TEST(NoAllocation, ArkodeErkStepLoopDoesNotAllocate) {
+  EXPECT_EQ(allocations_while_stepping(std::string(kEveryKindOfBlock) +
+                                       "solver: {method: arkode-erk, order: 4, substeps: 2}\n"),
+            0);
+}
+
+TEST(NoAllocation, TheCounterSeesAnAllocation) {
+  g_allocations = 0;
+  g_counting = true;
+  void* p = std::malloc(64);
+  g_counting = false;
+  std::free(p);
+  EXPECT_EQ(g_allocations.load(), 1);
+}
+
+}  // namespace
+}  // namespace tandem
