@@ -58,7 +58,10 @@ namespace {
 /// and returns the number of allocations seen.
 long allocations_while_stepping(const std::string& yaml) {
   SimulatorOptions options;
-  options.log_file = (std::filesystem::temp_directory_path() / "tandem_noalloc.csv").string();
+  options.log_file = (std::filesystem::temp_directory_path() /
+                      (std::string("tandem_noalloc_") +
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".csv"))
+                         .string();
   Simulator sim(compile(load_diagram_text(yaml, "noalloc.yaml")), options);
   sim.initialize();
   sim.step();

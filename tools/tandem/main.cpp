@@ -56,9 +56,9 @@ int check(const DiagramOptions& options) {
     const auto& block = diagram.blocks[b];
     std::string rate = rate_text(block.rate);
     if (block.rate == tandem::Rate::kDiscrete)
-      rate += fmt::format(" {} s (every {} ticks)",
-                          diagram.step * static_cast<double>(block.period_ticks),
-                          block.period_ticks);
+      rate +=
+          fmt::format(" {} s (every {} ticks)",
+                      diagram.step * static_cast<double>(block.period_ticks), block.period_ticks);
     fmt::print("{:>5}  {:<24} {:<20} {}\n", position++, block.name, block.type, rate);
   }
   return 0;
@@ -95,7 +95,8 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
 
   const auto start = std::chrono::steady_clock::now();
   simulator.run();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double simulated = simulator.time();
   const double factor = wall > 0 ? simulated / wall : 0.0;
   const auto& diagram = simulator.diagram();

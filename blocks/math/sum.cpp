@@ -1,0 +1,55 @@
+/// sum: y = sum of sign_i u_i, one input per character of `signs`.
+
+#include <string>
+#include <vector>
+
+#include "tandem/registry.hpp"
+
+namespace tandem::blocks {
+
+/// Adds and subtracts its inputs element-wise; all inputs and the output have one width.
+/// Ports: inputs `u1` ... `un` (n = number of signs, width w each), output `y` (w).
+/// Parameters: `signs` (string of + and -, one per input, default "++").
+class Sum final : public Block {
+ public:
+  explicit Sum(const Parameters& p) {
+    const std::string signs = p.string("signs", "++");
+    if (signs.empty()) p.fail("signs", "must have at least one character (+ or -)");
+    for (std::size_t i = 0; i < signs.size(); ++i) {
+      if (signs[i] != '+' && signs[i] != '-') {
+        p.fail("signs", "may contain only '+' and '-', got '" + std::string(1, signs[i]) +
+                            "' at character " + std::to_string(i + 1) + " of \"" + signs + "\"");
+      }
+      signs_.push_back(signs[i] == '+' ? 1.0 : -1.0);
+      declare_input("u" + std::to_string(i + 1));
+    }
+    declare_output("y");
+  }
+
+  static BlockInfo info() {
+    return {"sum",
+            "y = sum of sign_i u_i, element-wise",
+            {{"u1..un", "w", "one input per sign"}},
+            {{"y", "w", "signed sum"}},
+            {{"signs", "string", "++", "one + or - per input, e.g. \"+-\" for u1 - u2"}}};
+  }
+
+  void output(const Context& c) const override {
+    auto y = c.output(0);
+    y = signs_[0] * c.input(0);
+    for (std::size_t i = 1; i < signs_.size(); ++i) {
+      if (signs_[i] > 0.0) {
+        y += c.input(static_cast<int>(i));
+      } else {
+        y -= c.input(static_cast<int>(i));
+      }
+    }
+  }
+
+ private:
+  std::vector<double> signs_;  ///< +1 or -1 per input
+};
+
+TANDEM_REGISTER_BLOCK(Sum)
+
+}  // namespace tandem::blocks

@@ -1,0 +1,180 @@
+// The `tandem` command line as a user runs it: exit codes, messages on stderr, outputs.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+/// A folder of this test's own: ctest runs tests in parallel processes.
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / "tandem_cli_test" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::create_directories(dir);
+  return dir;
+}
+
+Result tandem(const std::string& arguments) {
+  const fs::path dir = scratch();
+  const std::string command = "cd " + dir.string() + " && " + TANDEM_BINARY + " " + arguments +
+                              " >" + (dir / "out.txt").string() + " 2>" +
+                              (dir / "err.txt").string();
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"),
+          slurp(dir / "err.txt")};
+}
+
+std::string write_diagram(const std::string& name, const std::string& text) {
+  const fs::path path = scratch() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+const std::string kExample =
+    std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/mass_spring_damper.yaml";
+
+TEST(Cli, RunPrintsSummaryWritesLogAndJson) {
+  const Result r = tandem("run " + kExample + " --duration 2 --log cli.csv --summary cli.json");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("2000 steps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("real-time factor"), std::string::npos) << r.out;
+  const std::string csv = slurp(scratch() / "cli.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x.y,v.y");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2002);
+  const std::string json = slurp(scratch() / "cli.json");
+  EXPECT_NE(json.find("\"steps\": 2000"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"realtime_factor\": "), std::string::npos) << json;
+}
+
+TEST(Cli, SetOverridesADiagramParameter) {
+  const Result soft = tandem("run " + kExample + " --duration 3 --no-log --summary soft.json");
+  const Result stiff =
+      tandem("run " + kExample + " --duration 3 --no-log --set k=500 --summary stiff.json");
+  EXPECT_EQ(soft.code, 0);
+  EXPECT_EQ(stiff.code, 0);
+  auto final_values = [](const std::string& json) { return json.substr(json.find("\"final\"")); };
+  const std::string soft_final = final_values(slurp(scratch() / "soft.json"));
+  const std::string stiff_final = final_values(slurp(scratch() / "stiff.json"));
+  EXPECT_NE(soft_final.find("x.y"), std::string::npos) << soft_final;
+  EXPECT_NE(soft_final, stiff_final);
+}
+
+TEST(Cli, BadDiagramExitsWithTwoAndALocatedMessage) {
+  const std::string path = write_diagram("bad_port.yaml", R"Y(blocks:
+  src: {type: constant, value: 1}
+  g: {type: gain, k: 2}
+wires:
+  - src.y -> g.in
+)Y");
+  const Result r = tandem("check " + path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err, path +
+                       ":5:5: error: block 'g' (gain) has no input port 'in' (did you mean "
+                       "'u'?); its inputs are: u\n");
+}
+
+TEST(Cli, MissingFileExitsWithTwo) {
+  const Result r = tandem("run does_not_exist.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("does_not_exist.yaml: error: cannot open diagram file"), std::string::npos)
+      << r.err;
+}
+
+TEST(Cli, BadArgumentsExitWithTwo) {
+  EXPECT_EQ(tandem("run").code, 2);
+  EXPECT_EQ(tandem("fly " + kExample).code, 2);
+  EXPECT_EQ(tandem("run " + kExample + " --duration -1").code, 2);
+  EXPECT_EQ(tandem("run " + kExample + " --set nonsense").code, 2);
+}
+
+TEST(Cli, FailureWhileRunningExitsWithOne) {
+  const std::string path = write_diagram("blowup.yaml", R"Y(duration: 1
+blocks:
+  clock: {type: clock}
+  e: {type: expression, expr: "sqrt(0.25 - u1)"}
+wires:
+  - clock.y -> e.u1
+log: {file: blowup.csv, signals: [e.y]}
+)Y");
+  const Result r = tandem("run " + path);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(path + ": error: non-finite signal e.y"), std::string::npos) << r.err;
+  // The rows before the failure (t = 0 .. 0.25 s) are in the log.
+  const std::string csv = slurp(scratch() / "blowup.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 252);
+}
+
+TEST(Cli, CheckPrintsTheExecutionOrderAndRates) {
+  const Result r = tandem("check " + kExample);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("7 blocks, 2 continuous states"), std::string::npos) << r.out;
+  // The integrators have no feed-through, so they come before the gains that read them.
+  EXPECT_LT(r.out.find(" x "), r.out.find(" spring "));
+  EXPECT_LT(r.out.find(" spring "), r.out.find(" accel "));
+  EXPECT_LT(r.out.find(" accel "), r.out.find(" inv_m "));
+  EXPECT_NE(r.out.find("discrete 0.001 s"), std::string::npos) << r.out;
+}
+
+TEST(Cli, GraphIsValidDotThatGraphvizRenders) {
+  const Result r = tandem("graph " + kExample + " -o msd.dot");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string dot = slurp(scratch() / "msd.dot");
+  EXPECT_NE(dot.find("\"x\":\"out_y\" -> \"spring\":\"in_u\""), std::string::npos) << dot;
+  if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz not installed";
+  const std::string command =
+      "dot -Tsvg " + (scratch() / "msd.dot").string() + " -o " + (scratch() / "msd.svg").string();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_NE(slurp(scratch() / "msd.svg").find("<svg"), std::string::npos);
+}
+
+TEST(Cli, BlocksListsEveryTypeWithPortsAndParameters) {
+  const Result text = tandem("blocks");
+  EXPECT_EQ(text.code, 0);
+  for (const char* type : {"constant",
+                           "step",
+                           "ramp",
+                           "sine",
+                           "clock",
+                           "gain",
+                           "sum",
+                           "product",
+                           "saturation",
+                           "dead_zone",
+                           "mux",
+                           "demux",
+                           "selector",
+                           "integrator",
+                           "state_space",
+                           "transfer_function",
+                           "low_pass",
+                           "unit_delay",
+                           "zero_order_hold",
+                           "discrete_integrator",
+                           "expression"})
+    EXPECT_NE(("\n" + text.out).find(std::string("\n") + type + " - "), std::string::npos) << type;
+  const Result json = tandem("blocks --json");
+  EXPECT_EQ(json.code, 0);
+  EXPECT_NE(json.out.find("{\"type\": \"gain\""), std::string::npos);
+  EXPECT_NE(json.out.find("{\"name\": \"k\", \"type\": \"matrix\", \"required\": true"),
+            std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,97 @@
+// Step-loop speed of the simulator, against baselines measured in the same run:
+// - a hand-written RK4 loop of the same mass-spring-damper (the floor: no framework at all);
+// - CVODE restarted at every tick versus only when a held input changes (what a restart costs).
+// Run: build/bin/tandem_bench   (items_per_second = base steps per second)
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "tandem/compiler.hpp"
+#include "tandem/loader.hpp"
+#include "tandem/simulator.hpp"
+
+namespace {
+
+const std::string kMsd =
+    std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/mass_spring_damper.yaml";
+constexpr int kSteps = 10000;  // 10 s at 1 kHz
+
+void run_diagram(benchmark::State& state, tandem::DiagramSpec spec) {
+  tandem::SimulatorOptions options;
+  options.write_log = false;
+  for (auto _ : state) {
+    state.PauseTiming();
+    tandem::Simulator sim(tandem::compile(spec), options);
+    sim.initialize();
+    state.ResumeTiming();
+    for (int i = 0; i < kSteps; ++i) sim.step();
+    benchmark::DoNotOptimize(sim.signal("x.y")(0));
+    state.counters["restarts"] = static_cast<double>(sim.solver_resets());
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+
+tandem::DiagramSpec msd_with_solver(const std::string& solver) {
+  tandem::DiagramSpec spec = tandem::load_diagram_file(kMsd);
+  spec.solver = tandem::load_diagram_text("blocks: {}\nsolver: " + solver, "solver").solver;
+  return spec;
+}
+
+/// The example with its step force replaced by a sine sampled and held every `period` s, so
+/// that CVODE sees a new held input (and restarts) at that period.
+tandem::DiagramSpec msd_with_held_sine(double period) {
+  tandem::DiagramSpec spec = msd_with_solver("{method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}");
+  for (auto& block : spec.blocks) {
+    if (block.name != "force") continue;
+    block.type = "zero_order_hold";
+    block.parameters = YAML::Load("{period: " + std::to_string(period) + "}");
+  }
+  spec.blocks.push_back({"wave", "sine", YAML::Load("{amplitude: 1, frequency: 0.5}"), {}, {}});
+  spec.wires.push_back({"wave", "y", "force", "u", {}});
+  return spec;
+}
+
+void BM_HandWrittenRk4(benchmark::State& state) {
+  const double m = 2.0, k = 50.0, c = 1.0, h = 1e-3;
+  for (auto _ : state) {
+    double x = 0, v = 0;
+    for (int i = 0; i < kSteps; ++i) {
+      const double f = i >= 1000 ? 1.0 : 0.0;
+      auto acc = [&](double xx, double vv) { return (f - k * xx - c * vv) / m; };
+      const double k1x = v, k1v = acc(x, v);
+      const double k2x = v + 0.5 * h * k1v, k2v = acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v);
+      const double k3x = v + 0.5 * h * k2v, k3v = acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v);
+      const double k4x = v + h * k3v, k4v = acc(x + h * k3x, v + h * k3v);
+      x += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+      v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      benchmark::DoNotOptimize(x);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+BENCHMARK(BM_HandWrittenRk4)->Unit(benchmark::kMillisecond);
+
+void BM_MsdArkodeErk4(benchmark::State& state) {
+  run_diagram(state, msd_with_solver("{method: arkode-erk, order: 4, substeps: 1}"));
+}
+BENCHMARK(BM_MsdArkodeErk4)->Unit(benchmark::kMillisecond);
+
+void BM_MsdCvodeBdf(benchmark::State& state) {
+  run_diagram(state, msd_with_solver("{method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}"));
+}
+BENCHMARK(BM_MsdCvodeBdf)->Unit(benchmark::kMillisecond);
+
+void BM_MsdCvodeBdfHeldInputEveryTick(benchmark::State& state) {
+  run_diagram(state, msd_with_held_sine(0.001));
+}
+BENCHMARK(BM_MsdCvodeBdfHeldInputEveryTick)->Unit(benchmark::kMillisecond);
+
+void BM_MsdCvodeBdfHeldInputEvery10Ticks(benchmark::State& state) {
+  run_diagram(state, msd_with_held_sine(0.01));
+}
+BENCHMARK(BM_MsdCvodeBdfHeldInputEvery10Ticks)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

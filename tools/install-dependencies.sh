@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what tandem needs to build, test and plot, from Debian's packages, when missing.
+# As root it runs apt-get; otherwise it prints the apt-get line to run and fails.
+set -euo pipefail
+
+packages=(cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libspdlog-dev
+          libfmt-dev libcli11-dev libmuparser-dev libgtest-dev libbenchmark-dev graphviz
+          python3 python3-matplotlib)
+
+missing=()
+for package in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$package")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -eq 0 ]; then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "tandem needs these Debian packages; install them with:" >&2
+  echo "  sudo apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
