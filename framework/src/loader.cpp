@@ -1,6 +1,8 @@
 #include "tandem/loader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -11,8 +13,11 @@
 namespace tandem {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"name",       "rate",   "duration", "solver",
-                                                "parameters", "blocks", "wires",    "log"};
+const std::vector<std::string> kTopLevelKeys = {
+    "name", "rate", "duration", "solver", "parameters", "blocks", "wires", "log", "extends"};
+/// What a diagram that `extends:` another may say besides.
+const std::vector<std::string> kExtensionKeys = {"name",       "duration", "solver",
+                                                 "parameters", "log",      "extends"};
 const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
                                               "order",  "substeps", "max_steps"};
 const std::vector<std::string> kSolverMethods = {"cvode-bdf", "arkode-erk"};
@@ -31,21 +36,30 @@ std::string trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain);
+
 /// Reads a diagram section by section; each reader knows the file name for locations.
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, std::vector<std::string> chain)
+      : file_(std::move(file)), chain_(std::move(chain)) {}
 
   DiagramSpec read(const YAML::Node& root) {
-    DiagramSpec spec;
-    spec.file = file_;
     if (!root.IsMap()) fail(root, "a diagram must be a map with a 'blocks:' section");
+    const bool extension = static_cast<bool>(root["extends"]);
+    const auto& allowed = extension ? kExtensionKeys : kTopLevelKeys;
     for (auto it = root.begin(); it != root.end(); ++it) {
       const std::string key = it->first.as<std::string>();
-      const auto known = std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key);
-      if (known == kTopLevelKeys.end())
-        fail(it->first, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      if (extension &&
+          std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end())
+        fail(it->first, "a diagram that extends another cannot have '" + key +
+                            "'; it may set only name, duration, solver, parameters and log");
+      fail(it->first, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
     }
+    if (extension) return read_extension(root);
+    DiagramSpec spec;
+    spec.file = file_;
     spec.name = root["name"] ? scalar(root["name"], "name") : std::string("diagram");
     if (root["rate"]) {
       spec.rate = positive(root["rate"], "rate");
@@ -67,6 +81,45 @@ class Reader {
   }
 
  private:
+  /// A diagram that takes another's blocks and wires and overrides some of its settings.
+  DiagramSpec read_extension(const YAML::Node& root) {
+    const std::string base = scalar(root["extends"], "extends");
+    const std::filesystem::path base_path =
+        std::filesystem::path(file_).parent_path() / std::filesystem::path(base);
+    const std::string base_file = base_path.lexically_normal().string();
+    for (const auto& seen : chain_)
+      if (seen == base_file) {
+        std::string cycle;
+        for (const auto& link : chain_) cycle += link + " -> ";
+        fail(root["extends"], "diagrams extend each other in a cycle: " + cycle + base_file);
+      }
+    if (!std::filesystem::exists(base_path))
+      fail(root["extends"], "cannot open the extended diagram '" + base_file + "'");
+    DiagramSpec spec = load_chain(base_file, chain_);
+    if (root["name"]) spec.name = scalar(root["name"], "name");
+    if (root["duration"]) {
+      spec.duration = number(root["duration"], "duration");
+      spec.duration_location = location_of(file_, root["duration"]);
+    }
+    if (root["solver"]) spec.solver = read_solver(root["solver"]);
+    if (root["log"]) spec.log = read_log(root["log"]);
+    if (root["parameters"]) {
+      for (const auto& parameter : read_parameters(root["parameters"])) {
+        auto it = std::find_if(spec.parameters.begin(), spec.parameters.end(),
+                               [&](const auto& p) { return p.name == parameter.name; });
+        if (it == spec.parameters.end()) {
+          std::vector<std::string> names;
+          for (const auto& p : spec.parameters) names.push_back(p.name);
+          throw DiagramError(parameter.location, "the extended diagram has no parameter '" +
+                                                     parameter.name + "'" +
+                                                     did_you_mean(parameter.name, names));
+        }
+        *it = parameter;
+      }
+    }
+    return spec;
+  }
+
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
     throw DiagramError(location_of(file_, node), message);
   }
@@ -217,26 +270,37 @@ class Reader {
   }
 
   std::string file_;
+  std::vector<std::string> chain_;  ///< files extended on the way here, for cycle detection
 };
 
-}  // namespace
-
-DiagramSpec load_diagram_text(const std::string& text, const std::string& file_name) {
+DiagramSpec parse(const std::string& text, const std::string& file_name,
+                  std::vector<std::string> chain) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw DiagramError(location_of(file_name, e.mark), "malformed YAML: " + e.msg);
   }
-  return Reader(file_name).read(root);
+  chain.push_back(file_name);
+  return Reader(file_name, std::move(chain)).read(root);
 }
 
-DiagramSpec load_diagram_file(const std::string& path) {
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain) {
   std::ifstream in(path);
   if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return load_diagram_text(buffer.str(), path);
+  return parse(buffer.str(), path, chain);
+}
+
+}  // namespace
+
+DiagramSpec load_diagram_text(const std::string& text, const std::string& file_name) {
+  return parse(text, file_name, {});
+}
+
+DiagramSpec load_diagram_file(const std::string& path) {
+  return load_chain(std::filesystem::path(path).lexically_normal().string(), {});
 }
 
 void apply_override(DiagramSpec& spec, const std::string& assignment) {

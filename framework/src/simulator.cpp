@@ -120,6 +120,7 @@ bool Simulator::held_inputs_changed() {
 void Simulator::initialize() {
   tick_ = 0;
   point_.time = 0.0;
+  point_.stop_requested = false;
   point_.state = state_.data();
   point_.derivative = derivative_.data();
   std::fill(state_.begin(), state_.end(), 0.0);
@@ -172,7 +173,7 @@ void Simulator::step() {
 
 void Simulator::run() {
   if (!initialized_) initialize();
-  while (tick_ < total_ticks_) step();
+  while (tick_ < total_ticks_ && !point_.stop_requested) step();
   finish();
 }
 
@@ -197,6 +198,25 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
       }
   }
   return true;
+}
+
+Report Simulator::report() const {
+  std::vector<std::pair<int, ReportEntry>> entries;
+  for (std::size_t b = 0; b < diagram_.blocks.size(); ++b) {
+    Report part;
+    diagram_.blocks[b].block->report(contexts_[b], part);
+    for (auto& entry : part) entries.emplace_back(static_cast<int>(b), std::move(entry));
+  }
+  Report report;
+  for (const auto& [b, entry] : entries) {
+    const auto same = std::count_if(entries.begin(), entries.end(), [&](const auto& other) {
+      return other.second.name == entry.name;
+    });
+    ReportEntry named = entry;
+    if (same > 1) named.name = diagram_.blocks[b].name + "." + entry.name;
+    report.push_back(std::move(named));
+  }
+  return report;
 }
 
 Context::ConstVector Simulator::signal(const std::string& block_port) const {

@@ -109,6 +109,16 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     fmt::print("log: {} ({} signals)\n", path.empty() ? diagram.spec.name + ".csv" : path,
                diagram.logged.size());
   }
+  if (simulator.stopped_early())
+    fmt::print("stopped by a block at t = {} s (before the duration of {} s)\n", simulated,
+               diagram.spec.duration);
+  const tandem::Report report = simulator.report();
+  for (const auto& entry : report) {
+    std::string text;
+    for (std::size_t i = 0; i < entry.values.size(); ++i)
+      text += (i ? " " : "") + fmt::format("{:.6g}", entry.values[i]);
+    fmt::print("  {} = {}\n", entry.name, text);
+  }
   for (const auto& signal : diagram.logged) {
     const auto value = simulator.signal(signal.name);
     std::string text;
@@ -133,7 +143,20 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
         out << (i ? ", " : "") << tandem::json_number(value(i));
       out << "]";
     }
-    out << "}\n}\n";
+    out << "},\n  \"stopped_early\": " << (simulator.stopped_early() ? "true" : "false")
+        << ",\n  \"metrics\": {";
+    for (std::size_t r = 0; r < report.size(); ++r) {
+      out << (r ? ",\n    " : "\n    ") << tandem::json_quote(report[r].name) << ": ";
+      if (report[r].values.size() == 1) {
+        out << tandem::json_number(report[r].values[0]);
+      } else {
+        out << "[";
+        for (std::size_t i = 0; i < report[r].values.size(); ++i)
+          out << (i ? ", " : "") << tandem::json_number(report[r].values[i]);
+        out << "]";
+      }
+    }
+    out << (report.empty() ? "}" : "\n  }") << "\n}\n";
     if (!out) throw tandem::RuntimeFailure("cannot write summary '" + run_options.summary + "'");
   }
   return 0;

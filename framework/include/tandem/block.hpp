@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tandem/context.hpp"
+#include "tandem/report.hpp"
 #include "tandem/sample_time.hpp"
 
 namespace tandem {
@@ -37,6 +38,13 @@ class Block {
   virtual void update(const Context& context) const { (void)context; }
   /// Writes the derivative of the continuous state.
   virtual void derivatives(const Context& context) const { (void)context; }
+
+  /// Adds the block's results of the run (metrics, counts) to `report`; called once when the
+  /// run ends. Most blocks report nothing.
+  virtual void report(const Context& context, Report& report) const {
+    (void)context;
+    (void)report;
+  }
 
   /// Resolves inherited port widths given the known ones (kInheritedWidth where unknown).
   /// The default gives every inherited port the width of any known inherited port, which is

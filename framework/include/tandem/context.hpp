@@ -18,6 +18,7 @@ struct EvaluationPoint {
   double time = 0.0;              ///< s
   const double* state = nullptr;  ///< continuous state of the whole diagram
   double* derivative = nullptr;   ///< its time derivative, written by derivatives()
+  bool stop_requested = false;    ///< set by a block to end the run after this step
 };
 
 /// One block's view of the run-time values. Maps are created on demand and never allocate.
@@ -27,7 +28,7 @@ class Context {
   using Vector = Eigen::Map<Eigen::VectorXd>;
 
   Context() = default;
-  Context(const EvaluationPoint* point, const Span* inputs, const Span* outputs, int state_offset,
+  Context(EvaluationPoint* point, const Span* inputs, const Span* outputs, int state_offset,
           int state_size, Span discrete_state, double period)
       : point_(point),
         inputs_(inputs),
@@ -56,11 +57,14 @@ class Context {
     return {const_cast<double*>(point_->state) + state_offset_, state_size_};
   }
 
+  /// Asks the simulator to end the run after the current major step (like Simulink's Stop).
+  void request_stop() const { point_->stop_requested = true; }
+
   /// Discrete state of this block; read by output(), written by update() and initialize().
   Vector discrete_state() const { return {discrete_state_.data, discrete_state_.size}; }
 
  private:
-  const EvaluationPoint* point_ = nullptr;
+  EvaluationPoint* point_ = nullptr;
   const Span* inputs_ = nullptr;
   const Span* outputs_ = nullptr;
   int state_offset_ = 0;

@@ -12,6 +12,7 @@
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/context.hpp"
 #include "tandem/integrator.hpp"
+#include "tandem/report.hpp"
 
 namespace tandem {
 
@@ -53,6 +54,11 @@ class Simulator final : public ContinuousSystem {
   std::int64_t total_ticks() const { return total_ticks_; }
   /// Value of output `block.port`; throws DiagramError if there is no such output.
   Context::ConstVector signal(const std::string& block_port) const;
+  /// True if a block asked to end the run before its duration.
+  bool stopped_early() const { return point_.stop_requested; }
+  /// The results blocks report (Block::report), collected now. A name reported by two blocks
+  /// is prefixed with each block's name.
+  Report report() const;
   /// Number of times the solver was reset at a discontinuity of held inputs.
   std::int64_t solver_resets() const { return solver_resets_; }
   const CompiledDiagram& diagram() const { return diagram_; }
