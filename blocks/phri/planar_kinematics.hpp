@@ -24,9 +24,7 @@ inline Matrix2 rotation(double phi) {
 }
 
 /// Angle wrapped to (-pi, pi].
-inline double wrap_angle(double angle) {
-  return std::remainder(angle, 2.0 * M_PI);
-}
+inline double wrap_angle(double angle) { return std::remainder(angle, 2.0 * M_PI); }
 
 /// Position of the grasp point in I: x_i = [x_c, y_c] - R r_ic (eq. 4).
 inline Vector2 grasp_position(const Vector3& pose, const Vector2& r_ic) {

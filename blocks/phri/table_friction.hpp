@@ -15,10 +15,10 @@ namespace tandem::phri {
 
 /// Friction parameters: force F (N), torque T (N m), regularisation speeds.
 struct TableFriction {
-  double force = 14.0;           ///< N, total Coulomb force at the feet
-  double torque = 13.3;          ///< N m, about the centre (14 N x 0.95 m feet radius)
-  double speed_epsilon = 0.01;   ///< m/s
-  double rate_epsilon = 0.01;    ///< rad/s
+  double force = 14.0;          ///< N, total Coulomb force at the feet
+  double torque = 13.3;         ///< N m, about the centre (14 N x 0.95 m feet radius)
+  double speed_epsilon = 0.01;  ///< m/s
+  double rate_epsilon = 0.01;   ///< rad/s
 
   /// The friction wrench f_c of eq. 1 (opposes the motion: M x'' + f_c = u_c), N m and N.
   Vector3 wrench(const Vector3& velocity) const {

@@ -1,0 +1,170 @@
+#pragma once
+/// The shared plan's geometry: a course through parking configurations (paper Figure 12).
+///
+/// Each leg joins two consecutive parking configurations (x, y, phi) by a cubic Hermite curve
+/// whose end tangents lie along the table's long axis y^C (the table leaves and enters a
+/// parking configuration moving along its long axis, as a dyad carrying it does); the heading
+/// blends smoothly between the two. Legs are sampled by arc length when built; evaluation and
+/// projection then only read the samples, so they do not allocate.
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "planar_kinematics.hpp"
+
+namespace tandem::phri {
+
+/// A point of the course with its derivatives with respect to arc length s (m).
+struct CoursePoint {
+  Vector3 pose;  ///< (phi rad, x m, y m)
+  Vector3 d_ds;  ///< d pose / ds (rad/m, 1, 1)
+  Vector3 d2_ds2;
+};
+
+/// The trapezoidal speed profile along one leg: accelerate from `start_speed`, cruise at
+/// `speed`, decelerate to rest at the end of the leg (m/s, m/s^2).
+struct SpeedProfile {
+  double speed = 0.5;
+  double acceleration = 0.3;
+  double start_speed = 0.05;
+
+  /// Planned speed at arc length s of a leg of length `length`, and its derivative d/ds.
+  void at(double s, double length, double& v, double& dv_ds) const {
+    s = std::clamp(s, 0.0, length);
+    const double rising = std::sqrt(start_speed * start_speed + 2.0 * acceleration * s);
+    const double falling = std::sqrt(2.0 * acceleration * (length - s));
+    if (speed <= rising && speed <= falling) {
+      v = speed;
+      dv_ds = 0.0;
+    } else if (rising <= falling) {
+      v = rising;
+      dv_ds = acceleration / rising;
+    } else {
+      v = falling;
+      dv_ds = falling > 1e-9 ? -acceleration / falling : 0.0;
+    }
+  }
+};
+
+/// A course of legs between parking configurations.
+class CoursePath {
+ public:
+  /// `parking` rows are (x m, y m, phi rad); at least two rows. `samples` per leg.
+  explicit CoursePath(const Eigen::MatrixXd& parking, int samples = 600) {
+    if (parking.rows() < 2 || parking.cols() != 3)
+      throw std::invalid_argument("a course needs at least two parking configurations (x, y, phi)");
+    for (Eigen::Index i = 0; i + 1 < parking.rows(); ++i)
+      legs_.push_back(make_leg(parking, i, samples));
+  }
+
+  int legs() const { return static_cast<int>(legs_.size()); }
+  double length(int leg) const { return legs_[leg].s.back(); }
+  double total_length() const {
+    double total = 0;
+    for (const auto& leg : legs_) total += leg.s.back();
+    return total;
+  }
+
+  /// The course at arc length s of `leg` (clamped to the leg).
+  CoursePoint at(int leg, double s) const {
+    const Leg& l = legs_[leg];
+    s = std::clamp(s, 0.0, l.s.back());
+    const auto it = std::upper_bound(l.s.begin(), l.s.end(), s);
+    const std::size_t k =
+        std::min<std::size_t>(std::max<std::ptrdiff_t>(it - l.s.begin(), 1), l.s.size() - 1);
+    const double w = (s - l.s[k - 1]) / std::max(l.s[k] - l.s[k - 1], 1e-12);
+    CoursePoint p;
+    p.pose = (1 - w) * l.pose[k - 1] + w * l.pose[k];
+    p.d_ds = (1 - w) * l.d_ds[k - 1] + w * l.d_ds[k];
+    p.d2_ds2 = (1 - w) * l.d2_ds2[k - 1] + w * l.d2_ds2[k];
+    return p;
+  }
+
+  /// Arc length on `leg` of the point closest to `position`, searched near `guess` (m):
+  /// progress along the course is local, so a window of samples suffices and is cheap.
+  double project(int leg, const Vector2& position, double guess) const {
+    const Leg& l = legs_[leg];
+    const auto it = std::lower_bound(l.s.begin(), l.s.end(), guess);
+    const std::ptrdiff_t centre = it - l.s.begin();
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(l.s.size());
+    const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, centre - 40);
+    const std::ptrdiff_t last = std::min<std::ptrdiff_t>(n - 1, centre + 80);
+    std::ptrdiff_t best = first;
+    double best_distance = 1e300;
+    for (std::ptrdiff_t k = first; k <= last; ++k) {
+      const double d = (l.pose[k].tail<2>() - position).squaredNorm();
+      if (d < best_distance) {
+        best_distance = d;
+        best = k;
+      }
+    }
+    // Refine on the chord to the better neighbour.
+    double s = l.s[best];
+    for (const std::ptrdiff_t other : {best - 1, best + 1}) {
+      if (other < 0 || other >= n) continue;
+      const Vector2 a = l.pose[best].tail<2>(), b = l.pose[other].tail<2>();
+      const Vector2 ab = b - a;
+      const double t =
+          std::clamp((position - a).dot(ab) / std::max(ab.squaredNorm(), 1e-18), 0.0, 1.0);
+      if (t > 0) {
+        s = l.s[best] + t * (l.s[other] - l.s[best]);
+        break;
+      }
+    }
+    return s;
+  }
+
+ private:
+  struct Leg {
+    std::vector<double> s;
+    std::vector<Vector3> pose, d_ds, d2_ds2;
+  };
+
+  static Leg make_leg(const Eigen::MatrixXd& parking, Eigen::Index i, int samples) {
+    const Vector2 p0(parking(i, 0), parking(i, 1)), p1(parking(i + 1, 0), parking(i + 1, 1));
+    const double phi0 = parking(i, 2);
+    const double dphi = wrap_angle(parking(i + 1, 2) - phi0);
+    const double chord = (p1 - p0).norm();
+    if (chord < 1e-6)
+      throw std::invalid_argument("two consecutive parking configurations coincide");
+    // Tangents along +-y^C, the sign chosen to point along the leg.
+    auto axis = [&](double phi) {
+      Vector2 y_c(-std::sin(phi), std::cos(phi));
+      return y_c.dot(p1 - p0) >= 0 ? y_c : Vector2(-y_c);
+    };
+    const Vector2 t0 = chord * axis(phi0), t1 = chord * axis(parking(i + 1, 2));
+    Leg leg;
+    const int n = std::max(samples, 10);
+    std::vector<Vector2> points(n + 1);
+    std::vector<double> heading(n + 1);
+    for (int k = 0; k <= n; ++k) {
+      const double u = static_cast<double>(k) / n, u2 = u * u, u3 = u2 * u;
+      points[k] = (2 * u3 - 3 * u2 + 1) * p0 + (u3 - 2 * u2 + u) * t0 + (-2 * u3 + 3 * u2) * p1 +
+                  (u3 - u2) * t1;
+      heading[k] = phi0 + dphi * (3 * u2 - 2 * u3);
+    }
+    leg.s.assign(n + 1, 0.0);
+    for (int k = 1; k <= n; ++k) leg.s[k] = leg.s[k - 1] + (points[k] - points[k - 1]).norm();
+    leg.pose.resize(n + 1);
+    for (int k = 0; k <= n; ++k) leg.pose[k] << heading[k], points[k];
+    // Derivatives by central differences on the arc-length grid.
+    leg.d_ds.resize(n + 1);
+    leg.d2_ds2.resize(n + 1);
+    for (int k = 0; k <= n; ++k) {
+      const int a = std::max(k - 1, 0), b = std::min(k + 1, n);
+      leg.d_ds[k] = (leg.pose[b] - leg.pose[a]) / (leg.s[b] - leg.s[a]);
+    }
+    for (int k = 0; k <= n; ++k) {
+      const int a = std::max(k - 1, 0), b = std::min(k + 1, n);
+      leg.d2_ds2[k] = (leg.d_ds[b] - leg.d_ds[a]) / (leg.s[b] - leg.s[a]);
+    }
+    return leg;
+  }
+
+  std::vector<Leg> legs_;
+};
+
+}  // namespace tandem::phri

@@ -1,0 +1,87 @@
+#pragma once
+/// Where a table is on its course: the leg, the arc length reached, the time left to wait in a
+/// parking configuration, and whether the course is complete. Four doubles that live in the
+/// discrete state of the block that tracks them (path_plan, simulated_human).
+///
+/// Progress follows the table (DESIGN.md, "Progress"): the reference is the course point
+/// closest to the table, moving at the planned speed of that point, so that a partner who
+/// speeds up or slows down the table changes the completion time.
+
+#include "course_path.hpp"
+
+namespace tandem::phri {
+
+/// The state layout and the two operations on it.
+class CourseProgress {
+ public:
+  static constexpr int kSize = 4;
+  enum Index { kLeg = 0, kArc = 1, kDwellLeft = 2, kDone = 3 };
+
+  /// Pose, velocity and acceleration the plan asks of the table now.
+  struct Reference {
+    Vector3 pose, velocity, acceleration;
+  };
+
+  /// The reference for a table at `position` given progress `state`.
+  template <typename State>
+  static Reference reference(const CoursePath& path, const SpeedProfile& profile,
+                             const State& state, const Vector2& position) {
+    const int leg = static_cast<int>(state(kLeg));
+    Reference r;
+    const bool holding = state(kDone) != 0.0 || state(kDwellLeft) > 0.0;
+    const double length = path.length(leg);
+    const double s = holding ? length : path.project(leg, position, state(kArc));
+    const CoursePoint p = path.at(leg, s);
+    r.pose = p.pose;
+    if (holding) {
+      r.velocity.setZero();
+      r.acceleration.setZero();
+      return r;
+    }
+    double v = 0.0, dv_ds = 0.0;
+    profile.at(s, length, v, dv_ds);
+    r.velocity = p.d_ds * v;
+    r.acceleration = p.d2_ds2 * (v * v) + p.d_ds * (v * dv_ds);
+    return r;
+  }
+
+  /// Advances `state` by one period (s) for a table at `position`: a leg ends when the table
+  /// is within `tolerance` (m) of its end; it then waits `dwell` (s) before the next leg.
+  template <typename State>
+  static void advance(const CoursePath& path, State& state, const Vector2& position,
+                      double tolerance, double dwell, double period) {
+    if (state(kDone) != 0.0) return;
+    const int leg = static_cast<int>(state(kLeg));
+    if (state(kDwellLeft) > 0.0) {
+      state(kDwellLeft) -= period;
+      if (state(kDwellLeft) <= 0.0) {
+        state(kDwellLeft) = 0.0;
+        state(kLeg) = leg + 1;
+        state(kArc) = 0.0;
+      }
+      return;
+    }
+    const double s = path.project(leg, position, state(kArc));
+    state(kArc) = s;
+    if (s < path.length(leg) - tolerance) return;
+    if (leg + 1 >= path.legs()) {
+      state(kDone) = 1.0;
+    } else if (dwell > 0.0) {
+      state(kDwellLeft) = dwell;
+    } else {
+      state(kLeg) = leg + 1;
+      state(kArc) = 0.0;
+    }
+  }
+
+  /// Distance travelled along the whole course (m).
+  template <typename State>
+  static double distance(const CoursePath& path, const State& state) {
+    double d = 0.0;
+    const int leg = static_cast<int>(state(kLeg));
+    for (int i = 0; i < leg; ++i) d += path.length(i);
+    return d + (state(kDwellLeft) > 0.0 ? path.length(leg) : state(kArc));
+  }
+};
+
+}  // namespace tandem::phri

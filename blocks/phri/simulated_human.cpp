@@ -1,0 +1,195 @@
+/// simulated_human: the human partner of the dyad, a model that knows the shared plan but has
+/// its own preferred speed, a reaction delay, limited force bandwidth, force noise and episodes
+/// of disagreement (DESIGN.md, "The simulated human").
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "course_progress.hpp"
+#include "phri_parameters.hpp"
+#include "tandem/registry.hpp"
+
+namespace tandem::phri {
+
+/// The human's applied force at its grasp (ũ_1 of eq. 10, inertial frame).
+///
+/// The human sees the table as it was `reaction_delay` s ago, finds where it is on the course
+/// (the same course as the robot's plan) and wants its own grasp point to move along the course
+/// at its own preferred speed profile: f = K (x_1,d - x_1) + D (x_1,d' - x_1') + noise, with
+/// x_1,d the course point's grasp position (eq. 4) and x_1,d' its velocity at the human's speed.
+/// K and D are the human's arm impedance; the force is limited to `max_force` and passed
+/// through a first-order low-pass at `bandwidth`. During a disagreement episode (Poisson
+/// arrivals at `disagreement_rate`, lasting `disagreement_duration` x U(0.5, 1.5)) the human
+/// wants to stop: x_1,d' = 0, so it brakes the table against the plan.
+/// Determinism: the noise and the episodes come from a generator seeded with `seed` when the
+/// run is initialised; it lives in the block (as a mutable member, not in the context's
+/// doubles) and is reseeded by every initialize(), so the same seed gives the same run.
+/// Ports: inputs `pose`, `velocity` (3 each: the table); output `force` (2, N).
+/// Parameters: `parking` (as path_plan), `speed`, `acceleration`, `start_speed`, `dwell`,
+/// `tolerance` (the human's own speed profile, as path_plan), `reaction_delay` (s),
+/// `bandwidth` (Hz), `noise` (N, standard deviation of the filtered noise per axis),
+/// `stiffness` (N/m), `damping` (N s/m), `max_force` (N), `disagreement_rate` (1/s),
+/// `disagreement_duration` (s), `seed`, `rate` (Hz, the model's sampling rate), `grasp_human`.
+class SimulatedHuman final : public Block {
+ public:
+  explicit SimulatedHuman(const Parameters& p)
+      : path_(course(p)),
+        grasp_(fixed_vector<2>(p, "grasp_human", Vector2(0.0, 0.9))),
+        rate_(p.number("rate", 1000.0)),
+        delay_(p.number("reaction_delay", 0.15)),
+        bandwidth_(p.number("bandwidth", 3.0)),
+        noise_(p.number("noise", 1.5)),
+        stiffness_(p.number("stiffness", 300.0)),
+        damping_(p.number("damping", 80.0)),
+        max_force_(p.number("max_force", 80.0)),
+        disagreement_rate_(p.number("disagreement_rate", 0.05)),
+        disagreement_duration_(p.number("disagreement_duration", 1.5)),
+        dwell_(p.number("dwell", 1.0)),
+        tolerance_(p.number("tolerance", 0.03)),
+        seed_(static_cast<std::uint64_t>(p.integer("seed", 1))) {
+    profile_.speed = p.number("speed", 0.5);
+    profile_.acceleration = p.number("acceleration", 0.3);
+    profile_.start_speed = p.number("start_speed", 0.05);
+    if (rate_ <= 0) p.fail("rate", "must be positive");
+    if (delay_ < 0) p.fail("reaction_delay", "must not be negative");
+    if (bandwidth_ <= 0) p.fail("bandwidth", "must be positive");
+    if (noise_ < 0) p.fail("noise", "must not be negative");
+    if (max_force_ <= 0) p.fail("max_force", "must be positive");
+    if (profile_.speed <= 0) p.fail("speed", "must be positive");
+    if (profile_.start_speed <= 0 || profile_.start_speed > profile_.speed)
+      p.fail("start_speed", "must be positive and at most speed");
+    delay_ticks_ = static_cast<int>(std::lround(delay_ * rate_));
+    const double step = 1.0 / rate_;
+    smoothing_ = 1.0 - std::exp(-2.0 * M_PI * bandwidth_ * step);
+    // White noise of this deviation has, after the low-pass, the requested deviation.
+    white_noise_ = noise_ * std::sqrt((2.0 - smoothing_) / smoothing_);
+    declare_input("pose", 3, false);
+    declare_input("velocity", 3, false);
+    declare_output("force", 2);
+    declare_discrete_state(kRing + 6 * (delay_ticks_ + 1));
+    set_sample_time(SampleTime::discrete(step));
+  }
+
+  static BlockInfo info() {
+    return {"simulated_human",
+            "human partner: plan-aware impedance with delay, bandwidth, noise, disagreement",
+            {{"pose", "3", "table pose"}, {"velocity", "3", "table velocity"}},
+            {{"force", "2", "applied force at the human's grasp, inertial, N"}},
+            {{"parking", "matrix", "", "the course, as path_plan"},
+             {"speed", "number", "0.5", "preferred cruise speed, m/s"},
+             {"acceleration", "number", "0.3", "preferred acceleration, m/s^2"},
+             {"start_speed", "number", "0.05", "speed when a leg starts, m/s"},
+             {"dwell", "number", "1.0", "wait in each parking configuration, s"},
+             {"tolerance", "number", "0.03", "distance that completes a leg, m"},
+             {"reaction_delay", "number", "0.15", "s"},
+             {"bandwidth", "number", "3", "force bandwidth, Hz"},
+             {"noise", "number", "1.5", "force noise, N (std per axis)"},
+             {"stiffness", "number", "300", "arm stiffness, N/m"},
+             {"damping", "number", "80", "arm damping, N s/m"},
+             {"max_force", "number", "80", "N"},
+             {"disagreement_rate", "number", "0.05", "episodes per s"},
+             {"disagreement_duration", "number", "1.5", "mean episode length, s"},
+             {"seed", "integer", "1", "random seed"},
+             {"rate", "number", "1000", "sampling rate of the model, Hz"},
+             {"grasp_human", "vector", "[0, 0.9]", "r_1c, object frame, m"}}};
+  }
+
+  void initialize(const Context& c) const override {
+    auto state = c.discrete_state();
+    state.setZero();
+    state(kRingFilled) = 0.0;
+    generator_.seed(seed_);
+  }
+
+  void output(const Context& c) const override {
+    c.output(0) = c.discrete_state().segment<2>(kFilter);
+  }
+
+  void update(const Context& c) const override {
+    auto state = c.discrete_state();
+    const double step = 1.0 / rate_;
+    // Push the current observation; read the one delay_ticks_ old.
+    const int slots = delay_ticks_ + 1;
+    const int head = static_cast<int>(state(kRingHead));
+    state.segment<3>(kRing + 6 * head) = c.input(0);
+    state.segment<3>(kRing + 6 * head + 3) = c.input(1);
+    const int filled = static_cast<int>(state(kRingFilled));
+    const int age = std::min(filled, delay_ticks_);
+    const int slot = ((head - age) % slots + slots) % slots;
+    state(kRingHead) = (head + 1) % slots;
+    state(kRingFilled) = std::min(filled + 1, delay_ticks_);
+    const Vector3 pose = state.segment<3>(kRing + 6 * slot);
+    const Vector3 velocity = state.segment<3>(kRing + 6 * slot + 3);
+
+    auto progress = state.segment<CourseProgress::kSize>(kProgress);
+    const auto reference =
+        CourseProgress::reference(path_, profile_, progress, Vector2(pose.tail<2>()));
+    CourseProgress::advance(path_, progress, pose.tail<2>(), tolerance_, dwell_, step);
+
+    // Disagreement episodes.
+    if (state(kEpisodeLeft) > 0.0) {
+      state(kEpisodeLeft) -= step;
+    } else if (uniform() < disagreement_rate_ * step) {
+      state(kEpisodeLeft) = disagreement_duration_ * (0.5 + uniform());
+    }
+    const bool disagreeing = state(kEpisodeLeft) > 0.0;
+
+    const Vector2 target = grasp_position(reference.pose, grasp_);
+    const Vector2 target_velocity =
+        disagreeing ? Vector2::Zero()
+                    : Vector2(grasp_velocity(reference.pose, reference.velocity, grasp_).tail<2>());
+    const Vector2 position = grasp_position(pose, grasp_);
+    const Vector2 grasp_rate = grasp_velocity(pose, velocity, grasp_).tail<2>();
+    Vector2 force = stiffness_ * (target - position) + damping_ * (target_velocity - grasp_rate);
+    force += white_noise_ * Vector2(gaussian(), gaussian());
+    const double magnitude = force.norm();
+    if (magnitude > max_force_) force *= max_force_ / magnitude;
+    auto filtered = state.segment<2>(kFilter);
+    filtered += smoothing_ * (force - Vector2(filtered));
+  }
+
+ private:
+  enum Layout {
+    kProgress = 0,
+    kFilter = 4,
+    kEpisodeLeft = 6,
+    kRingHead = 7,
+    kRingFilled = 8,
+    kRing = 9
+  };
+
+  static CoursePath course(const Parameters& p) {
+    const Eigen::MatrixXd rows = p.matrix("parking");
+    if (rows.cols() != 3 || rows.rows() < 2)
+      p.fail("parking", "expected at least two rows of (x, y, phi)");
+    try {
+      return CoursePath(rows);
+    } catch (const std::invalid_argument& e) {
+      p.fail("parking", e.what());
+    }
+  }
+
+  /// Uniform on [0, 1), from the top 53 bits: the same numbers on every platform.
+  double uniform() const { return static_cast<double>(generator_() >> 11) * 0x1.0p-53; }
+  /// Standard normal by Box-Muller (written out: std::normal_distribution differs between
+  /// standard libraries, and runs must be reproducible everywhere).
+  double gaussian() const {
+    const double u1 = 1.0 - uniform(), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
+
+  CoursePath path_;
+  SpeedProfile profile_;
+  Vector2 grasp_;
+  double rate_, delay_, bandwidth_, noise_, stiffness_, damping_, max_force_;
+  double disagreement_rate_, disagreement_duration_, dwell_, tolerance_;
+  std::uint64_t seed_;
+  int delay_ticks_ = 0;
+  double smoothing_ = 1.0, white_noise_ = 0.0;
+  mutable std::mt19937_64 generator_;
+};
+
+TANDEM_REGISTER_BLOCK(SimulatedHuman)
+
+}  // namespace tandem::phri
