@@ -11,8 +11,8 @@ solver: {method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}
 parameters:
   condition: 1
   # Parking configurations (x m, y m, phi rad): start, p1..p4, back to the start.
-  course: [[1.5, 1.2, 0.0], [1.5, 5.5, 0.0], [5.0, 6.6, -1.5708], [6.6, 3.2, 0.0],
-           [4.2, 1.4, -1.5708], [1.5, 1.2, 0.0]]
+  course: [[1.5, 1.2, 0.0], [1.5, 5.0, 0.0], [4.6, 6.0, -1.5708], [6.0, 3.2, 0.0],
+           [4.0, 1.6, -1.5708], [1.5, 1.2, 0.0]]
   plan_speed: 0.5          # m/s, the robot's planned cruise speed
   dwell: 1.0               # s in each parking configuration
   grasp_human: [0.0, 0.9]  # r_1c: the human holds the end at y^C = -0.9 m
@@ -20,6 +20,7 @@ parameters:
   table_mass: [13.5, 44.0, 44.0]     # M_c (section 5.1)
   robot_mass: [0.4, 20.0, 20.0]      # M_r (eq. 21)
   robot_damping: [10.0, 100.0, 100.0] # D_r (eq. 21)
+  follower_gains: [3.0, 3.0, 3.0]    # K_hdg, K_dst, K_tng of eq. 22, 1/s (not in the paper)
   # The simulated human (see blocks/phri/simulated_human.cpp for the sources of the values).
   human_speed: 0.5
   human_delay: 0.15
@@ -50,7 +51,7 @@ blocks:
   # --- admittance control (eq. 21) and the base's P-controllers (eq. 22)
   admittance: {type: admittance, robot_mass: $robot_mass, robot_damping: $robot_damping,
                x0: [0.0, 1.5, 2.1]}
-  follower: {type: base_follower, gains: [2, 2, 2], reach: [0.6, 0.0], heading: 1.5708}
+  follower: {type: base_follower, gains: $follower_gains, reach: [0.6, 0.0], heading: 1.5708}
   # --- plants: robot, wrist sensor, table (eq. 1), and the human
   robot: {type: mobile_manipulator, base_x0: [-1.5708, 1.5, 2.7], gripper_x0: [0.0, 1.5, 2.1]}
   sensor: {type: wrist_sensor, grasp_robot: $grasp_robot}

@@ -84,23 +84,17 @@ class CoursePath {
   }
 
   /// Arc length on `leg` of the point closest to `position`, searched near `guess` (m):
-  /// progress along the course is local, so a window of samples suffices and is cheap.
+  /// progress along the course is local, so a window of samples usually suffices; the whole
+  /// leg is searched when the window holds no sample within 0.25 m.
   double project(int leg, const Vector2& position, double guess) const {
     const Leg& l = legs_[leg];
-    const auto it = std::lower_bound(l.s.begin(), l.s.end(), guess);
-    const std::ptrdiff_t centre = it - l.s.begin();
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(l.s.size());
-    const std::ptrdiff_t first = std::max<std::ptrdiff_t>(0, centre - 40);
-    const std::ptrdiff_t last = std::min<std::ptrdiff_t>(n - 1, centre + 80);
-    std::ptrdiff_t best = first;
+    const std::ptrdiff_t centre = std::lower_bound(l.s.begin(), l.s.end(), guess) - l.s.begin();
     double best_distance = 1e300;
-    for (std::ptrdiff_t k = first; k <= last; ++k) {
-      const double d = (l.pose[k].tail<2>() - position).squaredNorm();
-      if (d < best_distance) {
-        best_distance = d;
-        best = k;
-      }
-    }
+    std::ptrdiff_t best = closest(l, position, std::max<std::ptrdiff_t>(0, centre - 40),
+                                  std::min<std::ptrdiff_t>(n - 1, centre + 80), best_distance);
+    // Far from the guess (a table placed anywhere, or pushed off the course): search the leg.
+    if (best_distance > 0.25 * 0.25) best = closest(l, position, 0, n - 1, best_distance);
     // Refine on the chord to the better neighbour.
     double s = l.s[best];
     for (const std::ptrdiff_t other : {best - 1, best + 1}) {
@@ -122,6 +116,21 @@ class CoursePath {
     std::vector<double> s;
     std::vector<Vector3> pose, d_ds, d2_ds2;
   };
+
+  /// Index of the sample in [first, last] closest to `position`, and its squared distance.
+  static std::ptrdiff_t closest(const Leg& l, const Vector2& position, std::ptrdiff_t first,
+                                std::ptrdiff_t last, double& best_distance) {
+    std::ptrdiff_t best = first;
+    best_distance = 1e300;
+    for (std::ptrdiff_t k = first; k <= last; ++k) {
+      const double d = (l.pose[k].tail<2>() - position).squaredNorm();
+      if (d < best_distance) {
+        best_distance = d;
+        best = k;
+      }
+    }
+    return best;
+  }
 
   static Leg make_leg(const Eigen::MatrixXd& parking, Eigen::Index i, int samples) {
     const Vector2 p0(parking(i, 0), parking(i, 1)), p1(parking(i + 1, 0), parking(i + 1, 1));

@@ -1,0 +1,126 @@
+/// role_discrete: discrete proactive role allocation (DPRA, paper section 3.4.3).
+
+#include <algorithm>
+#include <cmath>
+
+#include "../parameter_helpers.hpp"
+#include "effort_sharing_strategy.hpp"
+#include "tandem/registry.hpp"
+
+namespace tandem::phri {
+
+/// Discrete proactive role allocation, three stages per period T (forward Euler):
+/// 1. Internal policy parameter: alpha^[k+1] = clamp(alpha^[k] + T rate, -1, 1), with rate
+///    tau_plus if xi = 1 and tau_minus otherwise (xi of eq. 19 from `human` and `expected`).
+/// 2. Quantiser with hysteresis to a level zeta in {-1, 0, 1}: from level zeta it moves up
+///    when alpha^ > zeta + 0.5 + h/2 and down when alpha^ < zeta - 0.5 - h/2 (repeated, so a
+///    long period may cross two levels). The paper asks for a chattering-free quantisation
+///    with hysteresis but gives no thresholds; this band of width h around the midpoints
+///    +-0.5 is our choice (DESIGN, "DPRA hysteresis"). With h = 0.2: -1 -> 0 above -0.4,
+///    0 -> -1 below -0.6, 0 -> 1 above 0.6, 1 -> 0 below 0.4.
+/// 3. Output: a bang-bang ramp toward the level, alpha' = tau_blend sgn(zeta - alpha), taken
+///    as alpha[k+1] = alpha[k] + clamp(zeta - alpha[k], -tau_blend T, tau_blend T) so that it
+///    stops at zeta instead of overshooting.
+/// alpha0 initialises alpha^ and alpha; zeta starts at the level nearest alpha0.
+/// A discrete block (the base step unless `period:` is given); its outputs are its state, so
+/// its inputs are not direct feed-through.
+/// Ports: inputs `human` (1: estimated human force along y^C, N), `expected` (1: N; only its
+/// sign is used); outputs `alpha` (1: the policy parameter of eq. 17), `level` (1: zeta),
+/// `internal` (1: alpha^).
+/// Parameters: `tau_plus` (1/s, default 0.2, >= 0), `tau_minus` (1/s, default -2, <= 0),
+/// `tau_blend` (1/s, default 2, > 0), `hysteresis` (h, default 0.2, in [0, 1)), `alpha0`
+/// (default -1, in [-1, 1]).
+class RoleDiscrete final : public Block {
+ public:
+  explicit RoleDiscrete(const Parameters& p)
+      : tau_plus_(p.number("tau_plus", 0.2)),
+        tau_minus_(p.number("tau_minus", -2.0)),
+        tau_blend_(p.number("tau_blend", 2.0)),
+        hysteresis_(p.number("hysteresis", 0.2)),
+        alpha0_(p.number("alpha0", -1.0)) {
+    if (!(tau_plus_ >= 0.0) || !std::isfinite(tau_plus_))
+      p.fail("tau_plus", "must be finite and >= 0 (1/s), got " + blocks::format_number(tau_plus_));
+    if (!(tau_minus_ <= 0.0) || !std::isfinite(tau_minus_))
+      p.fail("tau_minus",
+             "must be finite and <= 0 (1/s), got " + blocks::format_number(tau_minus_));
+    if (!(tau_blend_ > 0.0) || !std::isfinite(tau_blend_))
+      p.fail("tau_blend", "must be finite and > 0 (1/s), got " + blocks::format_number(tau_blend_));
+    if (!(hysteresis_ >= 0.0 && hysteresis_ < 1.0))
+      p.fail("hysteresis",
+             "must be in [0, 1) (a band of 1 or more would make the outer levels "
+             "unreachable), got " +
+                 blocks::format_number(hysteresis_));
+    if (!(alpha0_ >= -1.0 && alpha0_ <= 1.0))
+      p.fail("alpha0", "must be in [-1, 1], got " + blocks::format_number(alpha0_));
+    declare_input("human", 1, /*direct_feedthrough=*/false);
+    declare_input("expected", 1, /*direct_feedthrough=*/false);
+    declare_output("alpha", 1);
+    declare_output("level", 1);
+    declare_output("internal", 1);
+    declare_discrete_state(3);  // alpha^, zeta, alpha
+    set_sample_time(SampleTime::discrete());
+  }
+
+  static BlockInfo info() {
+    return {"role_discrete",
+            "discrete proactive role allocation (DPRA): alpha^ quantised with hysteresis to "
+            "{-1, 0, 1}, alpha ramps to it (section 3.4.3)",
+            {{"human", "1", "estimated human force along y^C (N)"},
+             {"expected", "1",
+              "expected human force along y^C (N); its sign is the expected "
+              "direction"}},
+            {{"alpha", "1", "policy parameter of eq. 17, ramping toward the level"},
+             {"level", "1", "quantised level zeta in {-1, 0, 1}"},
+             {"internal", "1", "internal continuous policy parameter alpha^ in [-1, 1]"}},
+            {{"tau_plus", "number", "0.2", "rate of alpha^ in agreement or silence, 1/s"},
+             {"tau_minus", "number", "-2", "rate of alpha^ in disagreement, 1/s"},
+             {"tau_blend", "number", "2", "rate of the ramp of alpha toward the level, 1/s"},
+             {"hysteresis", "number", "0.2",
+              "width h of the band around the switching points +-0.5 of the quantiser"},
+             {"alpha0", "number", "-1", "initial alpha^ and alpha (the level: nearest to it)"}}};
+  }
+
+  /// The level after `level` given the internal parameter `internal` (quantiser, stage 2).
+  double quantise(double level, double internal) const {
+    const double margin = 0.5 + 0.5 * hysteresis_;
+    while (level < 1.0 && internal > level + margin) level += 1.0;
+    while (level > -1.0 && internal < level - margin) level -= 1.0;
+    return level;
+  }
+
+  void initialize(const Context& c) const override {
+    auto state = c.discrete_state();
+    state(0) = alpha0_;
+    state(1) = std::round(alpha0_);
+    state(2) = alpha0_;
+  }
+
+  void output(const Context& c) const override {
+    const auto state = c.discrete_state();
+    c.output(0)(0) = state(2);
+    c.output(1)(0) = state(1);
+    c.output(2)(0) = state(0);
+  }
+
+  void update(const Context& c) const override {
+    auto state = c.discrete_state();
+    const double t = c.period();
+    const double rate =
+        agreement_indicator(c.input(0)(0), c.input(1)(0)) == 1 ? tau_plus_ : tau_minus_;
+    state(0) = std::clamp(state(0) + t * rate, -1.0, 1.0);
+    state(1) = quantise(state(1), state(0));
+    const double step = tau_blend_ * t;
+    state(2) += std::clamp(state(1) - state(2), -step, step);
+  }
+
+ private:
+  double tau_plus_;
+  double tau_minus_;
+  double tau_blend_;
+  double hysteresis_;
+  double alpha0_;
+};
+
+TANDEM_REGISTER_BLOCK(RoleDiscrete)
+
+}  // namespace tandem::phri

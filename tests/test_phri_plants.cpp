@@ -1,0 +1,257 @@
+// The phri plants, plan, base follower and simulated human against their equations by hand.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "harness.hpp"
+
+namespace tandem {
+namespace {
+
+using testing::simulate;
+
+/// A number in YAML with all its digits.
+std::string num(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+TEST(PhriTable, CoulombFrictionDeceleratesASlidingTableLinearly) {
+  auto sim = simulate(R"(
+solver: {method: cvode-bdf, rtol: 1.0e-9, atol: 1.0e-12}
+blocks:
+  none2: {type: constant, value: [0, 0]}
+  none3: {type: constant, value: [0, 0, 0]}
+  table: {type: table, v0: [0, 1.0, 0]}
+wires:
+  - none2.y -> table.human
+  - none3.y -> table.robot
+)");
+  sim->advance_to(1.0);
+  // F / m = 14 N / 44 kg while |v| >> the regularisation speed (0.01 m/s).
+  const double decel = 14.0 / 44.0;
+  EXPECT_NEAR(sim->signal("table.velocity")(1), 1.0 - decel, 1e-3);
+  EXPECT_NEAR(sim->signal("table.pose")(1), 1.0 - 0.5 * decel, 1e-3);
+  EXPECT_NEAR(sim->signal("table.velocity")(2), 0.0, 1e-12);
+  sim->advance_to(4.0);  // stopped after 1 / decel = 3.14 s and stays at rest
+  EXPECT_NEAR(sim->signal("table.velocity")(1), 0.0, 1e-3);
+  EXPECT_NEAR(sim->signal("table.pose")(1), 0.5 / decel, 2e-3);
+}
+
+TEST(PhriTable, ForceAtTheHumanGraspTurnsAndPushesTheTable) {
+  // No friction; 10 N along x at the human's grasp (0, -0.9) in C: torque 0.9 m x 10 N.
+  auto sim = simulate(R"(
+solver: {method: cvode-bdf, rtol: 1.0e-10, atol: 1.0e-12}
+blocks:
+  push: {type: constant, value: [10, 0]}
+  none3: {type: constant, value: [0, 0, 0]}
+  table: {type: table, friction_force: 0, friction_torque: 0}
+wires:
+  - push.y -> table.human
+  - none3.y -> table.robot
+)");
+  sim->advance_to(0.01);
+  const double t = 0.01;
+  EXPECT_NEAR(sim->signal("table.velocity")(0), 9.0 / 13.5 * t, 1e-6);
+  EXPECT_NEAR(sim->signal("table.velocity")(1), 10.0 / 44.0 * t, 1e-6);
+  EXPECT_NEAR(sim->signal("table.pose")(0), 0.5 * 9.0 / 13.5 * t * t, 1e-8);
+}
+
+TEST(PhriWristSensor, SpringDamperBetweenGripperAndGrasp) {
+  // Table at phi = 0.5 rad; its robot grasp (r_2c = (0, -0.9)) is at p_c + R (0, 0.9).
+  const double phi = 0.5;
+  const double gx = 1.0 - std::sin(phi) * 0.9, gy = 2.0 + std::cos(phi) * 0.9;
+  auto sim = simulate("blocks:\n  gripper: {type: constant, value: [0.52, " +
+                      num(gx + 0.001) + ", " + num(gy - 0.002) + R"(]}
+  gripper_rate: {type: constant, value: [0, 0.1, 0]}
+  table_pose: {type: constant, value: [0.5, 1.0, 2.0]}
+  table_rate: {type: constant, value: [0, 0, 0]}
+  sensor: {type: wrist_sensor, stiffness: [100, 1000, 2000], damping: [1, 10, 20]}
+wires:
+  - gripper.y -> sensor.gripper_pose
+  - gripper_rate.y -> sensor.gripper_velocity
+  - table_pose.y -> sensor.pose
+  - table_rate.y -> sensor.velocity
+)");
+  const auto w = sim->signal("sensor.wrench");
+  EXPECT_NEAR(w(0), 100 * 0.02, 1e-9);
+  EXPECT_NEAR(w(1), 1000 * 0.001 + 10 * 0.1, 1e-6);
+  EXPECT_NEAR(w(2), 2000 * -0.002, 1e-6);
+}
+
+const char* kManipulator = R"(
+solver: {method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}
+blocks:
+  target: {type: constant, value: [0.1, 3.0, 1.3]}
+  zero3: {type: constant, value: [0, 0, 0]}
+  robot: {type: mobile_manipulator, base_x0: [0, 2.5, 1.0], gripper_x0: [0, 3.1, 1.0]}
+wires:
+  - target.y -> robot.pose_command
+  - zero3.y -> robot.velocity_command
+  - zero3.y -> robot.base_command
+  - zero3.y -> robot.wrench
+)";
+
+TEST(PhriMobileManipulator, ServoSettlesAtTheCommandInsideTheWorkspace) {
+  auto sim = simulate(kManipulator);
+  sim->advance_to(1.0);  // 20 Hz servo: settled long before 1 s
+  EXPECT_NEAR(sim->signal("robot.gripper_pose")(0), 0.1, 1e-6);
+  EXPECT_NEAR(sim->signal("robot.gripper_pose")(1), 3.0, 1e-6);
+  EXPECT_NEAR(sim->signal("robot.gripper_pose")(2), 1.3, 1e-6);
+  EXPECT_NEAR(sim->signal("robot.reach")(0), 0.5, 1e-6);
+  EXPECT_NEAR(sim->signal("robot.reach")(1), 0.3, 1e-6);
+}
+
+TEST(PhriMobileManipulator, CommandOutsideTheWorkspaceIsClampedToItsBox) {
+  std::string yaml = kManipulator;
+  yaml.replace(yaml.find("[0.1, 3.0, 1.3]"), 15, "[0.0, 4.5, 0.0]");
+  auto sim = simulate(yaml);
+  sim->advance_to(1.0);
+  EXPECT_NEAR(sim->signal("robot.reach")(0), 1.0, 1e-6);   // x_max
+  EXPECT_NEAR(sim->signal("robot.reach")(1), -0.5, 1e-6);  // y_min
+}
+
+TEST(PhriMobileManipulator, BaseFollowsItsVelocityCommandInTheRobotFrame) {
+  std::string yaml = kManipulator;
+  yaml.replace(yaml.find("base_x0: [0, 2.5, 1.0]"), 22, "base_x0: [1.5707963267948966, 2.5, 1.0]");
+  yaml.replace(yaml.find("  - zero3.y -> robot.base_command"), 33, "  - forward.y -> robot.base_command");
+  yaml.replace(yaml.find("  robot:"), 0, "  forward: {type: constant, value: [0, 0.2, 0]}\n");
+  auto sim = simulate(yaml);
+  sim->advance_to(2.0);
+  // Heading pi/2: forward in R is +y in I. First-order lag of 0.1 s on the velocity.
+  const double tau = 0.1, t = 2.0;
+  EXPECT_NEAR(sim->signal("robot.base_pose")(2), 1.0 + 0.2 * (t - tau * (1 - std::exp(-t / tau))), 1e-6);
+  EXPECT_NEAR(sim->signal("robot.base_pose")(1), 2.5, 1e-9);
+}
+
+TEST(PhriBaseFollower, ThreePLawsOfEquation22) {
+  // Base at (0.3 rad, 1, 2); gripper measured in R at (0.7, 0.1) with heading 0.3 + 0.2.
+  const double th = 0.3;
+  const double gx = 1 + std::cos(th) * 0.7 - std::sin(th) * 0.1;
+  const double gy = 2 + std::sin(th) * 0.7 + std::cos(th) * 0.1;
+  auto sim = simulate("blocks:\n  base: {type: constant, value: [0.3, 1, 2]}\n"
+                      "  gripper: {type: constant, value: [0.5, " + num(gx) + ", " +
+                      num(gy) + R"(]}
+  follower: {type: base_follower, gains: [1, 2, 3], reach: [0.6, 0.0]}
+wires:
+  - base.y -> follower.base_pose
+  - gripper.y -> follower.gripper_pose
+)");
+  const auto command = sim->signal("follower.command");
+  EXPECT_NEAR(command(0), 1 * 0.2, 1e-6);        // K_hdg e_hdg
+  EXPECT_NEAR(command(1), 2 * (0.7 - 0.6), 1e-6);  // K_dst e_dst
+  EXPECT_NEAR(command(2), 3 * 0.1, 1e-6);        // K_tng e_tng
+}
+
+const char* kStraightCourse = R"(
+blocks:
+  at: {type: constant, value: [0, 0, 0.0]}
+  plan: {type: path_plan, parking: [[0, 0, 0], [0, 4, 0], [0, 6, 0]], speed: 0.5,
+         acceleration: 0.25, start_speed: 0.1, dwell: 0.5}
+wires:
+  - at.y -> plan.pose
+)";
+
+TEST(PhriPathPlan, ReferenceStartsAtTheStartSpeedAlongTheLongAxis) {
+  auto sim = simulate(kStraightCourse);
+  EXPECT_NEAR(sim->signal("plan.pose")(2), 0.0, 1e-9);
+  EXPECT_NEAR(sim->signal("plan.velocity")(2), 0.1, 1e-6);
+  EXPECT_NEAR(sim->signal("plan.velocity")(1), 0.0, 1e-9);
+  // Accelerating part: a = v dv/ds = 0.25 m/s^2.
+  EXPECT_NEAR(sim->signal("plan.acceleration")(2), 0.25, 1e-3);
+}
+
+TEST(PhriPathPlan, ReferenceFollowsTheTablesProgress) {
+  std::string yaml = kStraightCourse;
+  yaml.replace(yaml.find("[0, 0, 0.0]"), 11, "[0, 0.1, 2.0]");
+  auto sim = simulate(yaml);
+  sim->step();
+  // Projected onto the course at s = 2 m (cruise) and 0.1 m off it.
+  EXPECT_NEAR(sim->signal("plan.pose")(2), 2.0, 1e-3);
+  EXPECT_NEAR(sim->signal("plan.pose")(1), 0.0, 1e-9);
+  EXPECT_NEAR(sim->signal("plan.velocity")(2), 0.5, 1e-6);
+  EXPECT_NEAR(sim->signal("plan.acceleration")(2), 0.0, 1e-6);
+  EXPECT_NEAR(sim->signal("plan.progress")(0), 2.0, 1e-3);
+}
+
+TEST(PhriPathPlan, LegsEndWithADwellAndTheCourseWithDone) {
+  std::string yaml = kStraightCourse;
+  yaml.replace(yaml.find("[0, 0, 0.0]"), 11, "[0, 0, 3.99]");
+  auto sim = simulate(yaml);
+  sim->step();
+  EXPECT_EQ(sim->signal("plan.leg")(0), 0.0);
+  EXPECT_NEAR(sim->signal("plan.velocity")(2), 0.0, 1e-12);  // dwelling: hold the parking pose
+  EXPECT_NEAR(sim->signal("plan.pose")(2), 4.0, 1e-9);
+  sim->advance_to(0.6);
+  EXPECT_EQ(sim->signal("plan.leg")(0), 1.0);  // next leg after 0.5 s
+  EXPECT_EQ(sim->signal("plan.done")(0), 0.0);
+}
+
+const char* kHuman = R"(
+duration: 2
+blocks:
+  pose: {type: constant, value: [0, 0, 0]}
+  rate: {type: constant, value: [0, 0, 0]}
+  human: {type: simulated_human, parking: [[0, 0, 0], [0, 4, 0]], reaction_delay: 0.1,
+          noise: NOISE, disagreement_rate: 0, seed: SEED, stiffness: 300, damping: 80,
+          start_speed: 0.1}
+wires:
+  - pose.y -> human.pose
+  - rate.y -> human.velocity
+)";
+
+std::string human_yaml(const std::string& noise, const std::string& seed) {
+  std::string yaml = kHuman;
+  yaml.replace(yaml.find("NOISE"), 5, noise);
+  yaml.replace(yaml.find("SEED"), 4, seed);
+  return yaml;
+}
+
+TEST(PhriSimulatedHuman, PushesAlongTheCourseAtItsPreferredSpeed) {
+  auto sim = simulate(human_yaml("0", "1"));
+  sim->advance_to(2.0);
+  // Table at rest at the start: the human wants its grasp to move at the start speed along
+  // +y: f = D (0.1 m/s - 0) = 8 N, reached through the 3 Hz low-pass.
+  EXPECT_NEAR(sim->signal("human.force")(1), 80 * 0.1, 1e-3);
+  EXPECT_NEAR(sim->signal("human.force")(0), 0.0, 1e-9);
+}
+
+TEST(PhriSimulatedHuman, SameSeedSameForcesOtherSeedOtherForces) {
+  auto forces = [](const std::string& seed) {
+    auto sim = simulate(human_yaml("2.0", seed));
+    std::vector<double> out;
+    for (int i = 0; i < 500; ++i) {
+      sim->step();
+      out.push_back(sim->signal("human.force")(0));
+    }
+    return out;
+  };
+  EXPECT_EQ(forces("7"), forces("7"));
+  EXPECT_NE(forces("7"), forces("8"));
+  // The noise has the requested deviation after the low-pass (about 2 N; 500 samples at 3 Hz
+  // are only a few correlation times, so the bound is loose).
+  const auto f = forces("7");
+  double ss = 0;
+  for (double v : f) ss += v * v;
+  EXPECT_GT(std::sqrt(ss / f.size()), 0.5);
+  EXPECT_LT(std::sqrt(ss / f.size()), 5.0);
+}
+
+TEST(PhriDiscreteDerivative, BackwardDifferenceOfARamp) {
+  auto sim = simulate(R"(
+blocks:
+  r: {type: ramp, slope: 3.0}
+  d: {type: discrete_derivative}
+wires:
+  - r.y -> d.u
+)");
+  EXPECT_EQ(sim->signal("d.y")(0), 0.0);  // no previous sample yet
+  sim->advance_to(0.5);
+  EXPECT_NEAR(sim->signal("d.y")(0), 3.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace tandem
