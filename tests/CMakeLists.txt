@@ -12,4 +12,5 @@ gtest_discover_tests(tandem_tests DISCOVERY_TIMEOUT 60)
 # Counts heap allocations while diagrams step; interposes malloc, so it is a program of its own.
 add_executable(tandem_no_allocation_tests no_allocation/test_no_allocation.cpp)
 target_link_libraries(tandem_no_allocation_tests PRIVATE tandem_blocks_whole GTest::gtest_main)
+target_compile_definitions(tandem_no_allocation_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tandem_no_allocation_tests DISCOVERY_TIMEOUT 60)

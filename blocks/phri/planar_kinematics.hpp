@@ -23,7 +23,7 @@ inline Matrix2 rotation(double phi) {
   return r;
 }
 
-/// Angle wrapped to (-pi, pi].
+/// Angle wrapped to [-pi, pi] (std::remainder: an odd multiple of pi may give either end).
 inline double wrap_angle(double angle) { return std::remainder(angle, 2.0 * M_PI); }
 
 /// Position of the grasp point in I: x_i = [x_c, y_c] - R r_ic (eq. 4).

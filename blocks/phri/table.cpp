@@ -1,7 +1,6 @@
 /// table: the carried object, planar rigid body of eq. 1 with Coulomb friction at its feet.
 
-#include "phri_parameters.hpp"
-#include "table_friction.hpp"
+#include "control_parameters.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::phri {
@@ -19,17 +18,12 @@ namespace tandem::phri {
 class Table final : public Block {
  public:
   explicit Table(const Parameters& p)
-      : mass_(positive_vector<3>(p, "mass", Vector3(13.5, 44.0, 44.0))),
-        grasp_human_(fixed_vector<2>(p, "grasp_human", Vector2(0.0, 0.9))),
-        grasp_robot_(fixed_vector<2>(p, "grasp_robot", Vector2(0.0, -0.9))),
+      : mass_(read_table_mass(p)),
+        grasp_human_(read_grasp_human(p)),
+        grasp_robot_(read_grasp_robot(p)),
+        friction_(read_table_friction(p)),
         x0_(fixed_vector<3>(p, "x0", Vector3::Zero())),
         v0_(fixed_vector<3>(p, "v0", Vector3::Zero())) {
-    friction_.force = p.number("friction_force", 14.0);
-    friction_.torque = p.number("friction_torque", 13.3);
-    friction_.speed_epsilon = p.number("friction_speed", 0.01);
-    friction_.rate_epsilon = p.number("friction_rate", 0.01);
-    if (friction_.speed_epsilon <= 0) p.fail("friction_speed", "must be positive");
-    if (friction_.rate_epsilon <= 0) p.fail("friction_rate", "must be positive");
     declare_input("human", 2, false);
     declare_input("robot", 3, false);
     declare_output("pose", 3);
@@ -83,8 +77,8 @@ class Table final : public Block {
  private:
   Vector3 mass_;
   Vector2 grasp_human_, grasp_robot_;
-  Vector3 x0_, v0_;
   TableFriction friction_;
+  Vector3 x0_, v0_;
 };
 
 TANDEM_REGISTER_BLOCK(Table)

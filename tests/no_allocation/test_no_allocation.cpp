@@ -139,6 +139,26 @@ TEST(NoAllocation, ArkodeErkStepLoopDoesNotAllocate) {
             0);
 }
 
+TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
+  // The paper's controller with plants and simulated human, every role block included.
+  for (const char* condition : {"cra", "wpra", "dpra"}) {
+    SimulatorOptions options;
+    options.log_file = (std::filesystem::temp_directory_path() /
+                        (std::string("tandem_noalloc_figure8_") + condition + ".csv"))
+                           .string();
+    Simulator sim(compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) +
+                                            "/diagrams/figure8_" + condition + ".yaml")),
+                  options);
+    sim.initialize();
+    sim.step();
+    g_allocations = 0;
+    g_counting = true;
+    for (int i = 0; i < 3000; ++i) sim.step();
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << condition;
+  }
+}
+
 TEST(NoAllocation, TheCounterSeesAnAllocation) {
   g_allocations = 0;
   g_counting = true;

@@ -1,0 +1,82 @@
+/// admittance: the robot's admittance-type force control (eq. 21),
+/// M_r x_2'' + D_r x_2' = u_2 - u_2,m, integrated to the commanded grasp pose.
+
+#include "control_parameters.hpp"
+#include "tandem/registry.hpp"
+
+namespace tandem::phri {
+
+/// Renders the admittance of eq. 21 in the full grasp pose x_2 = (phi, x, y), inertial frame:
+///   M_r x_2'' + D_r x_2' = u_2 - u_2,m,   u_2 = (0, command),
+/// with M_r, D_r diagonal. The commanded torque is zero (the paper zeroes the ineffective
+/// components of u_2, so that u_2 is the applied wrench u_2~ of a planar force); the heading
+/// still moves under the measured torque, so a rigid grasp can turn with the table.
+/// Integrated with semi-implicit (symplectic) Euler at the block's period h:
+///   v[k+1] = v[k] + h M_r^-1 (u_2[k] - u_2,m[k] - D_r v[k]),   x[k+1] = x[k] + h v[k+1],
+/// stable for h < 2 min(M_r / D_r) (0.08 s with the paper's numbers). The outputs are the
+/// state, so the inputs are not direct feed-through and the block breaks the loop through the
+/// arm servo and the wrist sensor.
+///
+/// Ports: inputs `command` (2: commanded force u_2 from effort sharing, N, inertial),
+/// `measured` (3: measured wrench u_2,m that the robot applies to the table, N m, N, N,
+/// inertial); outputs `pose` (3: commanded grasp pose x_2, rad, m, m) and `velocity` (3: x_2',
+/// rad/s, m/s, m/s).
+/// Parameters: `robot_mass` (diag M_r), `robot_damping` (diag D_r), `x0` (3: initial grasp pose,
+/// required; the initial velocity is zero). Discrete at the base rate.
+class Admittance final : public Block {
+ public:
+  explicit Admittance(const Parameters& p)
+      : mass_(read_robot_mass(p)), damping_(read_robot_damping(p)), x0_(fixed_vector<3>(p, "x0")) {
+    declare_input("command", 2, /*direct_feedthrough=*/false);
+    declare_input("measured", 3, /*direct_feedthrough=*/false);
+    declare_output("pose", 3);
+    declare_output("velocity", 3);
+    declare_discrete_state(6);
+    set_sample_time(SampleTime::discrete());
+  }
+
+  static BlockInfo info() {
+    std::vector<ParameterDoc> parameters = robot_admittance_docs();
+    parameters.push_back({"x0", "vector", "", "initial grasp pose (rad, m, m)"});
+    return {"admittance",
+            "eq. 21: M_r x_2'' + D_r x_2' = (0, command) - measured, semi-implicit Euler",
+            {{"command", "2", "commanded robot force u_2 (N), inertial"},
+             {"measured", "3", "measured robot wrench u_2,m on the table (N m, N, N), inertial"}},
+            {{"pose", "3", "commanded grasp pose x_2 (rad, m, m)"},
+             {"velocity", "3", "commanded grasp velocity x_2' (rad/s, m/s, m/s)"}},
+            parameters};
+  }
+
+  void initialize(const Context& c) const override {
+    auto state = c.discrete_state();
+    state.head<3>() = x0_;
+    state.tail<3>().setZero();
+  }
+
+  void output(const Context& c) const override {
+    const auto state = c.discrete_state();
+    c.output(0) = state.head<3>();
+    c.output(1) = state.tail<3>();
+  }
+
+  void update(const Context& c) const override {
+    auto state = c.discrete_state();
+    const double h = c.period();
+    Vector3 force = -c.input(1);
+    force.tail<2>() += c.input(0);
+    const Vector3 velocity = state.tail<3>();
+    const Vector3 next =
+        velocity + h * (force - damping_.cwiseProduct(velocity)).cwiseQuotient(mass_);
+    state.tail<3>() = next;
+    state.head<3>() += h * next;
+  }
+
+ private:
+  Vector3 mass_;     ///< diagonal of M_r
+  Vector3 damping_;  ///< diagonal of D_r
+  Vector3 x0_;       ///< initial grasp pose
+};
+
+TANDEM_REGISTER_BLOCK(Admittance)
+
+}  // namespace tandem::phri

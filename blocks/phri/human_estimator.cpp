@@ -1,0 +1,83 @@
+/// human_estimator: the human's applied force from the table's motion and the robot's measured
+/// wrench (eq. 20), u_1,est = G_1^+ (u_c - G_2 u_2,m) with u_c from eq. 1.
+
+#include <Eigen/Cholesky>
+
+#include "control_parameters.hpp"
+#include "tandem/registry.hpp"
+
+namespace tandem::phri {
+
+/// Estimates the human's applied force (eq. 20). The external wrench on the table follows from
+/// the inverse dynamics of eq. 1 on the measured motion, u_c = M_c x_c'' + f_c(x_c'); the
+/// robot's share is its measured wrench seen through its rigid grasp, G_2 u_2,m (G_2 the full
+/// 3 x 3 grasp matrix, since the wrist sensor also measures the torque the grasp transmits);
+/// what is left is the human's, u_c,1 = G_1 u_1. The human applies only a planar force
+/// (B_1 = [0 1 0; 0 0 1]), so G_1 is 3 x 2 and eq. 20's inverse is the least-squares
+/// pseudo-inverse G_1^+ = (G_1^T G_1)^-1 G_1^T: of the three components of u_c,1, the two
+/// forces give the estimate and the torque residual (model error, or a torque the human cannot
+/// apply) is distributed in the least-squares sense.
+///
+/// Ports: inputs `pose` (3: x_c, rad, m, m), `velocity` (3: x_c', rad/s, m/s, m/s),
+/// `acceleration` (3: x_c'', rad/s^2, m/s^2, m/s^2), `robot` (3: measured robot wrench u_2,m on
+/// the table at its grasp, N m, N, N, inertial), all direct feed-through; outputs `human`
+/// (2: u_1,est, N, inertial) and `human_y` (1: its component along y^C, (R^T u_1,est)_y, N).
+/// Parameters: `mass`, `friction_force`, `friction_torque`, `friction_speed`, `friction_rate`
+/// (the table of eq. 1), `grasp_human`, `grasp_robot` (r_ic, m). Discrete at the base rate.
+class HumanEstimator final : public Block {
+ public:
+  explicit HumanEstimator(const Parameters& p)
+      : mass_(read_table_mass(p)),
+        friction_(read_table_friction(p)),
+        grasp_human_(read_grasp_human(p)),
+        grasp_robot_(read_grasp_robot(p)) {
+    declare_input("pose", 3);
+    declare_input("velocity", 3);
+    declare_input("acceleration", 3);
+    declare_input("robot", 3);
+    declare_output("human", 2);
+    declare_output("human_y", 1);
+    set_sample_time(SampleTime::discrete());
+  }
+
+  static BlockInfo info() {
+    std::vector<ParameterDoc> parameters = table_parameter_docs();
+    parameters.push_back(grasp_human_doc());
+    parameters.push_back(grasp_robot_doc());
+    return {"human_estimator",
+            "eq. 20: u_1,est = G_1^+ (M_c x_c'' + f_c(x_c') - G_2 u_2,m)",
+            {{"pose", "3", "measured table pose x_c (rad, m, m)"},
+             {"velocity", "3", "measured table velocity x_c' (rad/s, m/s, m/s)"},
+             {"acceleration", "3", "measured table acceleration x_c'' (rad/s^2, m/s^2, m/s^2)"},
+             {"robot", "3", "measured robot wrench u_2,m on the table (N m, N, N), inertial"}},
+            {{"human", "2", "estimated human force u_1,est (N), inertial"},
+             {"human_y", "1", "its component along y^C, (R^T u_1,est)_y (N)"}},
+            parameters};
+  }
+
+  void output(const Context& c) const override {
+    const Vector3 pose = c.input(0);
+    const Vector3 velocity = c.input(1);
+    const Vector3 acceleration = c.input(2);
+    const Vector3 robot = c.input(3);
+    const double phi = pose(0);
+    const Vector3 external = mass_.cwiseProduct(acceleration) + friction_.wrench(velocity);
+    const Vector3 human_share = external - full_grasp_matrix(phi, grasp_robot_) * robot;
+    const Matrix32 g1 = partial_grasp_matrix(phi, grasp_human_);
+    // G_1^T G_1 = [1 + a^2, -ab; -ab, 1 + b^2] is positive definite for any grasp.
+    const Matrix2 normal = g1.transpose() * g1;
+    const Vector2 human = normal.llt().solve(g1.transpose() * human_share);
+    c.output(0) = human;
+    c.output(1)(0) = (rotation(phi).transpose() * human)(1);
+  }
+
+ private:
+  Vector3 mass_;  ///< diagonal of M_c
+  TableFriction friction_;
+  Vector2 grasp_human_;  ///< r_1c, m
+  Vector2 grasp_robot_;  ///< r_2c, m
+};
+
+TANDEM_REGISTER_BLOCK(HumanEstimator)
+
+}  // namespace tandem::phri
