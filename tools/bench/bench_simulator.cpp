@@ -92,6 +92,37 @@ void BM_MsdCvodeBdfHeldInputEvery10Ticks(benchmark::State& state) {
 }
 BENCHMARK(BM_MsdCvodeBdfHeldInputEvery10Ticks)->Unit(benchmark::kMillisecond);
 
+/// The paper's Figure 8 loop (WPRA), 10 s simulated: CVODE BDF (the default for the stiff
+/// plant; restarted at every tick because the controller's held outputs change every tick)
+/// against fixed-step RK4, which this sensor stiffness (1e6 N/m) still allows.
+void run_figure8(benchmark::State& state, const std::string& solver) {
+  tandem::DiagramSpec spec = tandem::load_diagram_file(std::string(TANDEM_SOURCE_DIR) +
+                                                       "/diagrams/figure8_wpra.yaml");
+  spec.solver = tandem::load_diagram_text("blocks: {}\nsolver: " + solver, "solver").solver;
+  tandem::SimulatorOptions options;
+  options.write_log = false;
+  constexpr int kFigure8Steps = 10000;
+  for (auto _ : state) {
+    state.PauseTiming();
+    tandem::Simulator sim(tandem::compile(spec), options);
+    sim.initialize();
+    state.ResumeTiming();
+    for (int i = 0; i < kFigure8Steps; ++i) sim.step();
+    benchmark::DoNotOptimize(sim.signal("table.pose")(1));
+  }
+  state.SetItemsProcessed(state.iterations() * kFigure8Steps);
+}
+
+void BM_Figure8CvodeBdf(benchmark::State& state) {
+  run_figure8(state, "{method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}");
+}
+BENCHMARK(BM_Figure8CvodeBdf)->Unit(benchmark::kMillisecond);
+
+void BM_Figure8ArkodeErk4(benchmark::State& state) {
+  run_figure8(state, "{method: arkode-erk, order: 4, substeps: 1}");
+}
+BENCHMARK(BM_Figure8ArkodeErk4)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
