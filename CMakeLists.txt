@@ -24,17 +24,28 @@ find_package(SUNDIALS 6.4 REQUIRED)
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wno-restrict)
 
-# --- framework: the runtime (block API, registry, loader, compiler, simulator, solvers, logs)
+# --- framework: the runtime (block API, registry, loader, compiler, simulator, solvers, logs).
+# A shared library, so that the program and the plugins it loads share one copy of it: one
+# block registry, and the framework functions a plugin's blocks call (Parameters, Block).
+include(GNUInstallDirs)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 file(GLOB TANDEM_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/src/*.cpp)
-add_library(tandem_framework STATIC ${TANDEM_FRAMEWORK_SOURCES})
+add_library(tandem_framework SHARED ${TANDEM_FRAMEWORK_SOURCES})
 add_library(tandem::framework ALIAS tandem_framework)
 target_include_directories(tandem_framework PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/framework/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/framework/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(tandem_framework PUBLIC cxx_std_20)
 target_link_libraries(tandem_framework
   PUBLIC Eigen3::Eigen yaml-cpp
   PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
-set_target_properties(tandem_framework PROPERTIES POSITION_INDEPENDENT_CODE ON)
+          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared ${CMAKE_DL_LIBS})
+# Calls inside the library need not go through the PLT: nothing is meant to interpose them.
+target_compile_options(tandem_framework PRIVATE -fno-semantic-interposition)
+set_target_properties(tandem_framework PROPERTIES
+  EXPORT_NAME framework
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 # --- blocks: the built-in library; registered by static initialisers, so linked whole
 file(GLOB_RECURSE TANDEM_BLOCK_SOURCES CONFIGURE_DEPENDS blocks/*.cpp)
@@ -49,6 +60,27 @@ target_link_libraries(tandem_blocks_whole INTERFACE
 file(GLOB TANDEM_CLI_SOURCES CONFIGURE_DEPENDS tools/tandem/*.cpp)
 add_executable(tandem ${TANDEM_CLI_SOURCES})
 target_link_libraries(tandem PRIVATE tandem_blocks_whole CLI11::CLI11 spdlog::spdlog fmt::fmt)
+# Installed, bin/tandem finds the framework in ../lib (the build tree uses absolute paths).
+file(RELATIVE_PATH TANDEM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(tandem PROPERTIES INSTALL_RPATH "$ORIGIN/${TANDEM_BIN_TO_LIB}")
+
+# --- install: headers, the framework library, the command and the CMake package `tandem`, so
+# that a plugin project does find_package(tandem CONFIG) and links tandem::framework
+include(CMakePackageConfigHelpers)
+set(TANDEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tandem)
+install(TARGETS tandem_framework tandem EXPORT tandemTargets
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY framework/include/tandem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT tandemTargets NAMESPACE tandem:: DESTINATION ${TANDEM_CMAKE_DIR})
+configure_package_config_file(cmake/tandemConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tandemConfig.cmake INSTALL_DESTINATION ${TANDEM_CMAKE_DIR})
+# The plugin API may change with any 0.x minor version (see TANDEM_PLUGIN_API_VERSION).
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tandemConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tandemConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/tandemConfigVersion.cmake
+        DESTINATION ${TANDEM_CMAKE_DIR})
 
 if(TANDEM_BUILD_TESTS)
   enable_testing()

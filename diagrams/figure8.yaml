@@ -1,9 +1,10 @@
 # Figure 8 of Mörtl et al. (2012), "The role of roles": the robot's interaction control with
 # its effort-role behaviour, closed around simulated plants (table, robot, wrist sensor) and a
 # simulated human, on a course like Figure 12 (8 m x 8 m, four parking configurations and
-# back). One wiring for the three conditions: `condition` picks the role allocation
-# (0 CRA, 1 WPRA, 2 DPRA); figure8_cra.yaml, figure8_wpra.yaml and figure8_dpra.yaml extend
-# this file and set it. Numbers are from section 5 of the paper unless noted.
+# back). One wiring for the three conditions: the effort-role behaviour is the subsystem
+# effort_role.yaml, whose `condition` picks the role allocation (0 CRA, 1 WPRA, 2 DPRA);
+# figure8_cra.yaml, figure8_wpra.yaml and figure8_dpra.yaml extend this file and set it.
+# Numbers are from section 5 of the paper unless noted.
 name: figure8
 rate: 1000
 duration: 240              # upper bound; the run stops when the course is complete
@@ -38,12 +39,8 @@ blocks:
   impedance: {type: impedance, stiffness: [200, 200, 200], damping: [50, 50, 50]}
   desired_wrench: {type: sum, signs: "++"}
   # --- effort-role behaviour (the grey box): role allocation, sharing policy and strategy
-  cra: {type: role_constant, alpha: 0.0}
-  wpra: {type: role_weighted, tau_plus: 0.02, tau_minus: -0.04, threshold: 10.0, alpha0: -1.0}
-  dpra: {type: role_discrete, tau_plus: 0.2, tau_minus: -2.0, tau_blend: 2.0, alpha0: -1.0}
-  role: {type: multiport_switch, inputs: 3, index: $condition}
-  sharing: {type: effort_sharing, grasp_human: $grasp_human, grasp_robot: $grasp_robot,
-            period: 0.001}
+  role: {type: subsystem, file: effort_role.yaml, condition: $condition,
+         grasp_human: $grasp_human, grasp_robot: $grasp_robot}
   # --- human-input estimation (eq. 20) on the measured motion
   acceleration: {type: discrete_derivative, width: 3}
   estimator: {type: human_estimator, mass: $table_mass, grasp_human: $grasp_human,
@@ -76,24 +73,15 @@ wires:
   - table.velocity -> impedance.velocity
   - dynamics.wrench -> desired_wrench.u1
   - impedance.wrench -> desired_wrench.u2
-  - estimator.human_y -> cra.human
-  - sharing.expected -> cra.expected
-  - estimator.human_y -> wpra.human
-  - sharing.expected -> wpra.expected
-  - estimator.human_y -> dpra.human
-  - sharing.expected -> dpra.expected
-  - cra.alpha -> role.u1
-  - wpra.alpha -> role.u2
-  - dpra.alpha -> role.u3
-  - desired_wrench.y -> sharing.wrench
-  - table.pose -> sharing.pose
-  - role.y -> sharing.alpha
+  - desired_wrench.y -> role.wrench
+  - table.pose -> role.pose
+  - estimator.human_y -> role.human
   - table.velocity -> acceleration.u
   - table.pose -> estimator.pose
   - table.velocity -> estimator.velocity
   - acceleration.y -> estimator.acceleration
   - sensor.wrench -> estimator.robot
-  - sharing.robot -> admittance.command
+  - role.robot -> admittance.command
   - sensor.wrench -> admittance.measured
   - robot.base_pose -> follower.base_pose
   - robot.gripper_pose -> follower.gripper_pose
@@ -113,10 +101,10 @@ wires:
   - sensor.wrench -> metrics.robot
   - table.pose -> metrics.pose
   - table.velocity -> metrics.velocity
-  - role.y -> metrics.alpha
+  - role.alpha -> metrics.alpha
   - plan.done -> metrics.done
   - plan.done -> finished.u
 log:
   file: figure8.csv
   signals: [table.pose, table.velocity, plan.pose, plan.progress, human.force, sensor.wrench,
-            estimator.human_y, sharing.expected, role.y, robot.base_pose, robot.reach]
+            estimator.human_y, role.expected, role.alpha, robot.base_pose, robot.reach]

@@ -14,3 +14,46 @@ add_executable(tandem_no_allocation_tests no_allocation/test_no_allocation.cpp)
 target_link_libraries(tandem_no_allocation_tests PRIVATE tandem_blocks_whole GTest::gtest_main)
 target_compile_definitions(tandem_no_allocation_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tandem_no_allocation_tests DISCOVERY_TIMEOUT 60)
+
+# --- plugins: small test plugins, each a MODULE library like a real one, for test_plugins.cpp
+set(TANDEM_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+add_library(tandem_test_plugin_scale MODULE plugins/scale_plugin.cpp)
+add_library(tandem_test_plugin_scale_twin MODULE plugins/scale_plugin.cpp)
+add_library(tandem_test_plugin_clash MODULE plugins/clash_plugin.cpp)
+add_library(tandem_test_plugin_other_version MODULE plugins/other_version_plugin.cpp)
+add_library(tandem_test_plugin_no_entry MODULE plugins/no_entry_plugin.cpp)
+foreach(plugin scale scale_twin clash other_version no_entry)
+  set_target_properties(tandem_test_plugin_${plugin} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${TANDEM_TEST_PLUGIN_DIR})
+  if(NOT plugin STREQUAL "no_entry")
+    target_link_libraries(tandem_test_plugin_${plugin} PRIVATE tandem_framework)
+  endif()
+  add_dependencies(tandem_tests tandem_test_plugin_${plugin})
+endforeach()
+target_compile_definitions(tandem_tests PRIVATE TANDEM_TEST_PLUGIN_DIR="${TANDEM_TEST_PLUGIN_DIR}")
+
+# The example plugin, built as an outside project would: install tandem into a temporary
+# prefix, configure and build plugins/example against it, run its diagram with bin/tandem.
+add_test(NAME plugin_example_build
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_example_build.sh ${CMAKE_COMMAND}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/plugins/example ${CMAKE_CXX_COMPILER})
+set_tests_properties(plugin_example_build PROPERTIES TIMEOUT 600 LABELS plugin)
+
+# --- editor support: the diagram schema against every diagram (Debian's python3-jsonschema and
+# python3-yaml, which /usr/bin/python3 has and a pyenv python3 may not), and docs/blocks.md
+# against `tandem blocks --markdown`. `ctest -R Schema` runs these and the Schema.* gtests.
+find_program(TANDEM_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(TANDEM_SYSTEM_PYTHON3 python3)
+add_test(NAME Schema.validates_diagrams
+         COMMAND ${TANDEM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_diagrams.py
+                 $<TARGET_FILE:tandem> ${PROJECT_SOURCE_DIR})
+add_test(NAME Schema.blocks_doc_up_to_date
+         COMMAND ${TANDEM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_blocks_doc.py
+                 $<TARGET_FILE:tandem> ${PROJECT_SOURCE_DIR})
+
+# --- the user-study statistics and figures (tools/study, tools/analyze-study) on a synthetic
+# sweep; Debian's python3-numpy, -scipy, -pandas, -statsmodels, -matplotlib, -yaml.
+add_test(NAME study_statistics
+         COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/study
+                 -p "test_*.py")
+set_tests_properties(study_statistics PROPERTIES TIMEOUT 120 LABELS study)

@@ -5,7 +5,8 @@ set -euo pipefail
 
 packages=(cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libspdlog-dev
           libfmt-dev libcli11-dev libmuparser-dev libgtest-dev libbenchmark-dev graphviz
-          python3 python3-matplotlib)
+          python3 python3-matplotlib python3-jsonschema python3-yaml python3-numpy python3-scipy
+          python3-pandas python3-statsmodels)
 
 missing=()
 for package in "${packages[@]}"; do

@@ -41,7 +41,7 @@ def main():
     course.legend(fontsize=7)
     for axis, path in zip(axes[1:], args.runs):
         run = read(path)
-        axis.plot(run["t"], run["role.y"], label="alpha")
+        axis.plot(run["t"], run["role.alpha"], label="alpha")
         twin = axis.twinx()
         twin.plot(run["t"], run["estimator.human_y"], "r--", linewidth=0.5, label="u_1,y,est (N)")
         axis.set_ylim(-1.1, 1.1)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <numeric>
 #include <set>
 
@@ -31,6 +32,14 @@ std::vector<std::string> names_of(const std::vector<PortDeclaration>& ports) {
 }
 
 class Compiler {
+  /// A block of the flattened diagram: its spec (full name), the parameters its `$name`
+  /// references resolve against, and the subsystems it sits in (for messages).
+  struct FlatBlock {
+    BlockSpec spec;
+    const std::vector<DiagramParameter>* scope;
+    std::string trail;
+  };
+
  public:
   Compiler(const DiagramSpec& spec, const BlockRegistry& registry)
       : spec_(spec), registry_(registry) {}
@@ -38,6 +47,8 @@ class Compiler {
   CompiledDiagram run() {
     out_.spec = spec_;
     out_.step = 1.0 / spec_.rate;
+    flatten(spec_, "", &spec_.parameters, "");
+    out_.wires = wires_;
     build_blocks();
     connect_wires();
     infer_widths();
@@ -51,14 +62,16 @@ class Compiler {
  private:
   // --- building ------------------------------------------------------------------------------
 
-  YAML::Node resolve_references(const YAML::Node& node, const SourceLocation& where,
-                                int depth = 0) const {
+  /// `node` with every `$name` replaced by the value of parameter `name` of `scope`.
+  static YAML::Node resolve_references(const YAML::Node& node, const SourceLocation& where,
+                                       const std::vector<DiagramParameter>& scope, int depth = 0) {
     if (depth > 16) throw DiagramError(where, "parameter references nest too deeply (a cycle?)");
     if (node.IsScalar() && node.Tag() != "!" && !node.Scalar().empty() && node.Scalar()[0] == '$') {
       const std::string name = node.Scalar().substr(1);
       std::vector<std::string> names;
-      for (const auto& parameter : spec_.parameters) {
-        if (parameter.name == name) return resolve_references(parameter.value, where, depth + 1);
+      for (const auto& parameter : scope) {
+        if (parameter.name == name)
+          return resolve_references(parameter.value, where, scope, depth + 1);
         names.push_back(parameter.name);
       }
       throw DiagramError(where,
@@ -66,70 +79,195 @@ class Compiler {
     }
     if (node.IsSequence()) {
       YAML::Node copy(YAML::NodeType::Sequence);
-      for (const auto& element : node) copy.push_back(resolve_references(element, where, depth));
+      for (const auto& element : node)
+        copy.push_back(resolve_references(element, where, scope, depth));
       return copy;
     }
     if (node.IsMap()) {
       YAML::Node copy(YAML::NodeType::Map);
       for (auto it = node.begin(); it != node.end(); ++it)
-        copy[it->first.Scalar()] = resolve_references(it->second, where, depth);
+        copy[it->first.Scalar()] = resolve_references(it->second, where, scope, depth);
       return copy;
     }
     return node;
   }
 
-  void build_blocks() {
-    std::vector<std::string> types;
-    for (const auto& [type, entry] : registry_.entries()) types.push_back(type);
-    for (const auto& block_spec : spec_.blocks) {
-      const BlockRegistry::Entry* entry = registry_.find(block_spec.type);
-      if (entry == nullptr)
-        throw DiagramError(
-            block_spec.type_location,
-            "unknown block type '" + block_spec.type + "'" + did_you_mean(block_spec.type, types));
-      std::vector<std::string> allowed{"period"};
-      for (const auto& parameter : entry->info.parameters) allowed.push_back(parameter.name);
+  // --- subsystems ----------------------------------------------------------------------------
 
-      YAML::Node values(YAML::NodeType::Map);
-      std::map<std::string, SourceLocation> locations;
-      for (auto it = block_spec.parameters.begin(); it != block_spec.parameters.end(); ++it) {
+  /// Where a parameter value was written: the value, else its key, else the block.
+  static SourceLocation value_location(const std::string& file, const YAML::const_iterator& it,
+                                       const SourceLocation& block) {
+    SourceLocation where = location_of(file, it->second);
+    if (where.line == 0) where = location_of(file, it->first);
+    if (where.line == 0) where = block;
+    return where;
+  }
+
+  /// Collects the blocks and wires of `spec` under `prefix` ("" or "role.inner."), replacing
+  /// subsystem blocks by their contents and their exposed ports by the inner ports.
+  /// `scope` resolves the `$name` references of this level; `trail` names where we came from.
+  void flatten(const DiagramSpec& spec, const std::string& prefix,
+               const std::vector<DiagramParameter>* scope, const std::string& trail) {
+    for (const auto& block : spec.blocks) {
+      if (block.subsystem.empty()) {
+        flat_.push_back({block, scope, trail});
+        flat_.back().spec.name = prefix + block.name;
+        continue;
+      }
+      const DiagramSpec& inner = block.subsystem.front();
+      // The parameters passed in are evaluated here, in the including diagram's scope.
+      std::vector<DiagramParameter> inner_scope = inner.parameters;
+      std::vector<std::string> names;
+      for (const auto& parameter : inner.parameters) names.push_back(parameter.name);
+      for (auto it = block.parameters.begin(); it != block.parameters.end(); ++it) {
         const std::string key = it->first.Scalar();
-        if (key == "type") continue;
-        SourceLocation where = location_of(spec_.file, it->second);
-        if (where.line == 0) where = location_of(spec_.file, it->first);
-        if (where.line == 0) where = block_spec.location;
-        if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-          throw DiagramError(
-              location_of(spec_.file, it->first).line ? location_of(spec_.file, it->first) : where,
-              "block '" + block_spec.name + "' (" + block_spec.type + ") has no parameter '" + key +
-                  "'" + did_you_mean(key, allowed));
-        values[key] = resolve_references(it->second, where);
-        locations[key] = where;
+        if (key == "type" || key == "file") continue;
+        const SourceLocation where = value_location(spec.file, it, block.location);
+        auto target = std::find_if(inner_scope.begin(), inner_scope.end(),
+                                   [&](const auto& p) { return p.name == key; });
+        if (target == inner_scope.end())
+          throw DiagramError(location_of(spec.file, it->first),
+                             "subsystem '" + prefix + block.name + "' (" + inner.file +
+                                 ") has no parameter '" + key + "'" + did_you_mean(key, names));
+        target->value = resolve_references(it->second, where, *scope);
+        target->location = where;
       }
-      Parameters parameters(block_spec.name, values, locations, block_spec.location);
-
-      CompiledBlock compiled;
-      compiled.name = block_spec.name;
-      compiled.type = block_spec.type;
-      compiled.location = block_spec.location;
-      try {
-        compiled.block = entry->factory(parameters);
-      } catch (const DiagramError&) {
-        throw;
-      } catch (const std::exception& e) {
-        throw DiagramError(block_spec.location, "block '" + block_spec.name + "' (" +
-                                                    block_spec.type + "): " + e.what());
-      }
-      if (parameters.has("period")) {
-        const double period = parameters.number("period");
-        if (period <= 0) parameters.fail("period", "must be positive (s)");
-        if (compiled.block->continuous_state_size() > 0)
-          parameters.fail("period", "a block with continuous states cannot have a period");
-        compiled.block->set_sample_time(SampleTime::discrete(period));
-        period_locations_[static_cast<int>(out_.blocks.size())] = parameters.location("period");
-      }
-      out_.blocks.push_back(std::move(compiled));
+      scopes_.push_back(std::move(inner_scope));
+      flatten(inner, prefix + block.name + ".", &scopes_.back(),
+              trail + (trail.empty() ? "" : ", ") + "in subsystem '" + prefix + block.name +
+                  "' included at " + block.location.str());
     }
+    for (const auto& wire : spec.wires) {
+      const auto source =
+          resolve_output(spec, prefix, wire.from_block, wire.from_port, wire.location);
+      for (const auto& sink :
+           resolve_inputs(spec, prefix, wire.to_block, wire.to_port, wire.location))
+        wires_.push_back({source.first, source.second, sink.first, sink.second, wire.location});
+    }
+  }
+
+  static const BlockSpec& local_block(const DiagramSpec& spec, const std::string& prefix,
+                                      const std::string& name, const SourceLocation& where) {
+    std::vector<std::string> names;
+    for (const auto& block : spec.blocks) {
+      if (block.name == name) return block;
+      names.push_back(block.name);
+    }
+    throw DiagramError(where, "unknown block '" + prefix + name + "'" + did_you_mean(name, names));
+  }
+
+  static const ExposedPortSpec& exposed(const std::vector<ExposedPortSpec>& ports,
+                                        const std::string& subsystem, const DiagramSpec& inner,
+                                        const std::string& port, const char* direction,
+                                        const SourceLocation& where) {
+    std::vector<std::string> names;
+    for (const auto& candidate : ports) {
+      if (candidate.name == port) return candidate;
+      names.push_back(candidate.name);
+    }
+    std::string list;
+    for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+    throw DiagramError(where, "subsystem '" + subsystem + "' (" + inner.file + ") has no " +
+                                  direction + " port '" + port + "'" + did_you_mean(port, names) +
+                                  "; its " + direction +
+                                  "s are: " + (list.empty() ? "none" : list));
+  }
+
+  /// The flat (block, port) an output `name.port` of this level stands for.
+  static std::pair<std::string, std::string> resolve_output(const DiagramSpec& spec,
+                                                            const std::string& prefix,
+                                                            const std::string& name,
+                                                            const std::string& port,
+                                                            const SourceLocation& where) {
+    const BlockSpec& block = local_block(spec, prefix, name, where);
+    if (block.subsystem.empty()) return {prefix + name, port};
+    const DiagramSpec& inner = block.subsystem.front();
+    const ExposedPortSpec& out =
+        exposed(inner.outputs, prefix + name, inner, port, "output", where);
+    const auto& [inner_block, inner_port] = out.targets.front();
+    return resolve_output(inner, prefix + name + ".", inner_block, inner_port, out.location);
+  }
+
+  /// The flat (block, port)s an input `name.port` of this level feeds.
+  static std::vector<std::pair<std::string, std::string>> resolve_inputs(
+      const DiagramSpec& spec, const std::string& prefix, const std::string& name,
+      const std::string& port, const SourceLocation& where) {
+    const BlockSpec& block = local_block(spec, prefix, name, where);
+    if (block.subsystem.empty()) return {{prefix + name, port}};
+    const DiagramSpec& inner = block.subsystem.front();
+    const ExposedPortSpec& in = exposed(inner.inputs, prefix + name, inner, port, "input", where);
+    std::vector<std::pair<std::string, std::string>> sinks;
+    for (const auto& [inner_block, inner_port] : in.targets)
+      for (auto& sink :
+           resolve_inputs(inner, prefix + name + ".", inner_block, inner_port, in.location))
+        sinks.push_back(std::move(sink));
+    return sinks;
+  }
+
+  // --- building ------------------------------------------------------------------------------
+
+  void build_blocks() {
+    for (const auto& flat : flat_) {
+      try {
+        build_block(flat);
+      } catch (const DiagramError& e) {
+        if (flat.trail.empty()) throw;
+        throw DiagramError(e.where(), e.message() + " (" + flat.trail + ")");
+      }
+    }
+  }
+
+  void build_block(const FlatBlock& flat) {
+    const BlockSpec& block_spec = flat.spec;
+    const BlockRegistry::Entry* entry = registry_.find(block_spec.type);
+    if (entry == nullptr) {
+      std::vector<std::string> types{"subsystem"};
+      for (const auto& [type, unused] : registry_.entries()) types.push_back(type);
+      throw DiagramError(block_spec.type_location, "unknown block type '" + block_spec.type + "'" +
+                                                       did_you_mean(block_spec.type, types));
+    }
+    std::vector<std::string> allowed{"period"};
+    for (const auto& parameter : entry->info.parameters) allowed.push_back(parameter.name);
+
+    const std::string& file = block_spec.location.file;
+    YAML::Node values(YAML::NodeType::Map);
+    std::map<std::string, SourceLocation> locations;
+    for (auto it = block_spec.parameters.begin(); it != block_spec.parameters.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (key == "type") continue;
+      const SourceLocation where = value_location(file, it, block_spec.location);
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        const SourceLocation key_location = location_of(file, it->first);
+        throw DiagramError(key_location.line ? key_location : where,
+                           "block '" + block_spec.name + "' (" + block_spec.type +
+                               ") has no parameter '" + key + "'" + did_you_mean(key, allowed));
+      }
+      values[key] = resolve_references(it->second, where, *flat.scope);
+      locations[key] = where;
+    }
+    Parameters parameters(block_spec.name, values, locations, block_spec.location);
+
+    CompiledBlock compiled;
+    compiled.name = block_spec.name;
+    compiled.type = block_spec.type;
+    compiled.location = block_spec.location;
+    try {
+      compiled.block = entry->factory(parameters);
+    } catch (const DiagramError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw DiagramError(block_spec.location,
+                         "block '" + block_spec.name + "' (" + block_spec.type + "): " + e.what());
+    }
+    if (parameters.has("period")) {
+      const double period = parameters.number("period");
+      if (period <= 0) parameters.fail("period", "must be positive (s)");
+      if (compiled.block->continuous_state_size() > 0)
+        parameters.fail("period", "a block with continuous states cannot have a period");
+      compiled.block->set_sample_time(SampleTime::discrete(period));
+      period_locations_[static_cast<int>(out_.blocks.size())] = parameters.location("period");
+    }
+    out_.blocks.push_back(std::move(compiled));
   }
 
   int find_block(const std::string& name, const SourceLocation& where) const {
@@ -157,8 +295,8 @@ class Compiler {
       driver_[b].assign(out_.blocks[b].block->inputs().size(), PortRef{});
       driver_wire_[b].assign(out_.blocks[b].block->inputs().size(), -1);
     }
-    for (std::size_t w = 0; w < spec_.wires.size(); ++w) {
-      const WireSpec& wire = spec_.wires[w];
+    for (std::size_t w = 0; w < wires_.size(); ++w) {
+      const WireSpec& wire = wires_[w];
       const int from = find_block(wire.from_block, wire.location);
       const int to = find_block(wire.to_block, wire.location);
       const CompiledBlock& source = out_.blocks[from];
@@ -168,7 +306,7 @@ class Compiler {
       const int in_port =
           find_port(sink, sink.block->inputs(), wire.to_port, "input", wire.location);
       if (driver_[to][in_port].block >= 0) {
-        const WireSpec& first = spec_.wires[driver_wire_[to][in_port]];
+        const WireSpec& first = wires_[driver_wire_[to][in_port]];
         throw DiagramError(wire.location, "input '" + wire.to_block + "." + wire.to_port +
                                               "' is driven twice: by " + first.from_block + "." +
                                               first.from_port + " (line " +
@@ -210,7 +348,7 @@ class Compiler {
         return true;
       }
       if (driving != driven) {
-        const WireSpec& wire = spec_.wires[driver_wire_[b][i]];
+        const WireSpec& wire = wires_[driver_wire_[b][i]];
         throw DiagramError(wire.location, "width mismatch: " + wire.from_block + "." +
                                               wire.from_port + " has " + std::to_string(driving) +
                                               " element(s) but " + wire.to_block + "." +
@@ -407,12 +545,28 @@ class Compiler {
         out_.blocks[b].input_offsets.push_back(out_.blocks[d.block].output_offsets[d.port]);
   }
 
+  /// The flat (block, port) of a logged `a.b.port`: `a.b` may go down through subsystems and
+  /// end at a block inside one or at a subsystem, whose exposed output `port` is then meant.
+  std::pair<std::string, std::string> resolve_signal(const LogSignalSpec& signal) const {
+    const DiagramSpec* level = &spec_;
+    std::string prefix, rest = signal.block;
+    for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+      const BlockSpec& block = local_block(*level, prefix, rest.substr(0, dot), signal.location);
+      if (block.subsystem.empty()) break;
+      prefix += block.name + ".";
+      level = &block.subsystem.front();
+      rest = rest.substr(dot + 1);
+    }
+    return resolve_output(*level, prefix, rest, signal.port, signal.location);
+  }
+
   void resolve_log() {
     for (const auto& signal : spec_.log.signals) {
-      const int b = find_block(signal.block, signal.location);
+      const auto [flat_block, flat_port] = resolve_signal(signal);
+      const int b = find_block(flat_block, signal.location);
       const CompiledBlock& block = out_.blocks[b];
       const int port =
-          find_port(block, block.block->outputs(), signal.port, "output", signal.location);
+          find_port(block, block.block->outputs(), flat_port, "output", signal.location);
       out_.logged.push_back({signal.block + "." + signal.port, block.output_offsets[port],
                              block.output_widths[port]});
     }
@@ -420,6 +574,9 @@ class Compiler {
 
   const DiagramSpec& spec_;
   const BlockRegistry& registry_;
+  std::vector<FlatBlock> flat_;
+  std::vector<WireSpec> wires_;
+  std::deque<std::vector<DiagramParameter>> scopes_;  ///< parameters of each subsystem instance
   CompiledDiagram out_;
   std::vector<std::vector<PortRef>> driver_;
   std::vector<std::vector<int>> driver_wire_;
@@ -448,7 +605,8 @@ std::string CompiledDiagram::signal_name(int offset) const {
   return "?";
 }
 
-CompiledDiagram compile(const DiagramSpec& spec, const BlockRegistry& registry) {
+CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry) {
+  load_plugins(spec, registry);
   return Compiler(spec, registry).run();
 }
 

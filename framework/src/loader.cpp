@@ -13,8 +13,9 @@
 namespace tandem {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {
-    "name", "rate", "duration", "solver", "parameters", "blocks", "wires", "log", "extends"};
+const std::vector<std::string> kTopLevelKeys = {"name",       "rate",    "duration", "solver",
+                                                "parameters", "blocks",  "wires",    "log",
+                                                "extends",    "plugins", "inputs",   "outputs"};
 /// What a diagram that `extends:` another may say besides.
 const std::vector<std::string> kExtensionKeys = {"name",       "duration", "solver",
                                                  "parameters", "log",      "extends"};
@@ -77,6 +78,9 @@ class Reader {
     spec.blocks = read_blocks(root["blocks"]);
     if (root["wires"]) spec.wires = read_wires(root["wires"]);
     if (root["log"]) spec.log = read_log(root["log"]);
+    if (root["plugins"]) spec.plugins = read_plugins(root["plugins"]);
+    if (root["inputs"]) spec.inputs = read_exposed(root["inputs"], "inputs", true);
+    if (root["outputs"]) spec.outputs = read_exposed(root["outputs"], "outputs", false);
     return spec;
   }
 
@@ -214,9 +218,69 @@ class Reader {
       block.type = scalar(body["type"], "type");
       block.type_location = location_of(file_, body["type"]);
       block.parameters = body;  // keeps source marks; `type` is skipped by the compiler
+      if (block.type == "subsystem") block.subsystem.push_back(read_subsystem(block, body));
       blocks.push_back(std::move(block));
     }
     return blocks;
+  }
+
+  std::vector<PluginSpec> read_plugins(const YAML::Node& node) const {
+    if (!node.IsSequence()) fail(node, "'plugins' must be a list of shared-library paths");
+    std::vector<PluginSpec> plugins;
+    for (const auto& entry : node)
+      plugins.push_back({scalar(entry, "plugin"), location_of(file_, entry)});
+    return plugins;
+  }
+
+  /// `inputs:` (name -> "block.port" or a list of them) or `outputs:` (name -> "block.port").
+  std::vector<ExposedPortSpec> read_exposed(const YAML::Node& node, const std::string& section,
+                                            bool many) const {
+    if (!node.IsMap())
+      fail(node, "'" + section + "' must be a map of port names to \"block.port\"" +
+                     (many ? " (or lists of them)" : ""));
+    std::vector<ExposedPortSpec> ports;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      ExposedPortSpec port;
+      port.name = it->first.as<std::string>();
+      port.location = location_of(file_, it->first);
+      if (!is_identifier(port.name))
+        fail(it->first, "port name '" + port.name + "' is not an identifier");
+      std::vector<YAML::Node> targets;
+      if (it->second.IsSequence() && many) {
+        for (const auto& target : it->second) targets.push_back(target);
+      } else {
+        targets.push_back(it->second);
+      }
+      for (const auto& target : targets) {
+        const std::string text = scalar(target, section + " entry");
+        const auto dot = text.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
+          fail(target, "expected \"block.port\", got '" + text + "'");
+        port.targets.emplace_back(text.substr(0, dot), text.substr(dot + 1));
+      }
+      ports.push_back(std::move(port));
+    }
+    return ports;
+  }
+
+  /// The diagram a `type: subsystem` block includes, relative to this file.
+  DiagramSpec read_subsystem(const BlockSpec& block, const YAML::Node& body) const {
+    if (!body["file"])
+      fail(body, "subsystem '" + block.name + "' needs 'file:', the diagram it includes");
+    const std::string file = scalar(body["file"], "file");
+    const std::filesystem::path path =
+        (std::filesystem::path(file_).parent_path() / std::filesystem::path(file))
+            .lexically_normal();
+    const std::string inner = path.string();
+    for (const auto& seen : chain_)
+      if (seen == inner) {
+        std::string cycle;
+        for (const auto& link : chain_) cycle += link + " -> ";
+        fail(body["file"], "subsystems include each other in a cycle: " + cycle + inner);
+      }
+    if (!std::filesystem::exists(path))
+      fail(body["file"], "cannot open the subsystem's diagram '" + inner + "'");
+    return load_chain(inner, chain_);
   }
 
   WireSpec read_wire(const YAML::Node& node) const {
@@ -259,7 +323,7 @@ class Reader {
       if (!node["signals"].IsSequence()) fail(node["signals"], "'signals' must be a list");
       for (const auto& entry : node["signals"]) {
         const std::string text = scalar(entry, "signal");
-        const auto dot = text.find('.');
+        const auto dot = text.rfind('.');  // blocks in subsystems have dotted names
         if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
           fail(entry, "a logged signal is written block.port, got '" + text + "'");
         log.signals.push_back(
@@ -303,6 +367,46 @@ DiagramSpec load_diagram_file(const std::string& path) {
   return load_chain(std::filesystem::path(path).lexically_normal().string(), {});
 }
 
+namespace {
+
+/// Sets `name` (a diagram parameter, `block.parameter`, or `subsystem.inner...`) to `value`.
+void set_value(DiagramSpec& spec, const std::string& name, const YAML::Node& value,
+               const SourceLocation& where) {
+  const auto dot = name.find('.');
+  if (dot == std::string::npos) {
+    std::vector<std::string> names;
+    for (auto& parameter : spec.parameters) {
+      if (parameter.name == name) {
+        parameter.value = value;
+        return;
+      }
+      names.push_back(parameter.name);
+    }
+    throw DiagramError(where, "the diagram " + spec.file + " has no parameter '" + name + "'" +
+                                  did_you_mean(name, names));
+  }
+  const std::string block_name = name.substr(0, dot);
+  const std::string rest = name.substr(dot + 1);
+  std::vector<std::string> names;
+  for (auto& block : spec.blocks) {
+    if (block.name != block_name) {
+      names.push_back(block.name);
+      continue;
+    }
+    // `role.wpra.tau_plus` reaches a block inside subsystem `role`; `role.tau_plus` is a
+    // parameter passed to the subsystem, like any block parameter.
+    if (!block.subsystem.empty() && rest.find('.') != std::string::npos)
+      return set_value(block.subsystem.front(), rest, value, where);
+    if (rest == "type") throw DiagramError(where, "a block's type cannot be overridden");
+    block.parameters[rest] = value;
+    return;
+  }
+  throw DiagramError(where, "the diagram " + spec.file + " has no block '" + block_name + "'" +
+                                did_you_mean(block_name, names));
+}
+
+}  // namespace
+
 void apply_override(DiagramSpec& spec, const std::string& assignment) {
   const SourceLocation where{"--set " + assignment, 0, 0};
   const auto equals = assignment.find('=');
@@ -315,32 +419,7 @@ void apply_override(DiagramSpec& spec, const std::string& assignment) {
   } catch (const YAML::ParserException& e) {
     throw DiagramError(where, "value is not valid YAML: " + e.msg);
   }
-  const auto dot = name.find('.');
-  if (dot == std::string::npos) {
-    std::vector<std::string> names;
-    for (auto& parameter : spec.parameters) {
-      if (parameter.name == name) {
-        parameter.value = value;
-        return;
-      }
-      names.push_back(parameter.name);
-    }
-    throw DiagramError(where,
-                       "the diagram has no parameter '" + name + "'" + did_you_mean(name, names));
-  }
-  const std::string block_name = name.substr(0, dot);
-  const std::string parameter = name.substr(dot + 1);
-  std::vector<std::string> names;
-  for (auto& block : spec.blocks) {
-    if (block.name == block_name) {
-      if (parameter == "type") throw DiagramError(where, "a block's type cannot be overridden");
-      block.parameters[parameter] = value;
-      return;
-    }
-    names.push_back(block.name);
-  }
-  throw DiagramError(
-      where, "the diagram has no block '" + block_name + "'" + did_you_mean(block_name, names));
+  set_value(spec, name, value, where);
 }
 
 }  // namespace tandem

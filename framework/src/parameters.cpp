@@ -1,6 +1,7 @@
 #include "tandem/parameters.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace tandem {
 namespace {
@@ -67,7 +68,7 @@ double Parameters::number(const std::string& name, double fallback) const {
 
 int Parameters::integer(const std::string& name) const {
   const double value = number(name);
-  if (value != std::floor(value) || std::abs(value) > 1e9)
+  if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max())
     fail(name, "expected an integer, got " + values_[name].Scalar());
   return static_cast<int>(value);
 }

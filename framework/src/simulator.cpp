@@ -220,7 +220,7 @@ Report Simulator::report() const {
 }
 
 Context::ConstVector Simulator::signal(const std::string& block_port) const {
-  const auto dot = block_port.find('.');
+  const auto dot = block_port.rfind('.');  // blocks in subsystems have dotted names
   const int b = diagram_.find_block(block_port.substr(0, dot));
   if (dot != std::string::npos && b >= 0) {
     const auto& block = diagram_.blocks[b];

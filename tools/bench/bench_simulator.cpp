@@ -47,7 +47,11 @@ tandem::DiagramSpec msd_with_held_sine(double period) {
     block.type = "zero_order_hold";
     block.parameters = YAML::Load("{period: " + std::to_string(period) + "}");
   }
-  spec.blocks.push_back({"wave", "sine", YAML::Load("{amplitude: 1, frequency: 0.5}"), {}, {}});
+  tandem::BlockSpec wave;
+  wave.name = "wave";
+  wave.type = "sine";
+  wave.parameters = YAML::Load("{amplitude: 1, frequency: 0.5}");
+  spec.blocks.push_back(wave);
   spec.wires.push_back({"wave", "y", "force", "u", {}});
   return spec;
 }

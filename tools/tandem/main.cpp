@@ -1,4 +1,5 @@
-// The `tandem` command line: run, check, graph and list block diagrams.
+// The `tandem` command line: run, check, graph and list block diagrams; document block types
+// and print the diagram schema for editors.
 // Exit codes: 0 success, 2 bad input (diagram or arguments), 1 failure while running.
 
 #include <fmt/format.h>
@@ -9,8 +10,10 @@
 #include <fstream>
 #include <iostream>
 
+#include "sweep_command.hpp"
 #include "tandem/block_catalog.hpp"
 #include "tandem/compiler.hpp"
+#include "tandem/diagram_schema.hpp"
 #include "tandem/graph_writer.hpp"
 #include "tandem/json.hpp"
 #include "tandem/loader.hpp"
@@ -120,7 +123,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     fmt::print("  {} = {}\n", entry.name, text);
   }
   for (const auto& signal : diagram.logged) {
-    const auto value = simulator.signal(signal.name);
+    const auto value = simulator.value(signal);
     std::string text;
     for (Eigen::Index i = 0; i < value.size(); ++i)
       text += (i ? " " : "") + fmt::format("{:.6g}", value(i));
@@ -137,7 +140,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
         << ",\n  \"solver\": " << tandem::json_quote(diagram.spec.solver.method)
         << ",\n  \"solver_restarts\": " << simulator.solver_resets() << ",\n  \"final\": {";
     for (std::size_t s = 0; s < diagram.logged.size(); ++s) {
-      const auto value = simulator.signal(diagram.logged[s].name);
+      const auto value = simulator.value(diagram.logged[s]);
       out << (s ? ", " : "") << tandem::json_quote(diagram.logged[s].name) << ": [";
       for (Eigen::Index i = 0; i < value.size(); ++i)
         out << (i ? ", " : "") << tandem::json_number(value(i));
@@ -173,6 +176,7 @@ int main(int argc, char** argv) {
   RunOptions run_options;
   std::string graph_output;
   bool json = false;
+  bool markdown = false;
 
   auto add_diagram = [&](CLI::App* command) {
     command->add_option("diagram", diagram.path, "diagram file (YAML)")->required();
@@ -195,7 +199,22 @@ int main(int argc, char** argv) {
   add_diagram(graph_command);
   graph_command->add_option("-o,--output", graph_output, "write DOT to FILE instead of stdout");
   CLI::App* blocks_command = app.add_subcommand("blocks", "list the registered block types");
-  blocks_command->add_flag("--json", json, "as JSON");
+  CLI::Option* json_flag = blocks_command->add_flag("--json", json, "as JSON");
+  blocks_command
+      ->add_flag("--markdown", markdown, "as the Markdown block reference (docs/blocks.md)")
+      ->excludes(json_flag);
+  SweepCommandOptions sweep_options;
+  CLI::App* sweep_app = app.add_subcommand(
+      "sweep", "run many variants of a diagram in parallel, one CSV row per run");
+  sweep_app->add_option("sweep", sweep_options.sweep_file, "sweep file (YAML)");
+  sweep_app->add_option("--out", sweep_options.out, "CSV of the runs")->required();
+  sweep_app->add_option("--jobs,-j", sweep_options.jobs, "parallel runs (default: all cores)")
+      ->check(CLI::PositiveNumber);
+  sweep_app->add_option("--shard", sweep_options.shard,
+                        "run only the K-th of N slices, K/N (for job arrays)");
+  sweep_app->add_option("--merge", sweep_options.merge, "join these shard CSVs instead");
+  CLI::App* schema_command = app.add_subcommand(
+      "schema", "print the JSON Schema of diagram files, for editors (YAML language servers)");
 
   try {
     app.parse(argc, argv);
@@ -206,12 +225,18 @@ int main(int argc, char** argv) {
 
   try {
     if (*run_command) return run(diagram, run_options);
+    if (*sweep_app) return sweep_command(sweep_options);
     if (*check_command) return check(diagram);
     if (*graph_command) return graph(diagram, graph_output);
     if (*blocks_command) {
       const auto& registry = tandem::BlockRegistry::instance();
-      std::cout << (json ? tandem::block_catalog_json(registry)
-                         : tandem::block_catalog_text(registry));
+      std::cout << (json       ? tandem::block_catalog_json(registry)
+                    : markdown ? tandem::block_catalog_markdown(registry)
+                               : tandem::block_catalog_text(registry));
+      return 0;
+    }
+    if (*schema_command) {
+      std::cout << tandem::diagram_schema_json(tandem::BlockRegistry::instance());
       return 0;
     }
   } catch (const tandem::DiagramError& e) {

@@ -48,6 +48,9 @@ struct CompiledDiagram {
   int discrete_state_size = 0;
   double step = 1.0e-3;  ///< base step, s
   std::vector<LoggedSignal> logged;
+  /// The wires of the flattened diagram: subsystems replaced by their blocks (full names such
+  /// as `role.sharing`), their exposed ports by the inner ports.
+  std::vector<WireSpec> wires;
 
   /// "block.port" of each output slice, for messages (outputs in signal-buffer order).
   std::string signal_name(int offset) const;

@@ -4,14 +4,16 @@
 
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/diagram_spec.hpp"
+#include "tandem/plugin_loader.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem {
 
-/// Compiles `spec` with the blocks of `registry`. Throws DiagramError on any bad input:
-/// unknown type, port or parameter, an input driven twice or not at all, a width mismatch,
-/// an algebraic loop, a period that is not a multiple of the base step.
+/// Compiles `spec` with the blocks of `registry`, after loading into it the plugins the diagram
+/// and its subsystems name (load_plugins()). Throws DiagramError on any bad input: a plugin
+/// that cannot be loaded, unknown type, port or parameter, an input driven twice or not at
+/// all, a width mismatch, an algebraic loop, a period that is not a multiple of the base step.
 CompiledDiagram compile(const DiagramSpec& spec,
-                        const BlockRegistry& registry = BlockRegistry::instance());
+                        BlockRegistry& registry = BlockRegistry::instance());
 
 }  // namespace tandem

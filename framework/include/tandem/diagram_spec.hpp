@@ -11,14 +11,32 @@
 
 namespace tandem {
 
+struct DiagramSpec;
+
 /// One entry of `blocks:`. `parameters` is the block's map as written, `type:` included
-/// (`$name` references not yet resolved).
+/// (`$name` references not yet resolved). A block of type `subsystem` holds the diagram its
+/// `file:` names, loaded (one element; a vector because the type is recursive).
 struct BlockSpec {
   std::string name;
   std::string type;
   YAML::Node parameters;
   SourceLocation location;       ///< the block's name
   SourceLocation type_location;  ///< its `type:` value
+  std::vector<DiagramSpec> subsystem;
+};
+
+/// One entry of `plugins:`: a shared library of blocks, as written (relative to the diagram).
+struct PluginSpec {
+  std::string path;
+  SourceLocation location;
+};
+
+/// A port a subsystem exposes (`inputs:` or `outputs:`): its name and the inner block ports it
+/// stands for (an input may feed several; an output is one).
+struct ExposedPortSpec {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> targets;  ///< (block, port)
+  SourceLocation location;
 };
 
 /// One wire `"from.port -> to.port"`.
@@ -70,6 +88,9 @@ struct DiagramSpec {
   std::vector<BlockSpec> blocks;
   std::vector<WireSpec> wires;
   LogSpec log;
+  std::vector<PluginSpec> plugins;
+  std::vector<ExposedPortSpec> inputs;   ///< for a diagram used as a subsystem
+  std::vector<ExposedPortSpec> outputs;  ///< for a diagram used as a subsystem
 };
 
 }  // namespace tandem

@@ -54,6 +54,10 @@ class Simulator final : public ContinuousSystem {
   std::int64_t total_ticks() const { return total_ticks_; }
   /// Value of output `block.port`; throws DiagramError if there is no such output.
   Context::ConstVector signal(const std::string& block_port) const;
+  /// Current value of a logged signal.
+  Context::ConstVector value(const LoggedSignal& signal) const {
+    return {signals_.data() + signal.offset, signal.width};
+  }
   /// True if a block asked to end the run before its duration.
   bool stopped_early() const { return point_.stop_requested; }
   /// The results blocks report (Block::report), collected now. A name reported by two blocks

@@ -1,0 +1,71 @@
+#pragma once
+/// Sweeps: many runs of one diagram, each with its own `--set` overrides and seed, run in
+/// parallel and written one row per run to CSV. A sweep file names the base diagram and either
+/// a grid of parameter values, a list of runs, or a study (subjects x conditions x trials with
+/// per-subject parameters drawn from seeded distributions, conditions in a balanced Latin
+/// square). Same sweep file: same runs, same seeds, same rows, whatever the job count or shard.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tandem/diagram_spec.hpp"
+#include "tandem/report.hpp"
+
+namespace tandem {
+
+/// One run of a sweep.
+struct SweepRun {
+  int index = 0;           ///< 0-based position in the sweep; rows are written in this order
+  std::string name;        ///< e.g. "s03_WPRA_t2"
+  std::uint64_t seed = 0;  ///< given to the diagram parameter `seed_parameter`, if any
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< NAME, VALUE (YAML text)
+  std::map<std::string, std::string> labels;  ///< study bookkeeping: subject, condition, ...
+};
+
+/// A sweep file, expanded into its runs.
+struct SweepSpec {
+  std::string file;
+  std::string diagram;         ///< path of the base diagram (resolved against the sweep file)
+  std::string seed_parameter;  ///< diagram parameter that receives each run's seed ("" = none)
+  bool has_solver = false;
+  SolverSpec solver;  ///< replaces the diagram's solver when has_solver
+  std::vector<std::string> label_columns;
+  std::vector<SweepRun> runs;
+};
+
+/// Loads a sweep file. Errors are DiagramErrors with file:line:col.
+SweepSpec load_sweep(const std::string& path);
+
+/// The outcome of one run.
+struct SweepResult {
+  bool ok = false;
+  std::string error;
+  Report metrics;
+  double simulated_time = 0.0;  ///< s
+  double wall_time = 0.0;       ///< s
+};
+
+/// Runs one run of the sweep (loads, overrides, compiles, simulates without a log).
+/// Failures are returned, not thrown.
+SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run);
+
+/// Options of a sweep execution.
+struct SweepOptions {
+  int jobs = 1;
+  int shard = 1;   ///< K of --shard K/N (1-based)
+  int shards = 1;  ///< N
+  /// Called after each run (from the thread that finished it, serialised by the runner).
+  std::function<void(const SweepRun&, const SweepResult&, int done, int total)> on_done;
+};
+
+/// Runs the runs of `options`' shard on `jobs` threads and writes the CSV to `out`.
+/// Returns the number of failed runs.
+int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::string& out);
+
+/// Joins shard CSVs (same header) into one, rows in run order. Throws RuntimeFailure.
+void merge_sweep_csv(const std::vector<std::string>& inputs, const std::string& out);
+
+}  // namespace tandem

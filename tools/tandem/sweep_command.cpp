@@ -1,0 +1,76 @@
+#include "sweep_command.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include "tandem/error.hpp"
+#include "tandem/sweep.hpp"
+
+namespace {
+
+/// "12:34" for a number of seconds.
+std::string clock_text(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  return fmt::format("{}:{:02d}", s / 60, s % 60);
+}
+
+}  // namespace
+
+int sweep_command(const SweepCommandOptions& options) {
+  if (options.out.empty())
+    throw tandem::DiagramError({"tandem sweep", 0, 0}, "--out FILE.csv is required");
+  if (!options.merge.empty()) {
+    tandem::merge_sweep_csv(options.merge, options.out);
+    fmt::print("merged {} files into {}\n", options.merge.size(), options.out);
+    return 0;
+  }
+  if (options.sweep_file.empty())
+    throw tandem::DiagramError({"tandem sweep", 0, 0}, "give a sweep file, or --merge FILES");
+  const tandem::SweepSpec sweep = tandem::load_sweep(options.sweep_file);
+  tandem::SweepOptions run_options;
+  run_options.jobs =
+      options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (!options.shard.empty()) {
+    int k = 0, n = 0;
+    char extra = 0;
+    if (std::sscanf(options.shard.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 1 ||
+        k > n)
+      throw tandem::DiagramError({"--shard " + options.shard, 0, 0},
+                                 "expected K/N with 1 <= K <= N, e.g. --shard 2/8");
+    run_options.shard = k;
+    run_options.shards = n;
+  }
+  const bool terminal = isatty(STDOUT_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  run_options.on_done = [&](const tandem::SweepRun& run, const tandem::SweepResult& result,
+                            int done, int total) {
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double left = elapsed / done * (total - done);
+    if (terminal) {
+      const int width = 30, filled = width * done / total;
+      fmt::print("\r[{}{}] {}/{}  {} elapsed, {} left  ", std::string(filled, '#'),
+                 std::string(width - filled, ' '), done, total, clock_text(elapsed),
+                 clock_text(left));
+      if (done == total) fmt::print("\n");
+    } else {
+      fmt::print("run {}/{} {} {} ({:.2f} s){}\n", done, total, run.name,
+                 result.ok ? "ok" : "failed", result.wall_time,
+                 result.ok ? "" : ": " + result.error);
+    }
+    std::fflush(stdout);
+  };
+  const int failed = tandem::run_sweep(sweep, run_options, options.out);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int runs = 0;
+  for (const auto& run : sweep.runs)
+    runs += run.index % run_options.shards == run_options.shard - 1;
+  fmt::print("{}: {} runs, {} failed, {:.1f} s on {} jobs; rows in {}\n", options.sweep_file, runs,
+             failed, wall, run_options.jobs, options.out);
+  return failed == 0 ? 0 : 1;
+}

@@ -1,0 +1,18 @@
+#pragma once
+// `tandem sweep`: runs a sweep file, or merges shard CSVs.
+
+#include <string>
+#include <vector>
+
+/// Command-line options of `tandem sweep`.
+struct SweepCommandOptions {
+  std::string sweep_file;
+  std::string out;
+  int jobs = 0;                    ///< 0 = all cores
+  std::string shard;               ///< "K/N", or "" for the whole sweep
+  std::vector<std::string> merge;  ///< shard CSVs to merge instead of running
+};
+
+/// Runs the sweep (or the merge); prints progress to stdout. Returns the exit code:
+/// 0 when every run succeeded, 1 when some failed (their rows say why), 2 on bad input.
+int sweep_command(const SweepCommandOptions& options);
