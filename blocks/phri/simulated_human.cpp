@@ -16,20 +16,22 @@ namespace tandem::phri {
 ///
 /// The human sees the table as it was `reaction_delay` s ago, finds where it is on the course
 /// (the same course as the robot's plan) and wants its own grasp point to move along the course
-/// at its own preferred speed profile: f = K (x_1,d - x_1) + D (x_1,d' - x_1') + noise, with
-/// x_1,d the course point's grasp position (eq. 4) and x_1,d' its velocity at the human's speed.
-/// K and D are the human's arm impedance; the force is limited to `max_force` and passed
-/// through a first-order low-pass at `bandwidth`. During a disagreement episode (Poisson
-/// arrivals at `disagreement_rate`, lasting `disagreement_duration` x U(0.5, 1.5)) the human
-/// wants to stop: x_1,d' = 0, so it brakes the table against the plan.
-/// Determinism: the noise and the episodes come from a generator seeded with `seed` when the
-/// run is initialised; it lives in the block (as a mutable member, not in the context's
-/// doubles) and is reseeded by every initialize(), so the same seed gives the same run.
-/// Ports: inputs `pose`, `velocity` (3 each: the table); output `force` (2, N).
-/// Parameters: `parking` (as path_plan), `speed`, `acceleration`, `start_speed`, `dwell`,
-/// `tolerance` (the human's own speed profile, as path_plan), `reaction_delay` (s),
-/// `bandwidth` (Hz), `noise` (N, standard deviation of the filtered noise per axis),
-/// `stiffness` (N/m), `damping` (N s/m), `max_force` (N), `disagreement_rate` (1/s),
+/// at its own preferred speed profile: f = K (x_1,d - x_1)_across + D (x_1,d' - x_1') + noise,
+/// with x_1,d the course point's grasp position (eq. 4), x_1,d' its velocity at the human's
+/// speed, and (.)_across the component across the course. The intention (x_1,d, x_1,d') comes
+/// from the delayed percept; the impedance K, D acts on the hand as it is now, because the
+/// arm's stiffness and damping are mechanical and need no reaction time (a delayed stiffness
+/// would make the model oscillate, which people carrying a table do not). The force is limited
+/// to `max_force` and passed through a first-order low-pass at `bandwidth`. During a disagreement
+/// episode (Poisson arrivals at `disagreement_rate`, lasting `disagreement_duration` x U(0.5, 1.5))
+/// the human wants to stop: x_1,d' = 0, so it brakes the table against the plan. Determinism: the
+/// noise and the episodes come from a generator seeded with `seed` when the run is initialised; it
+/// lives in the block (as a mutable member, not in the context's doubles) and is reseeded by every
+/// initialize(), so the same seed gives the same run. Ports: inputs `pose`, `velocity` (3 each: the
+/// table); output `force` (2, N). Parameters: `parking` (as path_plan), `speed`, `acceleration`,
+/// `start_speed`, `dwell`, `tolerance` (the human's own speed profile, as path_plan),
+/// `reaction_delay` (s), `bandwidth` (Hz), `noise` (N, standard deviation of the filtered noise per
+/// axis), `stiffness` (N/m), `damping` (N s/m), `max_force` (N), `disagreement_rate` (1/s),
 /// `disagreement_duration` (s), `seed`, `rate` (Hz, the model's sampling rate), `grasp_human`.
 class SimulatedHuman final : public Block {
  public:
@@ -120,7 +122,6 @@ class SimulatedHuman final : public Block {
     state(kRingHead) = (head + 1) % slots;
     state(kRingFilled) = std::min(filled + 1, delay_ticks_);
     const Vector3 pose = state.segment<3>(kRing + 6 * slot);
-    const Vector3 velocity = state.segment<3>(kRing + 6 * slot + 3);
 
     auto progress = state.segment<CourseProgress::kSize>(kProgress);
     const auto reference =
@@ -135,13 +136,24 @@ class SimulatedHuman final : public Block {
     }
     const bool disagreeing = state(kEpisodeLeft) > 0.0;
 
+    // Intention from the delayed percept; the arm's impedance acts on the hand as it is now
+    // (muscle stiffness and damping need no reaction time). Only the error across the course
+    // is corrected by stiffness: along it, the human drives by speed, through the damping.
     const Vector2 target = grasp_position(reference.pose, grasp_);
     const Vector2 target_velocity =
         disagreeing ? Vector2::Zero()
                     : Vector2(grasp_velocity(reference.pose, reference.velocity, grasp_).tail<2>());
-    const Vector2 position = grasp_position(pose, grasp_);
-    const Vector2 grasp_rate = grasp_velocity(pose, velocity, grasp_).tail<2>();
-    Vector2 force = stiffness_ * (target - position) + damping_ * (target_velocity - grasp_rate);
+    const Vector3 now_pose = c.input(0);
+    const Vector3 now_velocity = c.input(1);
+    const Vector2 position = grasp_position(now_pose, grasp_);
+    const Vector2 grasp_rate = grasp_velocity(now_pose, now_velocity, grasp_).tail<2>();
+    Vector2 error = target - position;
+    const double speed = reference.velocity.tail<2>().norm();
+    if (speed > 1e-9) {
+      const Vector2 along = reference.velocity.tail<2>() / speed;
+      error -= error.dot(along) * along;
+    }
+    Vector2 force = stiffness_ * error + damping_ * (target_velocity - grasp_rate);
     force += white_noise_ * Vector2(gaussian(), gaussian());
     const double magnitude = force.norm();
     if (magnitude > max_force_) force *= max_force_ / magnitude;
