@@ -87,7 +87,7 @@ def figure12(course, grasp_human, grasp_robot, logs, out):
     """Figure 12: bird's-eye view of the 8 m x 8 m course. `course`: rows (x, y, phi) of the
     parking configurations (start, p1..p4, back to start); the table is drawn there as a
     1.7 m x 0.85 m rectangle with the human's (circle) and robot's (square) grasp points at
-    `grasp_human`, `grasp_robot` (x^C, y^C, m). `logs`: {label: log} of sample trials whose
+    `grasp_human`, `grasp_robot` (r_ic of eq. 4: from the grasp to the origin, x^C, y^C, m). `logs`: {label: log} of sample trials whose
     plan (`plan.pose[1..2]`, dotted, from the first log) and table path (`table.pose[1..2]`)
     are drawn. No obstacles are drawn."""
     fig, axis = plt.subplots(figsize=(5.5, 5.5))
@@ -96,8 +96,9 @@ def figure12(course, grasp_human, grasp_robot, logs, out):
         axis.add_patch(Polygon(pose_polygon(x, y, phi), closed=True, facecolor="0.9",
                                edgecolor="k", linewidth=0.8, zorder=3))
         for grasp, marker in ((grasp_human, "o"), (grasp_robot, "s")):
-            gx = x + math.cos(phi) * grasp[0] - math.sin(phi) * grasp[1]
-            gy = y + math.sin(phi) * grasp[0] + math.cos(phi) * grasp[1]
+            # r_ic points from the grasp to the table's origin (eq. 4): x_i = x_c - R r_ic.
+            gx = x - (math.cos(phi) * grasp[0] - math.sin(phi) * grasp[1])
+            gy = y - (math.sin(phi) * grasp[0] + math.cos(phi) * grasp[1])
             axis.plot(gx, gy, marker, color="k", markersize=5, zorder=4)
         axis.annotate("start" if i == 0 else f"p{i}", (x, y), xytext=(12, 0),
                       textcoords="offset points", va="center", fontweight="bold", zorder=5)
