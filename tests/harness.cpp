@@ -1,5 +1,10 @@
 #include "harness.hpp"
 
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
 
@@ -12,6 +17,27 @@ std::unique_ptr<Simulator> simulate(const std::string& yaml) {
       std::make_unique<Simulator>(compile(load_diagram_text(yaml, "test.yaml")), options);
   simulator->initialize();
   return simulator;
+}
+
+std::filesystem::path scratch_folder() {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tandem_tests" /
+                                    test->test_suite_name() / test->name();
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string write_scratch_file(const std::string& name, const std::string& text) {
+  const std::filesystem::path path = scratch_folder() / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
 }
 
 std::string compile_error(const std::string& yaml) {

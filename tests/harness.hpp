@@ -1,6 +1,7 @@
 #pragma once
 /// Test helpers: a diagram from YAML text, compiled and ready to step.
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -11,6 +12,16 @@ namespace tandem::testing {
 /// Loads `yaml` (as file "test.yaml"), compiles it and returns an initialized simulator that
 /// writes no log file.
 std::unique_ptr<Simulator> simulate(const std::string& yaml);
+
+/// A folder of the running test's own, under the temp directory and named after the suite and
+/// the test: ctest runs tests in parallel processes, so no two tests share a file.
+std::filesystem::path scratch_folder();
+
+/// Writes `text` to file `name` in scratch_folder() and returns its path.
+std::string write_scratch_file(const std::string& name, const std::string& text);
+
+/// The whole content of a file, byte for byte ("" if it cannot be read).
+std::string read_file(const std::string& path);
 
 /// The DiagramError message (with location) that compiling `yaml` throws, or "" if none.
 std::string compile_error(const std::string& yaml);

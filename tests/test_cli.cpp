@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "harness.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -17,35 +19,14 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-/// A folder of this test's own: ctest runs tests in parallel processes.
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / "tandem_cli_test" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
-}
-
 Result tandem(const std::string& arguments) {
-  const fs::path dir = scratch();
+  const fs::path dir = tandem::testing::scratch_folder();
   const std::string command = "cd " + dir.string() + " && " + TANDEM_BINARY + " " + arguments +
                               " >" + (dir / "out.txt").string() + " 2>" +
                               (dir / "err.txt").string();
   const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out.txt"),
-          slurp(dir / "err.txt")};
-}
-
-std::string write_diagram(const std::string& name, const std::string& text) {
-  const fs::path path = scratch() / name;
-  std::ofstream(path) << text;
-  return path.string();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, tandem::testing::read_file(dir / "out.txt"),
+          tandem::testing::read_file(dir / "err.txt")};
 }
 
 const std::string kExample =
@@ -56,10 +37,11 @@ TEST(Cli, RunPrintsSummaryWritesLogAndJson) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("2000 steps"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("real-time factor"), std::string::npos) << r.out;
-  const std::string csv = slurp(scratch() / "cli.csv");
+  const std::string csv = tandem::testing::read_file(tandem::testing::scratch_folder() / "cli.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,x.y,v.y");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2002);
-  const std::string json = slurp(scratch() / "cli.json");
+  const std::string json =
+      tandem::testing::read_file(tandem::testing::scratch_folder() / "cli.json");
   EXPECT_NE(json.find("\"steps\": 2000"), std::string::npos) << json;
   EXPECT_NE(json.find("\"realtime_factor\": "), std::string::npos) << json;
 }
@@ -71,14 +53,16 @@ TEST(Cli, SetOverridesADiagramParameter) {
   EXPECT_EQ(soft.code, 0);
   EXPECT_EQ(stiff.code, 0);
   auto final_values = [](const std::string& json) { return json.substr(json.find("\"final\"")); };
-  const std::string soft_final = final_values(slurp(scratch() / "soft.json"));
-  const std::string stiff_final = final_values(slurp(scratch() / "stiff.json"));
+  const std::string soft_final =
+      final_values(tandem::testing::read_file(tandem::testing::scratch_folder() / "soft.json"));
+  const std::string stiff_final =
+      final_values(tandem::testing::read_file(tandem::testing::scratch_folder() / "stiff.json"));
   EXPECT_NE(soft_final.find("x.y"), std::string::npos) << soft_final;
   EXPECT_NE(soft_final, stiff_final);
 }
 
 TEST(Cli, BadDiagramExitsWithTwoAndALocatedMessage) {
-  const std::string path = write_diagram("bad_port.yaml", R"Y(blocks:
+  const std::string path = tandem::testing::write_scratch_file("bad_port.yaml", R"Y(blocks:
   src: {type: constant, value: 1}
   g: {type: gain, k: 2}
 wires:
@@ -106,7 +90,7 @@ TEST(Cli, BadArgumentsExitWithTwo) {
 }
 
 TEST(Cli, FailureWhileRunningExitsWithOne) {
-  const std::string path = write_diagram("blowup.yaml", R"Y(duration: 1
+  const std::string path = tandem::testing::write_scratch_file("blowup.yaml", R"Y(duration: 1
 blocks:
   clock: {type: clock}
   e: {type: expression, expr: "sqrt(0.25 - u1)"}
@@ -118,7 +102,8 @@ log: {file: blowup.csv, signals: [e.y]}
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find(path + ": error: non-finite signal e.y"), std::string::npos) << r.err;
   // The rows before the failure (t = 0 .. 0.25 s) are in the log.
-  const std::string csv = slurp(scratch() / "blowup.csv");
+  const std::string csv =
+      tandem::testing::read_file(tandem::testing::scratch_folder() / "blowup.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 252);
 }
 
@@ -136,13 +121,15 @@ TEST(Cli, CheckPrintsTheExecutionOrderAndRates) {
 TEST(Cli, GraphIsValidDotThatGraphvizRenders) {
   const Result r = tandem("graph " + kExample + " -o msd.dot");
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string dot = slurp(scratch() / "msd.dot");
+  const std::string dot = tandem::testing::read_file(tandem::testing::scratch_folder() / "msd.dot");
   EXPECT_NE(dot.find("\"x\":\"out_y\" -> \"spring\":\"in_u\""), std::string::npos) << dot;
   if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz not installed";
-  const std::string command =
-      "dot -Tsvg " + (scratch() / "msd.dot").string() + " -o " + (scratch() / "msd.svg").string();
+  const std::string command = "dot -Tsvg " +
+                              (tandem::testing::scratch_folder() / "msd.dot").string() + " -o " +
+                              (tandem::testing::scratch_folder() / "msd.svg").string();
   ASSERT_EQ(std::system(command.c_str()), 0);
-  EXPECT_NE(slurp(scratch() / "msd.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(tandem::testing::read_file(tandem::testing::scratch_folder() / "msd.svg").find("<svg"),
+            std::string::npos);
 }
 
 TEST(Cli, BlocksListsEveryTypeWithPortsAndParameters) {

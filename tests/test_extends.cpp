@@ -15,19 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path folder() {
-  const fs::path dir = fs::temp_directory_path() / "tandem_extends_test" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const fs::path path = folder() / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 const char* kBase = R"(name: base
 duration: 1
 parameters: {choice: 0, level: 2.0}
@@ -41,8 +28,8 @@ wires:
 )";
 
 TEST(Extends, TakesTheWiringAndOverridesParametersAndSettings) {
-  write("base.yaml", kBase);
-  const std::string path = write("variant.yaml", R"(extends: base.yaml
+  testing::write_scratch_file("base.yaml", kBase);
+  const std::string path = testing::write_scratch_file("variant.yaml", R"(extends: base.yaml
 name: variant
 duration: 3
 parameters: {choice: 1}
@@ -56,14 +43,16 @@ parameters: {choice: 1}
   sim.initialize();
   EXPECT_EQ(sim.signal("pick.y")(0), 7.0);
   // The base alone picks its first input.
-  Simulator base(compile(load_diagram_file((folder() / "base.yaml").string())), options);
+  Simulator base(compile(load_diagram_file((testing::scratch_folder() / "base.yaml").string())),
+                 options);
   base.initialize();
   EXPECT_EQ(base.signal("pick.y")(0), 2.0);
 }
 
 TEST(Extends, UnknownParameterIsLocatedInTheExtendingFile) {
-  write("base.yaml", kBase);
-  const std::string path = write("variant.yaml", "extends: base.yaml\nparameters: {chioce: 1}\n");
+  testing::write_scratch_file("base.yaml", kBase);
+  const std::string path =
+      testing::write_scratch_file("variant.yaml", "extends: base.yaml\nparameters: {chioce: 1}\n");
   try {
     load_diagram_file(path);
     FAIL();
@@ -75,8 +64,9 @@ TEST(Extends, UnknownParameterIsLocatedInTheExtendingFile) {
 }
 
 TEST(Extends, BlocksCannotBeAddedByAnExtension) {
-  write("base.yaml", kBase);
-  const std::string path = write("variant.yaml", "extends: base.yaml\nblocks: {}\n");
+  testing::write_scratch_file("base.yaml", kBase);
+  const std::string path =
+      testing::write_scratch_file("variant.yaml", "extends: base.yaml\nblocks: {}\n");
   try {
     load_diagram_file(path);
     FAIL();
@@ -89,8 +79,8 @@ TEST(Extends, BlocksCannotBeAddedByAnExtension) {
 }
 
 TEST(Extends, ACycleNamesTheChainOfFiles) {
-  const std::string a = write("a.yaml", "extends: b.yaml\n");
-  const std::string b = write("b.yaml", "extends: a.yaml\n");
+  const std::string a = testing::write_scratch_file("a.yaml", "extends: b.yaml\n");
+  const std::string b = testing::write_scratch_file("b.yaml", "extends: a.yaml\n");
   try {
     load_diagram_file(a);
     FAIL();
@@ -104,7 +94,7 @@ TEST(Extends, ACycleNamesTheChainOfFiles) {
 }
 
 TEST(Extends, MissingBaseFile) {
-  const std::string path = write("variant.yaml", "extends: nowhere.yaml\n");
+  const std::string path = testing::write_scratch_file("variant.yaml", "extends: nowhere.yaml\n");
   try {
     load_diagram_file(path);
     FAIL();

@@ -60,8 +60,8 @@ TEST_P(Figure8, CompletesTheCourseNearThePathWithTheArmInItsWorkspace) {
   EXPECT_LT(run.max_reach_x, 0.95);
   EXPECT_LT(run.max_abs_reach_y, 0.45);
   // The measures are there and physical.
-  for (const char* name : {"completion_time", "human_mean_force", "robot_mean_force",
-                           "human_work", "robot_work", "table_work", "adi"}) {
+  for (const char* name : {"completion_time", "human_mean_force", "robot_mean_force", "human_work",
+                           "robot_work", "table_work", "adi"}) {
     ASSERT_EQ(run.metrics.count(name), 1u) << name;
     EXPECT_GT(run.metrics.at(name)[0], 0.0) << name;
     EXPECT_TRUE(std::isfinite(run.metrics.at(name)[0])) << name;

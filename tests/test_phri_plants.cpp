@@ -64,8 +64,8 @@ TEST(PhriWristSensor, SpringDamperBetweenGripperAndGrasp) {
   // Table at phi = 0.5 rad; its robot grasp (r_2c = (0, -0.9)) is at p_c + R (0, 0.9).
   const double phi = 0.5;
   const double gx = 1.0 - std::sin(phi) * 0.9, gy = 2.0 + std::cos(phi) * 0.9;
-  auto sim = simulate("blocks:\n  gripper: {type: constant, value: [0.52, " +
-                      num(gx + 0.001) + ", " + num(gy - 0.002) + R"(]}
+  auto sim = simulate("blocks:\n  gripper: {type: constant, value: [0.52, " + num(gx + 0.001) +
+                      ", " + num(gy - 0.002) + R"(]}
   gripper_rate: {type: constant, value: [0, 0.1, 0]}
   table_pose: {type: constant, value: [0.5, 1.0, 2.0]}
   table_rate: {type: constant, value: [0, 0, 0]}
@@ -117,13 +117,15 @@ TEST(PhriMobileManipulator, CommandOutsideTheWorkspaceIsClampedToItsBox) {
 TEST(PhriMobileManipulator, BaseFollowsItsVelocityCommandInTheRobotFrame) {
   std::string yaml = kManipulator;
   yaml.replace(yaml.find("base_x0: [0, 2.5, 1.0]"), 22, "base_x0: [1.5707963267948966, 2.5, 1.0]");
-  yaml.replace(yaml.find("  - zero3.y -> robot.base_command"), 33, "  - forward.y -> robot.base_command");
+  yaml.replace(yaml.find("  - zero3.y -> robot.base_command"), 33,
+               "  - forward.y -> robot.base_command");
   yaml.replace(yaml.find("  robot:"), 0, "  forward: {type: constant, value: [0, 0.2, 0]}\n");
   auto sim = simulate(yaml);
   sim->advance_to(2.0);
   // Heading pi/2: forward in R is +y in I. First-order lag of 0.1 s on the velocity.
   const double tau = 0.1, t = 2.0;
-  EXPECT_NEAR(sim->signal("robot.base_pose")(2), 1.0 + 0.2 * (t - tau * (1 - std::exp(-t / tau))), 1e-6);
+  EXPECT_NEAR(sim->signal("robot.base_pose")(2), 1.0 + 0.2 * (t - tau * (1 - std::exp(-t / tau))),
+              1e-6);
   EXPECT_NEAR(sim->signal("robot.base_pose")(1), 2.5, 1e-9);
 }
 
@@ -132,18 +134,19 @@ TEST(PhriBaseFollower, ThreePLawsOfEquation22) {
   const double th = 0.3;
   const double gx = 1 + std::cos(th) * 0.7 - std::sin(th) * 0.1;
   const double gy = 2 + std::sin(th) * 0.7 + std::cos(th) * 0.1;
-  auto sim = simulate("blocks:\n  base: {type: constant, value: [0.3, 1, 2]}\n"
-                      "  gripper: {type: constant, value: [0.5, " + num(gx) + ", " +
-                      num(gy) + R"(]}
+  auto sim = simulate(
+      "blocks:\n  base: {type: constant, value: [0.3, 1, 2]}\n"
+      "  gripper: {type: constant, value: [0.5, " +
+      num(gx) + ", " + num(gy) + R"(]}
   follower: {type: base_follower, gains: [1, 2, 3], reach: [0.6, 0.0]}
 wires:
   - base.y -> follower.base_pose
   - gripper.y -> follower.gripper_pose
 )");
   const auto command = sim->signal("follower.command");
-  EXPECT_NEAR(command(0), 1 * 0.2, 1e-6);        // K_hdg e_hdg
+  EXPECT_NEAR(command(0), 1 * 0.2, 1e-6);          // K_hdg e_hdg
   EXPECT_NEAR(command(1), 2 * (0.7 - 0.6), 1e-6);  // K_dst e_dst
-  EXPECT_NEAR(command(2), 3 * 0.1, 1e-6);        // K_tng e_tng
+  EXPECT_NEAR(command(2), 3 * 0.1, 1e-6);          // K_tng e_tng
 }
 
 const char* kStraightCourse = R"(

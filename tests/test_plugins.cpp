@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "harness.hpp"
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/plugin.hpp"
@@ -27,24 +28,10 @@ fs::path plugin(const std::string& name) {
   return kPluginDir / ("libtandem_test_plugin_" + name + ".so");
 }
 
-/// A folder of this test's own: ctest runs tests in parallel processes.
-fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / "tandem_plugin_test" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const fs::path path = scratch() / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
-
 /// A diagram whose line 2, column 5 is the one plugin entry `entry`, with a test_scale block
 /// (k = 3) driven by a constant 2.
 std::string scale_diagram(const std::string& name, const std::string& entry) {
-  return write(name, "plugins:\n  - " + entry + R"(
+  return testing::write_scratch_file(name, "plugins:\n  - " + entry + R"(
 duration: 0.01
 blocks:
   c: {type: constant, value: 2}
@@ -94,7 +81,7 @@ class ScopedEnvironment {
 };
 
 TEST(Plugins, ADiagramRunsABlockOfItsPluginRelativeToTheDiagramFile) {
-  const std::string entry = fs::relative(plugin("scale"), scratch()).string();
+  const std::string entry = fs::relative(plugin("scale"), testing::scratch_folder()).string();
   ASSERT_EQ(entry.substr(0, 3), "../");
   BlockRegistry registry = BlockRegistry::instance();  // a copy: built-in blocks only
   ASSERT_EQ(registry.find("test_scale"), nullptr);
@@ -129,13 +116,13 @@ TEST(Plugins, AreFoundThroughTandemPluginPathWithOrWithoutLibAndSo) {
 }
 
 TEST(Plugins, OfSubsystemsAreLoadedToo) {
-  write("inner.yaml", "plugins: [" + plugin("scale").string() + R"(]
+  testing::write_scratch_file("inner.yaml", "plugins: [" + plugin("scale").string() + R"(]
 blocks:
   s: {type: test_scale}
 inputs: {u: s.u}
 outputs: {y: s.y}
 )");
-  const std::string outer = write("outer.yaml", R"(blocks:
+  const std::string outer = testing::write_scratch_file("outer.yaml", R"(blocks:
   c: {type: constant, value: 2}
   sub: {type: subsystem, file: inner.yaml}
 wires:
@@ -155,20 +142,21 @@ TEST(Plugins, AMissingFileIsALocatedError) {
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.where().column, 5);
   EXPECT_EQ(e.message(), "cannot find plugin 'no_such_plugin.so' (looked for " +
-                             (scratch() / "no_such_plugin.so").string() +
+                             (testing::scratch_folder() / "no_such_plugin.so").string() +
                              ", /nonexistent/no_such_plugin.so)");
   EXPECT_EQ(std::string(e.what()).rfind(path + ":2:5: error: cannot find plugin", 0), 0u)
       << e.what();
 }
 
 TEST(Plugins, AFileThatIsNotASharedLibraryIsALocatedErrorWithDlerrorsText) {
-  write("fake.so", "not an ELF file\n");
+  testing::write_scratch_file("fake.so", "not an ELF file\n");
   const std::string path = scale_diagram("d.yaml", "fake.so");
   BlockRegistry registry = BlockRegistry::instance();
   const DiagramError e = compile_failure(path, registry);
   EXPECT_EQ(e.where().line, 2);
   EXPECT_EQ(e.where().column, 5);
-  const std::string prefix = "cannot open plugin 'fake.so': " + (scratch() / "fake.so").string();
+  const std::string prefix =
+      "cannot open plugin 'fake.so': " + (testing::scratch_folder() / "fake.so").string();
   EXPECT_EQ(e.message().substr(0, prefix.size()), prefix) << e.message();
 }
 
@@ -216,8 +204,9 @@ TEST(Plugins, ATypeThatIsBuiltInIsRefusedAndNothingOfThePluginIsRegistered) {
 }
 
 TEST(Plugins, TwoPluginsRegisteringTheSameTypeAreRefused) {
-  const std::string path = write("d.yaml", "plugins:\n  - " + plugin("scale").string() + "\n  - " +
-                                               plugin("scale_twin").string() + R"(
+  const std::string path =
+      testing::write_scratch_file("d.yaml", "plugins:\n  - " + plugin("scale").string() + "\n  - " +
+                                                plugin("scale_twin").string() + R"(
 blocks:
   s: {type: constant, value: 1}
 )");
@@ -248,9 +237,10 @@ TEST(Plugins, RegisterBlockAddsAClassUnderItsTypeName) {
 /// The command line maps a plugin error to exit code 2 and prints it located.
 TEST(Plugins, TheCommandLineRunsAPluginsBlockAndExitsWithTwoOnAPluginError) {
   const auto run = [](const std::string& arguments, std::string& err) {
-    const fs::path err_file = scratch() / "err.txt";
+    const fs::path err_file = testing::scratch_folder() / "err.txt";
     const std::string command = std::string(TANDEM_BINARY) + " " + arguments + " >" +
-                                (scratch() / "out.txt").string() + " 2>" + err_file.string();
+                                (testing::scratch_folder() / "out.txt").string() + " 2>" +
+                                err_file.string();
     const int status = std::system(command.c_str());
     std::stringstream text;
     text << std::ifstream(err_file).rdbuf();

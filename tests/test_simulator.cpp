@@ -15,13 +15,6 @@
 namespace tandem {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 const std::string kMsdPath =
     std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/mass_spring_damper.yaml";
 
@@ -148,7 +141,7 @@ TEST(Determinism, SameDiagramGivesSameBytes) {
     options.log_file = (dir / "run.csv").string();
     Simulator sim(compile(load_diagram_file(kMsdPath)), options);
     sim.run();
-    *out = read_file(options.log_file);
+    *out = testing::read_file(options.log_file);
   }
   EXPECT_GT(first.size(), 100000u);
   EXPECT_EQ(first, second);
@@ -176,7 +169,7 @@ log: {file: )Y" + path + R"Y(, signals: [blowup.y]}
     EXPECT_NE(std::string(failure.what()).find("t = 0.5"), std::string::npos) << failure.what();
   }
   // Header plus the rows for t = 0 .. 0.499 s.
-  const std::string log = read_file(path);
+  const std::string log = testing::read_file(path);
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 501);
 }
 

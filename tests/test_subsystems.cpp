@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "harness.hpp"
 #include "tandem/compiler.hpp"
 #include "tandem/graph_writer.hpp"
 #include "tandem/loader.hpp"
@@ -15,19 +16,6 @@ namespace tandem {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path folder() {
-  const fs::path dir = fs::temp_directory_path() / "tandem_subsystem_test" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const fs::path path = folder() / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
 
 /// y = gain * u + offset, as a subsystem.
 const char* kAffine = R"(name: affine
@@ -68,8 +56,8 @@ wires:
 )";
 
 TEST(Subsystem, InstancesAreFlattenedWithFullNamesAndTheirOwnParameters) {
-  write("affine.yaml", kAffine);
-  const std::string outer = write("outer.yaml", kTwoInstances);
+  testing::write_scratch_file("affine.yaml", kAffine);
+  const std::string outer = testing::write_scratch_file("outer.yaml", kTwoInstances);
   auto sim = simulate_file(outer);
   // first: 3 * 1 + 0.5 = 3.5; second: 2 * 3.5 - 1 = 6.
   EXPECT_DOUBLE_EQ(sim->signal("first.add.y")(0), 3.5);
@@ -81,8 +69,8 @@ TEST(Subsystem, InstancesAreFlattenedWithFullNamesAndTheirOwnParameters) {
 }
 
 TEST(Subsystem, SetReachesParametersPassedInAndBlocksInside) {
-  write("affine.yaml", kAffine);
-  const std::string outer = write("outer.yaml", kTwoInstances);
+  testing::write_scratch_file("affine.yaml", kAffine);
+  const std::string outer = testing::write_scratch_file("outer.yaml", kTwoInstances);
   // A parameter passed to the subsystem, and a block parameter inside the other instance.
   auto sim = simulate_file(outer, {"first.offset=1.5", "second.scale.k=10"});
   EXPECT_DOUBLE_EQ(sim->signal("first.add.y")(0), 4.5);
@@ -90,14 +78,14 @@ TEST(Subsystem, SetReachesParametersPassedInAndBlocksInside) {
 }
 
 TEST(Subsystem, NestsToAnyDepthPassingParametersDown) {
-  write("affine.yaml", kAffine);
-  write("middle.yaml", R"(parameters: {inner_gain: 1.0}
+  testing::write_scratch_file("affine.yaml", kAffine);
+  testing::write_scratch_file("middle.yaml", R"(parameters: {inner_gain: 1.0}
 blocks:
   core: {type: subsystem, file: affine.yaml, gain: $inner_gain, offset: 0}
 inputs: {u: core.u}
 outputs: {y: core.y}
 )");
-  const std::string top = write("top.yaml", R"(blocks:
+  const std::string top = testing::write_scratch_file("top.yaml", R"(blocks:
   src: {type: constant, value: 2.0}
   m: {type: subsystem, file: middle.yaml, inner_gain: 4.0}
 wires:
@@ -114,8 +102,10 @@ log: {signals: [m.y, m.core.scale.y]}
 }
 
 TEST(Subsystem, IncludeCycleNamesTheChainOfFiles) {
-  const std::string a = write("a.yaml", "blocks:\n  inner: {type: subsystem, file: b.yaml}\n");
-  const std::string b = write("b.yaml", "blocks:\n  inner: {type: subsystem, file: a.yaml}\n");
+  const std::string a =
+      testing::write_scratch_file("a.yaml", "blocks:\n  inner: {type: subsystem, file: b.yaml}\n");
+  const std::string b =
+      testing::write_scratch_file("b.yaml", "blocks:\n  inner: {type: subsystem, file: a.yaml}\n");
   try {
     load_diagram_file(a);
     FAIL();
@@ -128,10 +118,10 @@ TEST(Subsystem, IncludeCycleNamesTheChainOfFiles) {
 }
 
 TEST(Subsystem, ErrorInsideNamesTheInnerFileAndThePathThatLedThere) {
-  const std::string inner =
-      write("affine.yaml",
-            std::string(kAffine).replace(std::string(kAffine).find("k: $gain"), 8, "k: fast"));
-  const std::string outer = write("outer.yaml", kTwoInstances);
+  const std::string inner = testing::write_scratch_file(
+      "affine.yaml",
+      std::string(kAffine).replace(std::string(kAffine).find("k: $gain"), 8, "k: fast"));
+  const std::string outer = testing::write_scratch_file("outer.yaml", kTwoInstances);
   try {
     compile(load_diagram_file(outer));
     FAIL();
@@ -145,8 +135,8 @@ TEST(Subsystem, ErrorInsideNamesTheInnerFileAndThePathThatLedThere) {
 }
 
 TEST(Subsystem, UnknownExposedPortIsReportedAtTheWire) {
-  write("affine.yaml", kAffine);
-  const std::string outer = write("outer.yaml", R"(blocks:
+  testing::write_scratch_file("affine.yaml", kAffine);
+  const std::string outer = testing::write_scratch_file("outer.yaml", R"(blocks:
   src: {type: constant, value: 1.0}
   f: {type: subsystem, file: affine.yaml}
 wires:
@@ -165,8 +155,8 @@ wires:
 }
 
 TEST(Subsystem, ParameterTheSubsystemDoesNotHave) {
-  write("affine.yaml", kAffine);
-  const std::string outer = write("outer.yaml", R"(blocks:
+  testing::write_scratch_file("affine.yaml", kAffine);
+  const std::string outer = testing::write_scratch_file("outer.yaml", R"(blocks:
   src: {type: constant, value: 1.0}
   f: {type: subsystem, file: affine.yaml, gian: 2}
 wires:
@@ -185,8 +175,8 @@ wires:
 }
 
 TEST(Subsystem, MissingFile) {
-  const std::string outer =
-      write("outer.yaml", "blocks:\n  f: {type: subsystem, file: none.yaml}\n");
+  const std::string outer = testing::write_scratch_file(
+      "outer.yaml", "blocks:\n  f: {type: subsystem, file: none.yaml}\n");
   try {
     load_diagram_file(outer);
     FAIL();
@@ -199,8 +189,8 @@ TEST(Subsystem, MissingFile) {
 }
 
 TEST(Subsystem, GraphDrawsSubsystemsAsClusters) {
-  write("affine.yaml", kAffine);
-  const std::string outer = write("outer.yaml", kTwoInstances);
+  testing::write_scratch_file("affine.yaml", kAffine);
+  const std::string outer = testing::write_scratch_file("outer.yaml", kTwoInstances);
   const std::string dot = to_dot(compile(load_diagram_file(outer)));
   EXPECT_NE(dot.find("subgraph \"cluster_first\""), std::string::npos) << dot;
   EXPECT_NE(dot.find("\"first.add\":\"out_y\" -> \"second.scale\":\"in_u\""), std::string::npos)

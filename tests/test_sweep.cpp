@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "harness.hpp"
 #include "tandem/sweep.hpp"
 
 namespace tandem {
@@ -15,31 +16,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path folder() {
-  const fs::path dir = fs::temp_directory_path() / "tandem_sweep_test" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const fs::path path = folder() / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
 const std::string kMsd =
     std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/mass_spring_damper.yaml";
 
 std::string grid_sweep() {
-  return write("grid.yaml", "diagram: " + kMsd + R"(
+  return testing::write_scratch_file("grid.yaml", "diagram: " + kMsd + R"(
 grid: {k: [20, 50, 80], c: [0.5, 2.0]}
 )");
 }
@@ -49,7 +30,7 @@ std::string run(const SweepSpec& sweep, int jobs, int shard, int shards, const s
   options.jobs = jobs;
   options.shard = shard;
   options.shards = shards;
-  const std::string path = (folder() / out).string();
+  const std::string path = (testing::scratch_folder() / out).string();
   run_sweep(sweep, options, path);
   return path;
 }
@@ -65,21 +46,21 @@ TEST(Sweep, GridExpandsToTheCartesianProductLastAxisFastest) {
 
 TEST(Sweep, SameRowsWhateverTheJobCountOrSharding) {
   const SweepSpec sweep = load_sweep(grid_sweep());
-  const std::string one = slurp(run(sweep, 1, 1, 1, "jobs1.csv"));
-  const std::string two = slurp(run(sweep, 2, 1, 1, "jobs2.csv"));
+  const std::string one = testing::read_file(run(sweep, 1, 1, 1, "jobs1.csv"));
+  const std::string two = testing::read_file(run(sweep, 2, 1, 1, "jobs2.csv"));
   EXPECT_EQ(one, two);
   const std::string a = run(sweep, 2, 1, 2, "shard1.csv");
   const std::string b = run(sweep, 1, 2, 2, "shard2.csv");
-  const std::string merged = (folder() / "merged.csv").string();
+  const std::string merged = (testing::scratch_folder() / "merged.csv").string();
   merge_sweep_csv({b, a}, merged);
-  EXPECT_EQ(slurp(merged), one);
+  EXPECT_EQ(testing::read_file(merged), one);
   // Rows differ with the parameters: the final displacement is F / k after the transient.
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 7);
   EXPECT_NE(one.find("run,name,seed,status,error,simulated_time,k,c\n"), std::string::npos) << one;
 }
 
 TEST(Sweep, AFailedRunIsRecordedAndTheSweepGoesOn) {
-  const std::string path = write("runs.yaml", "diagram: " + kMsd + R"(
+  const std::string path = testing::write_scratch_file("runs.yaml", "diagram: " + kMsd + R"(
 runs:
   - {name: good, set: {k: 60}}
   - {name: typo, set: {kk: 60}}
@@ -88,9 +69,9 @@ runs:
   const SweepSpec sweep = load_sweep(path);
   SweepOptions options;
   options.jobs = 2;
-  const std::string out = (folder() / "runs.csv").string();
+  const std::string out = (testing::scratch_folder() / "runs.csv").string();
   EXPECT_EQ(run_sweep(sweep, options, out), 1);
-  std::istringstream rows(slurp(out));
+  std::istringstream rows(testing::read_file(out));
   std::string header, good, typo, also_good;
   std::getline(rows, header);
   std::getline(rows, good);
@@ -128,7 +109,8 @@ TEST(Sweep, StudyIsSubjectsTimesConditionsTimesTrialsInABalancedLatinSquare) {
 }
 
 TEST(Sweep, BadSweepFileIsLocated) {
-  const std::string path = write("bad.yaml", "diagram: " + kMsd + "\ngird: {k: [1]}\n");
+  const std::string path =
+      testing::write_scratch_file("bad.yaml", "diagram: " + kMsd + "\ngird: {k: [1]}\n");
   try {
     load_sweep(path);
     FAIL();
