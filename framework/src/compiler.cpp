@@ -96,7 +96,10 @@ class Compiler {
 
   /// Where a parameter value was written: the value, else its key, else the block.
   static SourceLocation value_location(const std::string& file, const YAML::const_iterator& it,
-                                       const SourceLocation& block) {
+                                       const BlockSpec& spec) {
+    const SourceLocation& block = spec.location;
+    const auto set = spec.overridden.find(it->first.Scalar());
+    if (set != spec.overridden.end()) return set->second;
     SourceLocation where = location_of(file, it->second);
     if (where.line == 0) where = location_of(file, it->first);
     if (where.line == 0) where = block;
@@ -122,13 +125,14 @@ class Compiler {
       for (auto it = block.parameters.begin(); it != block.parameters.end(); ++it) {
         const std::string key = it->first.Scalar();
         if (key == "type" || key == "file") continue;
-        const SourceLocation where = value_location(spec.file, it, block.location);
+        const SourceLocation where = value_location(spec.file, it, block);
         auto target = std::find_if(inner_scope.begin(), inner_scope.end(),
                                    [&](const auto& p) { return p.name == key; });
         if (target == inner_scope.end())
-          throw DiagramError(location_of(spec.file, it->first),
-                             "subsystem '" + prefix + block.name + "' (" + inner.file +
-                                 ") has no parameter '" + key + "'" + did_you_mean(key, names));
+          throw DiagramError(
+              block.overridden.count(key) ? where : location_of(spec.file, it->first),
+              "subsystem '" + prefix + block.name + "' (" + inner.file + ") has no parameter '" +
+                  key + "'" + did_you_mean(key, names));
         target->value = resolve_references(it->second, where, *scope);
         target->location = where;
       }
@@ -235,10 +239,11 @@ class Compiler {
     for (auto it = block_spec.parameters.begin(); it != block_spec.parameters.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (key == "type") continue;
-      const SourceLocation where = value_location(file, it, block_spec.location);
+      const SourceLocation where = value_location(file, it, block_spec);
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
         const SourceLocation key_location = location_of(file, it->first);
-        throw DiagramError(key_location.line ? key_location : where,
+        const bool from_file = key_location.line > 0 && block_spec.overridden.count(key) == 0;
+        throw DiagramError(from_file ? key_location : where,
                            "block '" + block_spec.name + "' (" + block_spec.type +
                                ") has no parameter '" + key + "'" + did_you_mean(key, allowed));
       }

@@ -378,6 +378,7 @@ void set_value(DiagramSpec& spec, const std::string& name, const YAML::Node& val
     for (auto& parameter : spec.parameters) {
       if (parameter.name == name) {
         parameter.value = value;
+        parameter.location = where;
         return;
       }
       names.push_back(parameter.name);
@@ -399,6 +400,7 @@ void set_value(DiagramSpec& spec, const std::string& name, const YAML::Node& val
       return set_value(block.subsystem.front(), rest, value, where);
     if (rest == "type") throw DiagramError(where, "a block's type cannot be overridden");
     block.parameters[rest] = value;
+    block.overridden[rest] = where;
     return;
   }
   throw DiagramError(where, "the diagram " + spec.file + " has no block '" + block_name + "'" +

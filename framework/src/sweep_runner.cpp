@@ -156,7 +156,7 @@ void merge_sweep_csv(const std::vector<std::string>& inputs, const std::string& 
   std::vector<std::pair<long, std::string>> rows;
   for (const auto& input : inputs) {
     std::ifstream in(input, std::ios::binary);
-    if (!in) throw RuntimeFailure("cannot open '" + input + "'");
+    if (!in) throw DiagramError({input, 0, 0}, "cannot open the shard CSV");
     std::string first;
     std::getline(in, first);
     if (header.empty()) header = first;

@@ -243,10 +243,12 @@ int main(int argc, char** argv) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   } catch (const tandem::RuntimeFailure& e) {
-    std::cerr << diagram.path << ": error: " << e.what() << "\n";
+    std::cerr << (diagram.path.empty() ? std::string("tandem") : diagram.path)
+              << ": error: " << e.what() << "\n";
     return kExitRunFailure;
   } catch (const std::exception& e) {
-    std::cerr << diagram.path << ": error: " << e.what() << "\n";
+    std::cerr << (diagram.path.empty() ? std::string("tandem") : diagram.path)
+              << ": error: " << e.what() << "\n";
     return kExitRunFailure;
   }
   return 0;

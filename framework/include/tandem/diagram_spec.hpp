@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +24,8 @@ struct BlockSpec {
   SourceLocation location;       ///< the block's name
   SourceLocation type_location;  ///< its `type:` value
   std::vector<DiagramSpec> subsystem;
+  /// Parameters set by `--set`, and the override that set each (for messages).
+  std::map<std::string, SourceLocation> overridden;
 };
 
 /// One entry of `plugins:`: a shared library of blocks, as written (relative to the diagram).
