@@ -75,6 +75,17 @@ wires:
                        "'u'?); its inputs are: u\n");
 }
 
+TEST(Cli, BadSetValueIsReportedAtTheSetEvenInsideASubsystem) {
+  const std::string figure8 = std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_wpra.yaml";
+  const Result r = tandem("check " + figure8 + " --set role.wpra.tau_plu=1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("--set role.wpra.tau_plu=1: error: block 'role.wpra' (role_weighted) has "
+                        "no parameter 'tau_plu' (did you mean 'tau_plus'?)",
+                        0),
+            0u)
+      << r.err;
+}
+
 TEST(Cli, MissingFileExitsWithTwo) {
   const Result r = tandem("run does_not_exist.yaml");
   EXPECT_EQ(r.code, 2);

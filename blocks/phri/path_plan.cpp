@@ -28,6 +28,7 @@ class PathPlan final : public Block {
     if (profile_.start_speed <= 0 || profile_.start_speed > profile_.speed)
       p.fail("start_speed", "must be positive and at most speed");
     if (tolerance_ <= 0) p.fail("tolerance", "must be positive");
+    if (dwell_ < 0) p.fail("dwell", "must not be negative");
     declare_input("pose", 3);
     declare_output("pose", 3);
     declare_output("velocity", 3);

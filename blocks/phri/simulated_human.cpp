@@ -59,6 +59,9 @@ class SimulatedHuman final : public Block {
     if (noise_ < 0) p.fail("noise", "must not be negative");
     if (max_force_ <= 0) p.fail("max_force", "must be positive");
     if (profile_.speed <= 0) p.fail("speed", "must be positive");
+    if (profile_.acceleration <= 0) p.fail("acceleration", "must be positive");
+    if (tolerance_ <= 0) p.fail("tolerance", "must be positive");
+    if (dwell_ < 0) p.fail("dwell", "must not be negative");
     if (profile_.start_speed <= 0 || profile_.start_speed > profile_.speed)
       p.fail("start_speed", "must be positive and at most speed");
     delay_ticks_ = static_cast<int>(std::lround(delay_ * rate_));

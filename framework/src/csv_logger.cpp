@@ -48,11 +48,12 @@ void CsvLogger::write(double t, const double* signals) {
     throw RuntimeFailure("cannot write log file '" + path_ + "'");
 }
 
-void CsvLogger::close() {
-  if (file_ != nullptr) {
-    std::fclose(file_);
-    file_ = nullptr;
-  }
+bool CsvLogger::close() {
+  if (file_ == nullptr) return true;
+  const bool flushed = std::fflush(file_) == 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  return flushed && closed;
 }
 
 }  // namespace tandem

@@ -104,6 +104,7 @@ class Reader {
     if (root["duration"]) {
       spec.duration = number(root["duration"], "duration");
       spec.duration_location = location_of(file_, root["duration"]);
+      if (spec.duration < 0) fail(root["duration"], "duration must not be negative");
     }
     if (root["solver"]) spec.solver = read_solver(root["solver"]);
     if (root["log"]) spec.log = read_log(root["log"]);
@@ -346,7 +347,12 @@ DiagramSpec parse(const std::string& text, const std::string& file_name,
     throw DiagramError(location_of(file_name, e.mark), "malformed YAML: " + e.msg);
   }
   chain.push_back(file_name);
-  return Reader(file_name, std::move(chain)).read(root);
+  try {
+    return Reader(file_name, std::move(chain)).read(root);
+  } catch (const YAML::Exception& e) {
+    // e.g. a key that is a list where a name is expected
+    throw DiagramError(location_of(file_name, e.mark), "unexpected YAML here: " + e.msg);
+  }
 }
 
 DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain) {

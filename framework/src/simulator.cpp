@@ -76,10 +76,13 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
   }
 }
 
-Simulator::~Simulator() { finish(); }
+Simulator::~Simulator() {
+  if (logger_) logger_->close();
+}
 
 void Simulator::finish() {
-  if (logger_) logger_->close();
+  if (logger_ && !logger_->close())
+    throw RuntimeFailure("the log '" + logger_->path() + "' could not be written completely");
 }
 
 void Simulator::compute_outputs(bool first) {

@@ -52,7 +52,14 @@ SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run) {
   try {
     // Each run loads its own copy: no YAML node is shared between threads.
     DiagramSpec spec = load_diagram_file(sweep.diagram);
-    if (sweep.has_solver) spec.solver = sweep.solver;
+    for (const auto& key : sweep.solver_keys) {
+      if (key == "method") spec.solver.method = sweep.solver.method;
+      if (key == "rtol") spec.solver.rtol = sweep.solver.rtol;
+      if (key == "atol") spec.solver.atol = sweep.solver.atol;
+      if (key == "order") spec.solver.order = sweep.solver.order;
+      if (key == "substeps") spec.solver.substeps = sweep.solver.substeps;
+      if (key == "max_steps") spec.solver.max_steps = sweep.solver.max_steps;
+    }
     for (const auto& [name, value] : run.overrides) apply_override(spec, name + "=" + value);
     if (!sweep.seed_parameter.empty())
       apply_override(spec, sweep.seed_parameter + "=" + std::to_string(run.seed));
@@ -65,6 +72,8 @@ SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run) {
     result.ok = true;
   } catch (const std::exception& e) {
     result.error = e.what();
+  } catch (...) {
+    result.error = "unknown exception";
   }
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -74,12 +83,16 @@ SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run) {
 int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::string& out) {
   // Compile once here first: it reports a broken base diagram before any thread starts, and
   // loads the diagram's plugins into the registry while nothing else reads it.
-  try {
-    compile(load_diagram_file(sweep.diagram));
-  } catch (const DiagramError&) {
-    throw;
-  } catch (const std::exception&) {
-    // A failure that depends on the run's overrides is recorded per run below.
+  // The metric columns come from the base diagram's report, so that every shard writes the
+  // same header even when all of its runs fail.
+  std::vector<std::string> metrics;
+  {
+    DiagramSpec base = load_diagram_file(sweep.diagram);
+    SimulatorOptions quiet;
+    quiet.write_log = false;
+    Simulator probe(compile(base), quiet);
+    probe.initialize();
+    metrics = metric_columns(probe.report());
   }
   std::vector<const SweepRun*> mine;
   for (const auto& run : sweep.runs)
@@ -102,19 +115,13 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
   for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
   for (auto& thread : threads) thread.join();
 
-  // Columns: the same for every shard, from the sweep file (overrides) and the first successful
-  // run in run order (metrics; every run of one diagram reports the same names).
+  // Columns: the same for every shard, from the sweep file (overrides) and the base diagram
+  // (metrics).
   std::vector<std::string> overrides;
   for (const auto& run : sweep.runs)
     for (const auto& [name, value] : run.overrides)
       if (std::find(overrides.begin(), overrides.end(), name) == overrides.end())
         overrides.push_back(name);
-  std::vector<std::string> metrics;
-  for (const auto& result : results)
-    if (result.ok) {
-      metrics = metric_columns(result.metrics);
-      break;
-    }
   std::ofstream csv(out, std::ios::binary);
   if (!csv) throw RuntimeFailure("cannot write '" + out + "'");
   csv << "run,name";
@@ -162,8 +169,17 @@ void merge_sweep_csv(const std::vector<std::string>& inputs, const std::string& 
     if (header.empty()) header = first;
     if (first != header)
       throw RuntimeFailure("'" + input + "' has other columns than '" + inputs.front() + "'");
-    for (std::string line; std::getline(in, line);)
-      if (!line.empty()) rows.emplace_back(std::stol(line.substr(0, line.find(','))), line);
+    int number = 1;
+    for (std::string line; std::getline(in, line);) {
+      ++number;
+      if (line.empty()) continue;
+      long run = 0;
+      const auto comma = line.find(',');
+      const auto [end, error] = std::from_chars(line.data(), line.data() + comma, run);
+      if (error != std::errc() || end != line.data() + comma)
+        throw DiagramError({input, number, 1}, "not a row of a sweep CSV (no run number)");
+      rows.emplace_back(run, line);
+    }
   }
   std::stable_sort(rows.begin(), rows.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });

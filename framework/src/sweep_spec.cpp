@@ -97,7 +97,8 @@ class SweepReader {
       wrapper["blocks"] = YAML::Node(YAML::NodeType::Map);
       wrapper["solver"] = root["solver"];
       sweep.solver = load_diagram_text(yaml_text(wrapper), file_).solver;
-      sweep.has_solver = true;
+      for (auto it = root["solver"].begin(); it != root["solver"].end(); ++it)
+        sweep.solver_keys.push_back(it->first.as<std::string>());
     }
     const std::uint64_t seed = root["seed"] ? root["seed"].as<std::uint64_t>() : 1;
     const int forms = (root["grid"] ? 1 : 0) + (root["runs"] ? 1 : 0) + (root["study"] ? 1 : 0);

@@ -22,8 +22,9 @@ class CsvLogger {
 
   /// Appends one row at time t (s) from the signal buffer.
   void write(double t, const double* signals);
-  /// Flushes and closes; safe to call twice.
-  void close();
+  /// Flushes and closes; safe to call twice. Returns false if the file could not be completed
+  /// (disk full, I/O error).
+  bool close();
   const std::string& path() const { return path_; }
 
  private:

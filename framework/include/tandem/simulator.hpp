@@ -43,7 +43,8 @@ class Simulator final : public ContinuousSystem {
   void run();
   /// Steps until time() >= t (s).
   void advance_to(double t);
-  /// Flushes and closes the log; called by the destructor too.
+  /// Flushes and closes the log; throws RuntimeFailure if it could not be written completely.
+  /// The destructor closes it too (without throwing).
   void finish();
 
   /// Current time, s.
