@@ -154,6 +154,23 @@ wires:
   }
 }
 
+TEST(Subsystem, WrongInnerPortOfAnExposedOutputIsLocatedInTheSubsystemFile) {
+  const std::string inner = tandem::testing::write_scratch_file(
+      "affine.yaml",
+      std::string(kAffine).replace(std::string(kAffine).find("y: add.y"), 8, "y: add.yy"));
+  const std::string outer = tandem::testing::write_scratch_file("outer.yaml", kTwoInstances);
+  try {
+    compile(load_diagram_file(outer));
+    FAIL();
+  } catch (const DiagramError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(inner + ":10:3: error: block 'first.add' (sum) has no "
+                                                  "output port 'yy' (did you mean 'y'?)",
+                                          0),
+              0u)
+        << e.what();
+  }
+}
+
 TEST(Subsystem, ParameterTheSubsystemDoesNotHave) {
   testing::write_scratch_file("affine.yaml", kAffine);
   const std::string outer = testing::write_scratch_file("outer.yaml", R"(blocks:

@@ -146,7 +146,8 @@ class Compiler {
           resolve_output(spec, prefix, wire.from_block, wire.from_port, wire.location);
       for (const auto& sink :
            resolve_inputs(spec, prefix, wire.to_block, wire.to_port, wire.location))
-        wires_.push_back({source.first, source.second, sink.first, sink.second, wire.location});
+        wires_.push_back({source.block, source.port, sink.block, sink.port, wire.location,
+                          source.where, sink.where});
     }
   }
 
@@ -177,14 +178,19 @@ class Compiler {
                                   "s are: " + (list.empty() ? "none" : list));
   }
 
-  /// The flat (block, port) an output `name.port` of this level stands for.
-  static std::pair<std::string, std::string> resolve_output(const DiagramSpec& spec,
-                                                            const std::string& prefix,
-                                                            const std::string& name,
-                                                            const std::string& port,
-                                                            const SourceLocation& where) {
+  /// A port of the flattened diagram, and where it was named (a wire, or the `inputs:` or
+  /// `outputs:` entry of the subsystem that exposes it).
+  struct Endpoint {
+    std::string block, port;
+    SourceLocation where;
+  };
+
+  /// The flat port an output `name.port` of this level stands for.
+  static Endpoint resolve_output(const DiagramSpec& spec, const std::string& prefix,
+                                 const std::string& name, const std::string& port,
+                                 const SourceLocation& where) {
     const BlockSpec& block = local_block(spec, prefix, name, where);
-    if (block.subsystem.empty()) return {prefix + name, port};
+    if (block.subsystem.empty()) return {prefix + name, port, where};
     const DiagramSpec& inner = block.subsystem.front();
     const ExposedPortSpec& out =
         exposed(inner.outputs, prefix + name, inner, port, "output", where);
@@ -192,15 +198,15 @@ class Compiler {
     return resolve_output(inner, prefix + name + ".", inner_block, inner_port, out.location);
   }
 
-  /// The flat (block, port)s an input `name.port` of this level feeds.
-  static std::vector<std::pair<std::string, std::string>> resolve_inputs(
-      const DiagramSpec& spec, const std::string& prefix, const std::string& name,
-      const std::string& port, const SourceLocation& where) {
+  /// The flat ports an input `name.port` of this level feeds.
+  static std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string& prefix,
+                                              const std::string& name, const std::string& port,
+                                              const SourceLocation& where) {
     const BlockSpec& block = local_block(spec, prefix, name, where);
-    if (block.subsystem.empty()) return {{prefix + name, port}};
+    if (block.subsystem.empty()) return {{prefix + name, port, where}};
     const DiagramSpec& inner = block.subsystem.front();
     const ExposedPortSpec& in = exposed(inner.inputs, prefix + name, inner, port, "input", where);
-    std::vector<std::pair<std::string, std::string>> sinks;
+    std::vector<Endpoint> sinks;
     for (const auto& [inner_block, inner_port] : in.targets)
       for (auto& sink :
            resolve_inputs(inner, prefix + name + ".", inner_block, inner_port, in.location))
@@ -307,9 +313,9 @@ class Compiler {
       const CompiledBlock& source = out_.blocks[from];
       const CompiledBlock& sink = out_.blocks[to];
       const int out_port =
-          find_port(source, source.block->outputs(), wire.from_port, "output", wire.location);
+          find_port(source, source.block->outputs(), wire.from_port, "output", wire.from_location);
       const int in_port =
-          find_port(sink, sink.block->inputs(), wire.to_port, "input", wire.location);
+          find_port(sink, sink.block->inputs(), wire.to_port, "input", wire.to_location);
       if (driver_[to][in_port].block >= 0) {
         const WireSpec& first = wires_[driver_wire_[to][in_port]];
         throw DiagramError(wire.location, "input '" + wire.to_block + "." + wire.to_port +
@@ -552,7 +558,7 @@ class Compiler {
 
   /// The flat (block, port) of a logged `a.b.port`: `a.b` may go down through subsystems and
   /// end at a block inside one or at a subsystem, whose exposed output `port` is then meant.
-  std::pair<std::string, std::string> resolve_signal(const LogSignalSpec& signal) const {
+  Endpoint resolve_signal(const LogSignalSpec& signal) const {
     const DiagramSpec* level = &spec_;
     std::string prefix, rest = signal.block;
     for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
@@ -567,7 +573,9 @@ class Compiler {
 
   void resolve_log() {
     for (const auto& signal : spec_.log.signals) {
-      const auto [flat_block, flat_port] = resolve_signal(signal);
+      const Endpoint flat = resolve_signal(signal);
+      const std::string& flat_block = flat.block;
+      const std::string& flat_port = flat.port;
       const int b = find_block(flat_block, signal.location);
       const CompiledBlock& block = out_.blocks[b];
       const int port =

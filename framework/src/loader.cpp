@@ -294,8 +294,14 @@ class Reader {
     const auto from_dot = from.find('.');
     const auto to_dot = to.find('.');
     if (from_dot == std::string::npos || to_dot == std::string::npos) fail(node, usage);
-    WireSpec wire{from.substr(0, from_dot), from.substr(from_dot + 1), to.substr(0, to_dot),
-                  to.substr(to_dot + 1), location_of(file_, node)};
+    const SourceLocation where = location_of(file_, node);
+    WireSpec wire{from.substr(0, from_dot),
+                  from.substr(from_dot + 1),
+                  to.substr(0, to_dot),
+                  to.substr(to_dot + 1),
+                  where,
+                  where,
+                  where};
     if (wire.from_block.empty() || wire.from_port.empty() || wire.to_block.empty() ||
         wire.to_port.empty())
       fail(node, usage);

@@ -52,7 +52,7 @@ tandem::DiagramSpec msd_with_held_sine(double period) {
   wave.type = "sine";
   wave.parameters = YAML::Load("{amplitude: 1, frequency: 0.5}");
   spec.blocks.push_back(wave);
-  spec.wires.push_back({"wave", "y", "force", "u", {}});
+  spec.wires.push_back({"wave", "y", "force", "u", {}, {}, {}});
   return spec;
 }
 

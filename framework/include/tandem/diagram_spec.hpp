@@ -46,6 +46,9 @@ struct ExposedPortSpec {
 struct WireSpec {
   std::string from_block, from_port, to_block, to_port;
   SourceLocation location;
+  /// Where each end's port was named: the wire itself, or, for a wire of a flattened diagram
+  /// that goes through a subsystem, the subsystem's `outputs:`/`inputs:` entry.
+  SourceLocation from_location, to_location;
 };
 
 /// The `solver:` section.
