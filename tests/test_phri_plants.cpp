@@ -258,3 +258,52 @@ wires:
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+// DESIGN.md, "Coupling": with a stiff wrist sensor, the table pushed through the robot's
+// admittance (eq. 21) behaves as if the robot's rendered mass and damping were rigidly added
+// to it. Pushed along y^C (the grasps' axis) at phi = 0 with no commanded robot force:
+// (m_c + m_r) v' = F - F_coulomb - d_r v, so v(t) = (F - F_c) / d_r (1 - exp(-d_r t / (m_c +
+// m_r))).
+TEST(PhriCoupling, StiffSensorAndAdmittanceActLikeARigidlyAddedMassAndDamper) {
+  auto sim = testing::simulate(R"(
+solver: {method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}
+blocks:
+  push: {type: constant, value: [0, 30]}
+  no_command: {type: constant, value: [0, 0]}
+  base_still: {type: constant, value: [0, 0, 0]}
+  admittance: {type: admittance, x0: [0, 0, 0.9]}
+  robot: {type: mobile_manipulator, base_x0: [-1.5707963267948966, 0, 1.5],
+          gripper_x0: [0, 0, 0.9]}
+  sensor: {type: wrist_sensor}
+  table: {type: table}
+wires:
+  - push.y -> table.human
+  - sensor.wrench -> table.robot
+  - no_command.y -> admittance.command
+  - sensor.wrench -> admittance.measured
+  - admittance.pose -> robot.pose_command
+  - admittance.velocity -> robot.velocity_command
+  - base_still.y -> robot.base_command
+  - sensor.wrench -> robot.wrench
+  - robot.gripper_pose -> sensor.gripper_pose
+  - robot.gripper_velocity -> sensor.gripper_velocity
+  - table.pose -> sensor.pose
+  - table.velocity -> sensor.velocity
+)");
+  const double force = 30.0, coulomb = 14.0, mass = 44.0 + 20.0, damping = 100.0;
+  for (const double t : {0.5, 1.0, 2.0}) {
+    sim->advance_to(t);
+    const double rigid = (force - coulomb) / damping * (1.0 - std::exp(-damping * t / mass));
+    // Measured: the coupled table is 5 % faster at 0.5 s and 3 % at 2 s (the servo's lag and
+    // the sensor's compliance let it lead the admittance a little); a wrong M_r or D_r would
+    // be off by tens of percent.
+    EXPECT_NEAR(sim->signal("table.velocity")(2), rigid, 0.06 * rigid) << "t = " << t;
+    EXPECT_NEAR(sim->signal("table.velocity")(1), 0.0, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace tandem
