@@ -14,6 +14,10 @@ parameters:
   # Parking configurations (x m, y m, phi rad): start, p1..p4, back to the start.
   course: [[1.5, 1.2, 0.0], [1.5, 5.0, 0.0], [4.6, 6.0, -1.5708], [6.0, 3.2, 0.0],
            [4.0, 1.6, -1.5708], [1.5, 1.2, 0.0]]
+  # Obstacles (x_min, y_min, x_max, y_max, m) of the 8 m x 8 m area, like the grey regions of
+  # Figure 12 (whose exact layout the paper does not give): the course runs between them. No
+  # block reads them; Figure 12 draws them and tests/test_figure8.cpp checks the table clears them.
+  obstacles: [[3.0, 3.0, 4.6, 4.2], [0.0, 7.0, 1.2, 8.0], [6.8, 0.0, 8.0, 1.2]]
   plan_speed: 0.5          # m/s, the robot's planned cruise speed
   dwell: 1.0               # s in each parking configuration
   grasp_human: [0.0, 0.9]  # r_1c: the human holds the end at y^C = -0.9 m

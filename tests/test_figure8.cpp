@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -13,8 +15,45 @@
 namespace tandem {
 namespace {
 
+/// An obstacle box (x_min, y_min, x_max, y_max) of the course, m.
+using Box = std::array<double, 4>;
+
+/// The `obstacles` parameter of diagrams/figure8.yaml.
+std::vector<Box> obstacles() {
+  const DiagramSpec spec =
+      load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8.yaml");
+  std::vector<Box> boxes;
+  for (const auto& parameter : spec.parameters)
+    if (parameter.name == "obstacles")
+      for (const auto& row : parameter.value)
+        boxes.push_back(
+            {row[0].as<double>(), row[1].as<double>(), row[2].as<double>(), row[3].as<double>()});
+  return boxes;
+}
+
+/// Smallest distance from the table's outline (1.7 m along y^C, 0.85 m across, sampled every
+/// 5 cm) to `box`, and whether the outline leaves the 8 m x 8 m area.
+double clearance(double phi, double x, double y, const Box& box, bool& outside) {
+  double best = 1e9;
+  const double c = std::cos(phi), s = std::sin(phi);
+  for (int i = 0; i <= 50; ++i) {
+    const double along = -0.85 + 1.7 * i / 50.0, across = -0.425 + 0.85 * i / 50.0;
+    for (const auto& [u, v] : {std::pair{-0.425, along}, std::pair{0.425, along},
+                               std::pair{across, -0.85}, std::pair{across, 0.85}}) {
+      const double px = x + c * u - s * v, py = y + s * u + c * v;
+      outside = outside || px < 0 || px > 8 || py < 0 || py > 8;
+      const double dx = std::max({box[0] - px, 0.0, px - box[2]});
+      const double dy = std::max({box[1] - py, 0.0, py - box[3]});
+      best = std::min(best, std::hypot(dx, dy));
+    }
+  }
+  return best;
+}
+
 struct ClosedLoopRun {
   bool completed = false;
+  double min_obstacle_clearance = 1e9;  ///< m, table outline to the nearest obstacle
+  bool left_the_area = false;
   double time = 0;
   double max_path_deviation = 0;  ///< m, table centre to the plan's closest course point
   double min_reach_x = 1e9, max_reach_x = -1e9, max_abs_reach_y = 0;
@@ -29,9 +68,15 @@ ClosedLoopRun run_condition(const std::string& condition) {
                 options);
   sim.initialize();
   ClosedLoopRun run;
+  const std::vector<Box> boxes = obstacles();
   while (sim.tick() < sim.total_ticks() && !sim.stopped_early()) {
     sim.step();
     const auto table = sim.signal("table.pose");
+    if (sim.tick() % 20 == 0)
+      for (const Box& box : boxes)
+        run.min_obstacle_clearance =
+            std::min(run.min_obstacle_clearance,
+                     clearance(table(0), table(1), table(2), box, run.left_the_area));
     const auto plan = sim.signal("plan.pose");
     run.max_path_deviation =
         std::max(run.max_path_deviation, std::hypot(table(1) - plan(1), table(2) - plan(2)));
@@ -54,6 +99,9 @@ TEST_P(Figure8, CompletesTheCourseNearThePathWithTheArmInItsWorkspace) {
   EXPECT_LT(run.time, 150.0);
   // The course is about 20 m long; the table never strays more than 0.25 m from it.
   EXPECT_LT(run.max_path_deviation, 0.25);
+  // It stays inside the 8 m x 8 m area and clear of the obstacles of Figure 12.
+  EXPECT_FALSE(run.left_the_area);
+  EXPECT_GT(run.min_obstacle_clearance, 0.1);
   // Workspace box of the arm: x in [0.2, 1.0] m, |y| <= 0.5 m in the base frame. The base
   // follower keeps the gripper well inside it (5 cm margin), so the clamp never acts.
   EXPECT_GT(run.min_reach_x, 0.25);

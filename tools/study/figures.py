@@ -83,15 +83,19 @@ def pose_polygon(x, y, phi, size=TABLE_SIZE):
              y + s * hx * size[0] / 2 + c * hy * size[1] / 2) for hx, hy in half]
 
 
-def figure12(course, grasp_human, grasp_robot, logs, out):
+def figure12(course, grasp_human, grasp_robot, logs, out, obstacles=()):
     """Figure 12: bird's-eye view of the 8 m x 8 m course. `course`: rows (x, y, phi) of the
     parking configurations (start, p1..p4, back to start); the table is drawn there as a
     1.7 m x 0.85 m rectangle with the human's (circle) and robot's (square) grasp points at
-    `grasp_human`, `grasp_robot` (r_ic of eq. 4: from the grasp to the origin, x^C, y^C, m). `logs`: {label: log} of sample trials whose
-    plan (`plan.pose[1..2]`, dotted, from the first log) and table path (`table.pose[1..2]`)
-    are drawn. No obstacles are drawn."""
+    `grasp_human`, `grasp_robot` (r_ic of eq. 4: from the grasp to the origin, x^C, y^C, m).
+    `logs`: {label: log} of sample trials whose plan (`plan.pose[1..2]`, dotted, from the
+    first log) and table path (`table.pose[1..2]`) are drawn. `obstacles`: boxes
+    (x_min, y_min, x_max, y_max), drawn grey."""
     fig, axis = plt.subplots(figsize=(5.5, 5.5))
     axis.add_patch(Rectangle((0, 0), COURSE_SIZE, COURSE_SIZE, fill=False, linewidth=1.5))
+    for x_min, y_min, x_max, y_max in obstacles:
+        axis.add_patch(Rectangle((x_min, y_min), x_max - x_min, y_max - y_min, facecolor="0.6",
+                                 edgecolor="none", zorder=2))
     for i, (x, y, phi) in enumerate(course[:-1] if course[0] == course[-1] else course):
         axis.add_patch(Polygon(pose_polygon(x, y, phi), closed=True, facecolor="0.9",
                                edgecolor="k", linewidth=0.8, zorder=3))
