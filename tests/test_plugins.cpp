@@ -258,3 +258,20 @@ TEST(Plugins, TheCommandLineRunsAPluginsBlockAndExitsWithTwoOnAPluginError) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(PluginCli, BlocksAndSchemaIncludeAPluginGivenWithPlugin) {
+  const std::string out = (testing::scratch_folder() / "schema.json").string();
+  const std::string command =
+      std::string(TANDEM_BINARY) + " schema --plugin " + plugin("scale").string() + " > " + out;
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  EXPECT_NE(testing::read_file(out).find("\"test_scale\""), std::string::npos);
+  const std::string missing =
+      std::string(TANDEM_BINARY) + " blocks --plugin no_such.so 2>/dev/null";
+  EXPECT_EQ(WEXITSTATUS(std::system(missing.c_str())), 2);
+}
+
+}  // namespace
+}  // namespace tandem

@@ -7,6 +7,9 @@
 /// closest to the table, moving at the planned speed of that point, so that a partner who
 /// speeds up or slows down the table changes the completion time.
 
+#include <algorithm>
+#include <cmath>
+
 #include "course_path.hpp"
 
 namespace tandem::phri {
@@ -15,6 +18,7 @@ namespace tandem::phri {
 class CourseProgress {
  public:
   static constexpr int kSize = 4;
+  /// kDwellLeft counts the periods still to wait in a parking configuration.
   enum Index { kLeg = 0, kArc = 1, kDwellLeft = 2, kDone = 3 };
 
   /// Pose, velocity and acceleration the plan asks of the table now.
@@ -53,7 +57,7 @@ class CourseProgress {
     if (state(kDone) != 0.0) return;
     const int leg = static_cast<int>(state(kLeg));
     if (state(kDwellLeft) > 0.0) {
-      state(kDwellLeft) -= period;
+      state(kDwellLeft) -= 1.0;  // counted in whole periods: no rounding drift
       if (state(kDwellLeft) <= 0.0) {
         state(kDwellLeft) = 0.0;
         state(kLeg) = leg + 1;
@@ -67,7 +71,7 @@ class CourseProgress {
     if (leg + 1 >= path.legs()) {
       state(kDone) = 1.0;
     } else if (dwell > 0.0) {
-      state(kDwellLeft) = dwell;
+      state(kDwellLeft) = std::max(1.0, std::round(dwell / period));
     } else {
       state(kLeg) = leg + 1;
       state(kArc) = 0.0;

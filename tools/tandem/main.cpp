@@ -17,6 +17,7 @@
 #include "tandem/graph_writer.hpp"
 #include "tandem/json.hpp"
 #include "tandem/loader.hpp"
+#include "tandem/plugin_loader.hpp"
 #include "tandem/simulator.hpp"
 
 namespace {
@@ -215,6 +216,12 @@ int main(int argc, char** argv) {
   sweep_app->add_option("--merge", sweep_options.merge, "join these shard CSVs instead");
   CLI::App* schema_command = app.add_subcommand(
       "schema", "print the JSON Schema of diagram files, for editors (YAML language servers)");
+  // Block authors document and validate their own blocks with the built-in ones.
+  std::vector<std::string> extra_plugins;
+  for (CLI::App* command : {blocks_command, schema_command})
+    command->add_option("--plugin", extra_plugins,
+                        "also load the blocks of this plugin (path, or name on "
+                        "TANDEM_PLUGIN_PATH); repeatable");
 
   try {
     app.parse(argc, argv);
@@ -228,6 +235,8 @@ int main(int argc, char** argv) {
     if (*sweep_app) return sweep_command(sweep_options);
     if (*check_command) return check(diagram);
     if (*graph_command) return graph(diagram, graph_output);
+    for (const auto& plugin : extra_plugins)
+      tandem::load_plugin({plugin, {"--plugin", 0, 0}}, tandem::BlockRegistry::instance());
     if (*blocks_command) {
       const auto& registry = tandem::BlockRegistry::instance();
       std::cout << (json       ? tandem::block_catalog_json(registry)
