@@ -86,6 +86,20 @@ TEST(Cli, BadSetValueIsReportedAtTheSetEvenInsideASubsystem) {
       << r.err;
 }
 
+TEST(Cli, RealtimeRunIsPacedToTheWallClockAndReportsItsPacing) {
+  const Result r =
+      tandem("run " + kExample + " --duration 0.2 --no-log --realtime --summary rt.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("real time: 200 steps"), std::string::npos) << r.out;
+  const std::string json =
+      tandem::testing::read_file(tandem::testing::scratch_folder() / "rt.json");
+  EXPECT_NE(json.find("\"pacing\": {\"steps\": 200"), std::string::npos) << json;
+  // A paced run cannot end before its simulated time has passed on the wall clock.
+  const auto at = json.find("\"wall_time\": ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GE(std::stod(json.substr(at + 13)), 0.199) << json;
+}
+
 TEST(Cli, MissingFileExitsWithTwo) {
   const Result r = tandem("run does_not_exist.yaml");
   EXPECT_EQ(r.code, 2);

@@ -140,6 +140,7 @@ void Simulator::initialize() {
 
 void Simulator::step() {
   if (!initialized_) initialize();
+  if (options_.realtime) step_start_ns_ = monotonic_ns();
   for (int b : diagram_.order) {
     const auto& block = diagram_.blocks[b];
     if (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0)
@@ -169,8 +170,17 @@ void Simulator::step() {
   if (options_.realtime) {
     const std::int64_t due =
         realtime_start_ns_ + static_cast<std::int64_t>(std::llround(point_.time * 1e9));
-    timespec wake{static_cast<time_t>(due / 1000000000LL), static_cast<long>(due % 1000000000LL)};
-    clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
+    const std::int64_t computed = monotonic_ns();
+    ++pacing_.steps;
+    pacing_.max_compute = std::max(pacing_.max_compute, 1e-9 * (computed - step_start_ns_));
+    if (computed > due) {
+      ++pacing_.overruns;
+      pacing_.max_lateness = std::max(pacing_.max_lateness, 1e-9 * (computed - due));
+    } else {
+      timespec wake{static_cast<time_t>(due / 1000000000LL), static_cast<long>(due % 1000000000LL)};
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
+      pacing_.max_wake_jitter = std::max(pacing_.max_wake_jitter, 1e-9 * (monotonic_ns() - due));
+    }
   }
 }
 

@@ -113,6 +113,14 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     fmt::print("log: {} ({} signals)\n", path.empty() ? diagram.spec.name + ".csv" : path,
                diagram.logged.size());
   }
+  if (run_options.realtime) {
+    const auto& pacing = simulator.pacing();
+    fmt::print(
+        "real time: {} steps, {} overruns (latest {:.0f} us late), longest step {:.0f} us, "
+        "latest wake-up {:.0f} us after its deadline\n",
+        pacing.steps, pacing.overruns, 1e6 * pacing.max_lateness, 1e6 * pacing.max_compute,
+        1e6 * pacing.max_wake_jitter);
+  }
   if (simulator.stopped_early())
     fmt::print("stopped by a block at t = {} s (before the duration of {} s)\n", simulated,
                diagram.spec.duration);
@@ -139,7 +147,16 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
         << ",\n  \"wall_time\": " << tandem::json_number(wall)
         << ",\n  \"realtime_factor\": " << tandem::json_number(factor)
         << ",\n  \"solver\": " << tandem::json_quote(diagram.spec.solver.method)
-        << ",\n  \"solver_restarts\": " << simulator.solver_resets() << ",\n  \"final\": {";
+        << ",\n  \"solver_restarts\": " << simulator.solver_resets();
+    if (run_options.realtime) {
+      const auto& pacing = simulator.pacing();
+      out << ",\n  \"pacing\": {\"steps\": " << pacing.steps
+          << ", \"overruns\": " << pacing.overruns
+          << ", \"max_lateness\": " << tandem::json_number(pacing.max_lateness)
+          << ", \"max_compute\": " << tandem::json_number(pacing.max_compute)
+          << ", \"max_wake_jitter\": " << tandem::json_number(pacing.max_wake_jitter) << "}";
+    }
+    out << ",\n  \"final\": {";
     for (std::size_t s = 0; s < diagram.logged.size(); ++s) {
       const auto value = simulator.value(diagram.logged[s]);
       out << (s ? ", " : "") << tandem::json_quote(diagram.logged[s].name) << ": [";

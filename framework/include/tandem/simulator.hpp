@@ -25,6 +25,16 @@ struct SimulatorOptions {
   bool realtime = false;  ///< pace major steps to the wall clock
 };
 
+/// How well a run with SimulatorOptions::realtime kept to the wall clock (all in s). A step is
+/// due when the wall clock reaches its simulated time; computing it later is an overrun.
+struct PacingStatistics {
+  std::int64_t steps = 0;
+  std::int64_t overruns = 0;     ///< steps computed after they were due
+  double max_lateness = 0.0;     ///< how late the latest overrun was
+  double max_compute = 0.0;      ///< longest computation of one step
+  double max_wake_jitter = 0.0;  ///< latest wake-up after a step was due
+};
+
 /// Runs one compiled diagram. Construction allocates everything; initialize() and step()
 /// do not allocate.
 class Simulator final : public ContinuousSystem {
@@ -59,6 +69,8 @@ class Simulator final : public ContinuousSystem {
   Context::ConstVector value(const LoggedSignal& signal) const {
     return {signals_.data() + signal.offset, signal.width};
   }
+  /// Pacing figures; all zero unless the run is paced (SimulatorOptions::realtime).
+  const PacingStatistics& pacing() const { return pacing_; }
   /// True if a block asked to end the run before its duration.
   bool stopped_early() const { return point_.stop_requested; }
   /// The results blocks report (Block::report), collected now. A name reported by two blocks
@@ -98,6 +110,8 @@ class Simulator final : public ContinuousSystem {
   std::int64_t solver_resets_ = 0;
   bool initialized_ = false;
   std::int64_t realtime_start_ns_ = 0;
+  std::int64_t step_start_ns_ = 0;
+  PacingStatistics pacing_;
 };
 
 }  // namespace tandem
