@@ -2,6 +2,7 @@
 /// a course through parking configurations whose reference advances with the table.
 
 #include "course_progress.hpp"
+#include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::phri {
@@ -17,7 +18,7 @@ namespace tandem::phri {
 /// `tolerance` (m).
 class PathPlan final : public Block {
  public:
-  explicit PathPlan(const Parameters& p) : path_(parking(p)) {
+  explicit PathPlan(const Parameters& p) : path_(read_course(p)) {
     profile_.speed = p.number("speed", 0.5);
     profile_.acceleration = p.number("acceleration", 0.3);
     profile_.start_speed = p.number("start_speed", 0.05);
@@ -79,17 +80,6 @@ class PathPlan final : public Block {
   }
 
  private:
-  static CoursePath parking(const Parameters& p) {
-    const Eigen::MatrixXd rows = p.matrix("parking");
-    if (rows.cols() != 3 || rows.rows() < 2)
-      p.fail("parking", "expected at least two rows of (x, y, phi)");
-    try {
-      return CoursePath(rows);
-    } catch (const std::invalid_argument& e) {
-      p.fail("parking", e.what());
-    }
-  }
-
   CoursePath path_;
   SpeedProfile profile_;
   double dwell_ = 1.0;

@@ -2,6 +2,9 @@
 /// Fixed-size vector parameters of the phri blocks (poses, grasps, diagonal gains), read with a
 /// length check so that a wrong size is reported where it was written.
 
+#include <stdexcept>
+
+#include "course_path.hpp"
 #include "planar_kinematics.hpp"
 #include "tandem/parameters.hpp"
 
@@ -33,6 +36,19 @@ Eigen::Matrix<double, N, 1> positive_vector(const Parameters& p, const char* nam
   const Eigen::Matrix<double, N, 1> v = fixed_vector<N>(p, name, fallback);
   if ((v.array() <= 0).any()) p.fail(name, "every element must be positive");
   return v;
+}
+
+/// The course of parameter `parking` (rows x m, y m, phi rad: start, parking configurations,
+/// end), shared by the plan and the simulated human.
+inline CoursePath read_course(const Parameters& p) {
+  const Eigen::MatrixXd rows = p.matrix("parking");
+  if (rows.cols() != 3 || rows.rows() < 2)
+    p.fail("parking", "expected at least two rows of (x, y, phi)");
+  try {
+    return CoursePath(rows);
+  } catch (const std::invalid_argument& e) {
+    p.fail("parking", e.what());
+  }
 }
 
 }  // namespace tandem::phri

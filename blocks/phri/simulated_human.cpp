@@ -36,7 +36,7 @@ namespace tandem::phri {
 class SimulatedHuman final : public Block {
  public:
   explicit SimulatedHuman(const Parameters& p)
-      : path_(course(p)),
+      : path_(read_course(p)),
         grasp_(fixed_vector<2>(p, "grasp_human", Vector2(0.0, 0.9))),
         rate_(p.number("rate", 1000.0)),
         delay_(p.number("reaction_delay", 0.15)),
@@ -173,17 +173,6 @@ class SimulatedHuman final : public Block {
     kRingFilled = 8,
     kRing = 9
   };
-
-  static CoursePath course(const Parameters& p) {
-    const Eigen::MatrixXd rows = p.matrix("parking");
-    if (rows.cols() != 3 || rows.rows() < 2)
-      p.fail("parking", "expected at least two rows of (x, y, phi)");
-    try {
-      return CoursePath(rows);
-    } catch (const std::invalid_argument& e) {
-      p.fail("parking", e.what());
-    }
-  }
 
   /// Uniform on [0, 1), from the top 53 bits: the same numbers on every platform.
   double uniform() const { return static_cast<double>(generator_() >> 11) * 0x1.0p-53; }
