@@ -9,11 +9,14 @@ target_compile_definitions(tandem_tests PRIVATE
 add_dependencies(tandem_tests tandem)
 gtest_discover_tests(tandem_tests DISCOVERY_TIMEOUT 60)
 
-# Counts heap allocations while diagrams step; interposes malloc, so it is a program of its own.
-add_executable(tandem_no_allocation_tests no_allocation/test_no_allocation.cpp)
-target_link_libraries(tandem_no_allocation_tests PRIVATE tandem_blocks_whole GTest::gtest_main)
-target_compile_definitions(tandem_no_allocation_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(tandem_no_allocation_tests DISCOVERY_TIMEOUT 60)
+# Counts heap allocations while diagrams step; interposes malloc, so it is a program of its own,
+# and not built under the sanitizers, which replace malloc themselves.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_executable(tandem_no_allocation_tests no_allocation/test_no_allocation.cpp)
+  target_link_libraries(tandem_no_allocation_tests PRIVATE tandem_blocks_whole GTest::gtest_main)
+  target_compile_definitions(tandem_no_allocation_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(tandem_no_allocation_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # --- plugins: small test plugins, each a MODULE library like a real one, for test_plugins.cpp
 set(TANDEM_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugins)

@@ -246,11 +246,14 @@ class Reader {
       port.location = location_of(file_, it->first);
       if (!is_identifier(port.name))
         fail(it->first, "port name '" + port.name + "' is not an identifier");
+      // A copy of the value: the iterator's pair is a temporary, so a range-for over
+      // `it->second` would walk a node that is already gone.
+      const YAML::Node value = it->second;
       std::vector<YAML::Node> targets;
-      if (it->second.IsSequence() && many) {
-        for (const auto& target : it->second) targets.push_back(target);
+      if (value.IsSequence() && many) {
+        for (const auto& target : value) targets.push_back(target);
       } else {
-        targets.push_back(it->second);
+        targets.push_back(value);
       }
       for (const auto& target : targets) {
         const std::string text = scalar(target, section + " entry");

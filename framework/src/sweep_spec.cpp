@@ -121,7 +121,8 @@ class SweepReader {
       if (!it->second.IsSequence() || it->second.size() == 0)
         fail(it->second, "grid values of '" + it->first.as<std::string>() + "' must be a list");
       std::vector<std::string> values;
-      for (const auto& v : it->second) values.push_back(yaml_text(v));
+      const YAML::Node list = it->second;  // a copy: the iterator's pair is a temporary
+      for (const auto& v : list) values.push_back(yaml_text(v));
       axes.emplace_back(it->first.as<std::string>(), values);
     }
     std::size_t total = 1;
@@ -190,7 +191,8 @@ class SweepReader {
     std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> list;
     for (auto it = conditions.begin(); it != conditions.end(); ++it) {
       std::vector<std::pair<std::string, std::string>> set;
-      for (auto s = it->second.begin(); s != it->second.end(); ++s)
+      const YAML::Node overrides = it->second;  // a copy: the iterator's pair is a temporary
+      for (auto s = overrides.begin(); s != overrides.end(); ++s)
         set.emplace_back(s->first.as<std::string>(), yaml_text(s->second));
       list.emplace_back(it->first.as<std::string>(), set);
     }
