@@ -20,7 +20,15 @@ if [ "$(id -u)" -eq 0 ]; then
   echo "installing: ${missing[*]}"
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  # The C++ libraries with their recommended packages (the set tandem is built and tested
+  # with: SUNDIALS' CMake package refers to parts of its MPI/PETSc stack); the Python ones
+  # without, to keep the install small.
+  native=() python=()
+  for package in "${missing[@]}"; do
+    case "$package" in python3-*) python+=("$package") ;; *) native+=("$package") ;; esac
+  done
+  [ ${#native[@]} -eq 0 ] || apt-get install -y -qq "${native[@]}"
+  [ ${#python[@]} -eq 0 ] || apt-get install -y -qq --no-install-recommends "${python[@]}"
 else
   echo "tandem needs these Debian packages; install them with:" >&2
   echo "  sudo apt-get install -y ${missing[*]}" >&2
