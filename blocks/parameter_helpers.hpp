@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tandem/parameters.hpp"
@@ -51,6 +52,16 @@ inline std::vector<int> integer_vector(const Parameters& p, const std::string& n
     result.push_back(static_cast<int>(v));
   }
   return result;
+}
+
+/// The required interval [`lower`, `upper`] of a limiting block; fails at `lower` if it is
+/// empty.
+inline std::pair<double, double> read_interval(const Parameters& p) {
+  const double lower = p.number("lower"), upper = p.number("upper");
+  if (lower > upper)
+    p.fail("lower", "lower (" + format_number(lower) + ") must not exceed upper (" +
+                        format_number(upper) + ")");
+  return {lower, upper};
 }
 
 }  // namespace tandem::blocks

@@ -19,6 +19,19 @@ std::unique_ptr<Simulator> simulate(const std::string& yaml) {
   return simulator;
 }
 
+std::string diagram_text(std::initializer_list<std::string> blocks,
+                         std::initializer_list<std::string> wires, const std::string& solver) {
+  std::string text = "name: t\nrate: 1000\nduration: 10\nsolver: " + solver + "\nblocks:\n";
+  for (const auto& block : blocks) text += "  " + block + "\n";
+  if (wires.size() == 0) {
+    text += "wires: []\n";
+  } else {
+    text += "wires:\n";
+    for (const auto& wire : wires) text += "  - " + wire + "\n";
+  }
+  return text;
+}
+
 std::filesystem::path scratch_folder() {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tandem_tests" /

@@ -2,6 +2,7 @@
 /// Test helpers: a diagram from YAML text, compiled and ready to step.
 
 #include <filesystem>
+#include <initializer_list>
 #include <memory>
 #include <string>
 
@@ -12,6 +13,12 @@ namespace tandem::testing {
 /// Loads `yaml` (as file "test.yaml"), compiles it and returns an initialized simulator that
 /// writes no log file.
 std::unique_ptr<Simulator> simulate(const std::string& yaml);
+
+/// A diagram's text at 1 kHz, 10 s: each entry of `blocks` is one `name: {...}` line and each
+/// entry of `wires` one `a.y -> b.u` line; `solver` is the solver section (RK4 by default).
+std::string diagram_text(std::initializer_list<std::string> blocks,
+                         std::initializer_list<std::string> wires,
+                         const std::string& solver = "{method: arkode-erk, order: 4, substeps: 1}");
 
 /// A folder of the running test's own, under the temp directory and named after the suite and
 /// the test: ctest runs tests in parallel processes, so no two tests share a file.

@@ -23,19 +23,9 @@ constexpr double kStep = 1.0e-3;  // s, the base step of every diagram below (ra
 const std::string kRk4 = "{method: arkode-erk, order: 4, substeps: 1}";
 const std::string kBdf = "{method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}";
 
-// A diagram at 1 kHz. Each entry of `blocks` is one `name: {...}` line and each entry of
-// `wires` one `a.y -> b.u` line. The first block is on line 6 of "test.yaml".
 std::string diagram(std::initializer_list<std::string> blocks,
                     std::initializer_list<std::string> wires, const std::string& solver = kRk4) {
-  std::string text = "name: t\nrate: 1000\nduration: 10\nsolver: " + solver + "\nblocks:\n";
-  for (const auto& block : blocks) text += "  " + block + "\n";
-  if (wires.size() == 0) {
-    text += "wires: []\n";
-  } else {
-    text += "wires:\n";
-    for (const auto& wire : wires) text += "  - " + wire + "\n";
-  }
-  return text;
+  return tandem::testing::diagram_text(blocks, wires, solver);
 }
 
 // Steps until the simulator is at major step `tick`.

@@ -35,17 +35,7 @@ constexpr double kPi = std::numbers::pi;
 // line and each entry of `wires` one `a.y -> b.u` line.
 std::string diagram(std::initializer_list<std::string> blocks,
                     std::initializer_list<std::string> wires) {
-  std::string text =
-      "name: t\nrate: 1000\nduration: 10\nsolver: {method: arkode-erk, order: 4, substeps: 1}\n"
-      "blocks:\n";
-  for (const auto& block : blocks) text += "  " + block + "\n";
-  if (wires.size() == 0) {
-    text += "wires: []\n";
-  } else {
-    text += "wires:\n";
-    for (const auto& wire : wires) text += "  - " + wire + "\n";
-  }
-  return text;
+  return tandem::testing::diagram_text(blocks, wires);
 }
 
 double value(const Simulator& sim, const std::string& port, int index = 0) {

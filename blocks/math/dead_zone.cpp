@@ -1,6 +1,7 @@
 /// dead_zone: y = 0 inside [lower, upper], u - upper above it, u - lower below it.
 
 #include <string>
+#include <tuple>
 
 #include "../parameter_helpers.hpp"
 #include "tandem/registry.hpp"
@@ -13,11 +14,8 @@ namespace tandem::blocks {
 /// Parameters: `lower`, `upper` (numbers in the units of u, required, lower <= upper).
 class DeadZone final : public Block {
  public:
-  explicit DeadZone(const Parameters& p) : lower_(p.number("lower")), upper_(p.number("upper")) {
-    if (lower_ > upper_) {
-      p.fail("lower", "lower (" + format_number(lower_) + ") must not exceed upper (" +
-                          format_number(upper_) + ")");
-    }
+  explicit DeadZone(const Parameters& p) {
+    std::tie(lower_, upper_) = read_interval(p);
     declare_input("u");
     declare_output("y");
   }
@@ -41,8 +39,8 @@ class DeadZone final : public Block {
   }
 
  private:
-  double lower_;
-  double upper_;
+  double lower_ = 0.0;
+  double upper_ = 0.0;
 };
 
 TANDEM_REGISTER_BLOCK(DeadZone)

@@ -1,6 +1,7 @@
 /// saturation: y = min(max(u, lower), upper), element-wise.
 
 #include <string>
+#include <tuple>
 
 #include "../parameter_helpers.hpp"
 #include "tandem/registry.hpp"
@@ -12,11 +13,8 @@ namespace tandem::blocks {
 /// Parameters: `lower`, `upper` (numbers in the units of u, required, lower <= upper).
 class Saturation final : public Block {
  public:
-  explicit Saturation(const Parameters& p) : lower_(p.number("lower")), upper_(p.number("upper")) {
-    if (lower_ > upper_) {
-      p.fail("lower", "lower (" + format_number(lower_) + ") must not exceed upper (" +
-                          format_number(upper_) + ")");
-    }
+  explicit Saturation(const Parameters& p) {
+    std::tie(lower_, upper_) = read_interval(p);
     declare_input("u");
     declare_output("y");
   }
@@ -34,8 +32,8 @@ class Saturation final : public Block {
   }
 
  private:
-  double lower_;
-  double upper_;
+  double lower_ = 0.0;
+  double upper_ = 0.0;
 };
 
 TANDEM_REGISTER_BLOCK(Saturation)
