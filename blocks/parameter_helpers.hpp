@@ -1,33 +1,33 @@
 #pragma once
-/// Parameter parsing shared by several blocks of the generic library: the `x0`/`width` pair of
-/// the element-wise stateful blocks and vectors of integers (widths, indices).
+/// Parameter declarations and checks shared by several blocks of the generic library: the
+/// `x0`/`width` pair of the element-wise stateful blocks, vectors of integers (widths,
+/// indices) and the [lower, upper] interval of the limiting blocks.
 
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
-#include <utility>
 #include <vector>
 
+#include "tandem/block_declaration.hpp"
 #include "tandem/parameters.hpp"
 
 namespace tandem::blocks {
 
-/// A number as written in a message: shortest general form ("2", "1.5", "1e-06").
-inline std::string format_number(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
+using tandem::format_number;
+
+/// Declares `x0` (the initial state, a vector; one value is broadcast) and `width` (the number
+/// of elements, default the size of x0) of an element-wise stateful block.
+inline void declare_initial_state(BlockDeclaration& d) {
+  d.vector("x0").default_value(0.0).min_size(1).doc("initial state; one value is broadcast");
+  d.integer("width").optional("size of x0").at_least(1).doc("number of elements");
 }
 
-/// The initial state given by `x0` (vector, default 0) and `width` (integer, default the size
-/// of x0). A scalar x0 is broadcast to `width` elements; otherwise its size must be `width`.
+/// The initial state given by `x0` and `width` (declare_initial_state). A scalar x0 is
+/// broadcast to `width` elements; otherwise its size must be `width`.
 inline Eigen::VectorXd initial_state(const Parameters& p) {
-  const Eigen::VectorXd x0 = p.vector("x0", Eigen::VectorXd::Zero(1));
-  if (x0.size() == 0) p.fail("x0", "must have at least one element");
-  const int width = p.integer("width", static_cast<int>(x0.size()));
-  if (width < 1) p.fail("width", "must be at least 1, got " + std::to_string(width));
+  const Eigen::VectorXd x0 = p.vector("x0");
+  const int width = p.has("width") ? p.integer("width") : static_cast<int>(x0.size());
   if (x0.size() == 1) return Eigen::VectorXd::Constant(width, x0(0));
   if (x0.size() != width) {
     p.fail("x0", "has " + std::to_string(x0.size()) + " elements but width is " +
@@ -36,32 +36,26 @@ inline Eigen::VectorXd initial_state(const Parameters& p) {
   return x0;
 }
 
-/// A required vector parameter whose elements are all integers >= `minimum`.
-inline std::vector<int> integer_vector(const Parameters& p, const std::string& name, int minimum) {
+/// A vector parameter whose elements are integers (declared with at_least and min_size(1)).
+inline std::vector<int> integer_vector(const Parameters& p, const std::string& name) {
   const Eigen::VectorXd values = p.vector(name);
-  if (values.size() == 0) p.fail(name, "must have at least one element");
   std::vector<int> result;
   result.reserve(static_cast<std::size_t>(values.size()));
   for (Eigen::Index i = 0; i < values.size(); ++i) {
     const double v = values(i);
-    if (!std::isfinite(v) || v != std::round(v) || v < minimum ||
-        v > std::numeric_limits<int>::max()) {
-      p.fail(name, "element " + std::to_string(i) + " must be an integer >= " +
-                       std::to_string(minimum) + ", got " + format_number(v));
-    }
+    if (v != std::round(v) || std::abs(v) > std::numeric_limits<int>::max())
+      p.fail(name, "element " + std::to_string(i) + " must be an integer, got " +
+                       format_number(v));
     result.push_back(static_cast<int>(v));
   }
   return result;
 }
 
-/// The required interval [`lower`, `upper`] of a limiting block; fails at `lower` if it is
-/// empty.
-inline std::pair<double, double> read_interval(const Parameters& p) {
-  const double lower = p.number("lower"), upper = p.number("upper");
+/// Fails at `lower` if the interval [lower, upper] of a limiting block is empty.
+inline void check_interval(const Parameters& p, double lower, double upper) {
   if (lower > upper)
     p.fail("lower", "lower (" + format_number(lower) + ") must not exceed upper (" +
                         format_number(upper) + ")");
-  return {lower, upper};
 }
 
 }  // namespace tandem::blocks

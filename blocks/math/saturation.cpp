@@ -1,30 +1,24 @@
 /// saturation: y = min(max(u, lower), upper), element-wise.
 
-#include <string>
-#include <tuple>
-
 #include "../parameter_helpers.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::blocks {
 
-/// Clamps each element of its input to [lower, upper].
-/// Ports: input `u` (w), output `y` (w).
-/// Parameters: `lower`, `upper` (numbers in the units of u, required, lower <= upper).
+/// Clamps each element of its input to [lower, upper] (in the units of u).
 class Saturation final : public Block {
  public:
-  explicit Saturation(const Parameters& p) {
-    std::tie(lower_, upper_) = read_interval(p);
-    declare_input("u");
-    declare_output("y");
+  static void declare(BlockDeclaration& d) {
+    d.type("saturation").summary("y = u clamped element-wise to [lower, upper]");
+    d.input("u", kInheritedWidth, "input");
+    d.output("y", kInheritedWidth, "clamped input");
+    d.parameter("lower", &Saturation::lower_).doc("lower limit, in the units of u");
+    d.parameter("upper", &Saturation::upper_).doc("upper limit, >= lower");
   }
 
-  static BlockInfo info() {
-    return {"saturation",
-            "y = u clamped element-wise to [lower, upper]",
-            {{"u", "w", "input"}},
-            {{"y", "w", "clamped input"}},
-            {{"lower", "number", "", "lower limit"}, {"upper", "number", "", "upper limit"}}};
+  explicit Saturation(const Parameters& p) {
+    p.configure(*this);
+    check_interval(p, lower_, upper_);
   }
 
   void output(const Context& c) const override {

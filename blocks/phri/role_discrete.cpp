@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../parameter_helpers.hpp"
 #include "effort_sharing_strategy.hpp"
 #include "tandem/registry.hpp"
 
@@ -23,61 +22,51 @@ namespace tandem::phri {
 ///    stops at zeta instead of overshooting.
 /// alpha0 initialises alpha^ and alpha; zeta starts at the level nearest alpha0.
 /// A discrete block (the base step unless `period:` is given); its outputs are its state, so
-/// its inputs are not direct feed-through.
-/// Ports: inputs `human` (1: estimated human force along y^C, N), `expected` (1: N; only its
-/// sign is used); outputs `alpha` (1: the policy parameter of eq. 17), `level` (1: zeta),
-/// `internal` (1: alpha^).
-/// Parameters: `tau_plus` (1/s, default 0.2, >= 0), `tau_minus` (1/s, default -2, <= 0),
-/// `tau_blend` (1/s, default 2, > 0), `hysteresis` (h, default 0.2, in [0, 1)), `alpha0`
-/// (default -1, in [-1, 1]).
+/// its inputs are not direct feed-through. A hysteresis of 1 or more would make the outer
+/// levels unreachable, hence its bound.
 class RoleDiscrete final : public Block {
  public:
-  explicit RoleDiscrete(const Parameters& p)
-      : tau_plus_(p.number("tau_plus", 0.2)),
-        tau_minus_(p.number("tau_minus", -2.0)),
-        tau_blend_(p.number("tau_blend", 2.0)),
-        hysteresis_(p.number("hysteresis", 0.2)),
-        alpha0_(p.number("alpha0", -1.0)) {
-    if (!(tau_plus_ >= 0.0) || !std::isfinite(tau_plus_))
-      p.fail("tau_plus", "must be finite and >= 0 (1/s), got " + blocks::format_number(tau_plus_));
-    if (!(tau_minus_ <= 0.0) || !std::isfinite(tau_minus_))
-      p.fail("tau_minus",
-             "must be finite and <= 0 (1/s), got " + blocks::format_number(tau_minus_));
-    if (!(tau_blend_ > 0.0) || !std::isfinite(tau_blend_))
-      p.fail("tau_blend", "must be finite and > 0 (1/s), got " + blocks::format_number(tau_blend_));
-    if (!(hysteresis_ >= 0.0 && hysteresis_ < 1.0))
-      p.fail("hysteresis",
-             "must be in [0, 1) (a band of 1 or more would make the outer levels "
-             "unreachable), got " +
-                 blocks::format_number(hysteresis_));
-    if (!(alpha0_ >= -1.0 && alpha0_ <= 1.0))
-      p.fail("alpha0", "must be in [-1, 1], got " + blocks::format_number(alpha0_));
-    declare_input("human", 1, /*direct_feedthrough=*/false);
-    declare_input("expected", 1, /*direct_feedthrough=*/false);
-    declare_output("alpha", 1);
-    declare_output("level", 1);
-    declare_output("internal", 1);
-    declare_discrete_state(3);  // alpha^, zeta, alpha
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("role_discrete")
+        .summary(
+            "discrete proactive role allocation (DPRA): alpha^ quantised with hysteresis to "
+            "{-1, 0, 1}, alpha ramps to it (section 3.4.3)");
+    d.input("human", 1, "estimated human force along y^C (N)").no_feedthrough();
+    d.input("expected", 1, "expected human force along y^C (N); its sign is the expected direction")
+        .no_feedthrough();
+    d.output("alpha", 1, "policy parameter of eq. 17, ramping toward the level");
+    d.output("level", 1, "quantised level zeta in {-1, 0, 1}");
+    d.output("internal", 1, "internal continuous policy parameter alpha^ in [-1, 1]");
+    d.parameter("tau_plus", &RoleDiscrete::tau_plus_)
+        .default_value(0.2)
+        .unit("1/s")
+        .non_negative()
+        .doc("rate of alpha^ in agreement or silence");
+    d.parameter("tau_minus", &RoleDiscrete::tau_minus_)
+        .default_value(-2.0)
+        .unit("1/s")
+        .non_positive()
+        .doc("rate of alpha^ in disagreement");
+    d.parameter("tau_blend", &RoleDiscrete::tau_blend_)
+        .default_value(2.0)
+        .unit("1/s")
+        .positive()
+        .doc("rate of the ramp of alpha toward the level");
+    d.parameter("hysteresis", &RoleDiscrete::hysteresis_)
+        .default_value(0.2)
+        .at_least(0.0)
+        .less_than(1.0)
+        .doc("width h of the band around the switching points +-0.5 of the quantiser");
+    d.parameter("alpha0", &RoleDiscrete::alpha0_)
+        .default_value(-1.0)
+        .in(-1.0, 1.0)
+        .doc("initial alpha^ and alpha (the level: nearest to it)");
   }
 
-  static BlockInfo info() {
-    return {"role_discrete",
-            "discrete proactive role allocation (DPRA): alpha^ quantised with hysteresis to "
-            "{-1, 0, 1}, alpha ramps to it (section 3.4.3)",
-            {{"human", "1", "estimated human force along y^C (N)"},
-             {"expected", "1",
-              "expected human force along y^C (N); its sign is the expected "
-              "direction"}},
-            {{"alpha", "1", "policy parameter of eq. 17, ramping toward the level"},
-             {"level", "1", "quantised level zeta in {-1, 0, 1}"},
-             {"internal", "1", "internal continuous policy parameter alpha^ in [-1, 1]"}},
-            {{"tau_plus", "number", "0.2", "rate of alpha^ in agreement or silence, 1/s"},
-             {"tau_minus", "number", "-2", "rate of alpha^ in disagreement, 1/s"},
-             {"tau_blend", "number", "2", "rate of the ramp of alpha toward the level, 1/s"},
-             {"hysteresis", "number", "0.2",
-              "width h of the band around the switching points +-0.5 of the quantiser"},
-             {"alpha0", "number", "-1", "initial alpha^ and alpha (the level: nearest to it)"}}};
+  explicit RoleDiscrete(const Parameters& p) {
+    p.configure(*this);
+    declare_discrete_state(3);  // alpha^, zeta, alpha
+    set_sample_time(SampleTime::discrete());
   }
 
   /// The level after `level` given the internal parameter `internal` (quantiser, stage 2).

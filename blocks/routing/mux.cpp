@@ -10,23 +10,21 @@
 namespace tandem::blocks {
 
 /// Concatenates its inputs into one vector.
-/// Ports: inputs `u1` ... `un` (widths[i] each), output `y` (sum of widths).
-/// Parameters: `widths` (vector of positive integers, one per input, required).
 class Mux final : public Block {
  public:
-  explicit Mux(const Parameters& p) : widths_(integer_vector(p, "widths", 1)) {
-    for (std::size_t i = 0; i < widths_.size(); ++i) {
-      declare_input("u" + std::to_string(i + 1), widths_[i]);
-    }
-    declare_output("y", std::accumulate(widths_.begin(), widths_.end(), 0));
+  static void declare(BlockDeclaration& d) {
+    d.type("mux").summary("y = concatenation of u1..un");
+    d.inputs("u", "widths[i]", "parts, u1 first");
+    d.output("y", "widths sum", "u1 followed by u2, ...");
+    d.vector("widths").at_least(1).min_size(1).doc("width of each input, positive integers");
   }
 
-  static BlockInfo info() {
-    return {"mux",
-            "y = concatenation of u1..un",
-            {{"u1..un", "widths[i]", "parts"}},
-            {{"y", "widths sum", "u1 followed by u2, ..."}},
-            {{"widths", "vector", "", "width of each input, positive integers"}}};
+  explicit Mux(const Parameters& p) : widths_(integer_vector(p, "widths")) {
+    p.configure(*this);
+    declare_input_family(static_cast<int>(widths_.size()));
+    for (std::size_t i = 0; i < widths_.size(); ++i)
+      set_input_width(static_cast<int>(i), widths_[i]);
+    set_output_width(0, std::accumulate(widths_.begin(), widths_.end(), 0));
   }
 
   void output(const Context& c) const override {

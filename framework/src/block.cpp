@@ -1,15 +1,51 @@
 #include "tandem/block.hpp"
 
+#include <stdexcept>
+
+#include "tandem/block_declaration.hpp"
+
 namespace tandem {
 
-int Block::declare_input(std::string name, int width, bool direct_feedthrough) {
-  inputs_.push_back({std::move(name), width, direct_feedthrough});
-  return static_cast<int>(inputs_.size()) - 1;
+void Block::adopt(const BlockDeclaration& declaration) {
+  if (declaration_ != nullptr)
+    throw std::logic_error("block type '" + declaration.type_name() + "' is configured twice");
+  declaration_ = &declaration;
+  inputs_ = declaration.input_ports();
+  outputs_ = declaration.output_ports();
 }
 
-int Block::declare_output(std::string name, int width) {
-  outputs_.push_back({std::move(name), width, false});
-  return static_cast<int>(outputs_.size()) - 1;
+void Block::set_input_width(int port, int width) {
+  inputs_.at(static_cast<std::size_t>(port)).width = width;
+}
+
+void Block::set_output_width(int port, int width) {
+  outputs_.at(static_cast<std::size_t>(port)).width = width;
+}
+
+namespace {
+
+void add_family(std::vector<PortDeclaration>& ports, const PortDeclaration* family, int count,
+                int width, const char* direction) {
+  if (family == nullptr)
+    throw std::logic_error(std::string("the block type declares no ") + direction + " family");
+  for (int i = 1; i <= count; ++i) {
+    PortDeclaration port = *family;
+    port.name += std::to_string(i);
+    port.width = width;
+    ports.push_back(std::move(port));
+  }
+}
+
+}  // namespace
+
+void Block::declare_input_family(int count, int width) {
+  if (declaration_ == nullptr) throw std::logic_error("declare_input_family before configure");
+  add_family(inputs_, declaration_->input_family(), count, width, "input");
+}
+
+void Block::declare_output_family(int count, int width) {
+  if (declaration_ == nullptr) throw std::logic_error("declare_output_family before configure");
+  add_family(outputs_, declaration_->output_family(), count, width, "output");
 }
 
 bool Block::infer_widths(std::span<int> inputs, std::span<int> outputs) const {

@@ -2,24 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+
+#include "tandem/block.hpp"
+#include "tandem/block_declaration.hpp"
+#include "tandem/suggest.hpp"
 
 namespace tandem {
-namespace {
-
-const char* kind_name(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Null:
-      return "empty";
-    default:
-      return "a scalar";
-  }
-}
-
-}  // namespace
 
 Parameters::Parameters(std::string block_name, YAML::Node values,
                        std::map<std::string, SourceLocation> locations,
@@ -29,8 +18,35 @@ Parameters::Parameters(std::string block_name, YAML::Node values,
       locations_(std::move(locations)),
       block_location_(std::move(block_location)) {}
 
+Parameters Parameters::declared_by(const BlockDeclaration& declaration) const {
+  Parameters checked = *this;
+  checked.declaration_ = &declaration;
+  if (!values_.IsMap()) return checked;
+  for (auto it = values_.begin(); it != values_.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (key == "type") continue;
+    const ParameterDeclaration* declared = declaration.find(key);
+    if (declared == nullptr)
+      throw DiagramError(location(key), "block '" + block_name_ + "' (" +
+                                            declaration.type_name() + ") has no parameter '" +
+                                            key + "'" +
+                                            did_you_mean(key, declaration.parameter_names()));
+    if (it->second.IsNull()) continue;
+    const std::string error = declared->check(it->second);
+    if (!error.empty()) fail(key, error);
+  }
+  return checked;
+}
+
 bool Parameters::has(const std::string& name) const {
   return values_.IsMap() && values_[name].IsDefined() && !values_[name].IsNull();
+}
+
+bool Parameters::readable(const std::string& name) const {
+  if (has(name)) return true;
+  const ParameterDeclaration* declared =
+      declaration_ != nullptr ? declaration_->find(name) : nullptr;
+  return declared != nullptr && declared->default_node().has_value();
 }
 
 SourceLocation Parameters::location(const std::string& name) const {
@@ -43,98 +59,98 @@ void Parameters::fail(const std::string& name, const std::string& message) const
                      "block '" + block_name_ + "', parameter '" + name + "': " + message);
 }
 
-YAML::Node Parameters::require(const std::string& name) const {
-  if (!has(name))
+YAML::Node Parameters::value(const std::string& name, ParameterKind wanted) const {
+  if (declaration_ == nullptr)
+    throw std::logic_error("block '" + block_name_ + "' reads parameter '" + name +
+                           "' from parameters not checked against its type's declaration");
+  const ParameterDeclaration* declared = declaration_->find(name);
+  if (declared == nullptr)
+    throw std::logic_error("block type '" + declaration_->type_name() + "' reads parameter '" +
+                           name + "', which its declare() does not declare");
+  const bool as_number = wanted == ParameterKind::kNumber &&
+                         declared->kind() == ParameterKind::kInteger;
+  const bool as_matrix = wanted == ParameterKind::kMatrix &&
+                         declared->kind() == ParameterKind::kVector;
+  if (declared->kind() != wanted && !as_number && !as_matrix)
+    throw std::logic_error("block type '" + declaration_->type_name() + "' reads " +
+                           parameter_kind_name(declared->kind()) + " parameter '" + name +
+                           "' as a " + parameter_kind_name(wanted));
+  if (has(name)) {
+    // Checked once in declared_by(); checked again here for values read before that (tests
+    // that build Parameters by hand).
+    const YAML::Node given = values_[name];
+    const std::string error = declared->check(given);
+    if (!error.empty()) fail(name, error);
+    return given;
+  }
+  if (declared->default_node()) return *declared->default_node();
+  if (declared->required())
     throw DiagramError(block_location_,
                        "block '" + block_name_ + "' is missing required parameter '" + name + "'");
-  return values_[name];
+  throw std::logic_error("block type '" + declaration_->type_name() +
+                         "' reads optional parameter '" + name +
+                         "' without a default although it is absent (check has() first)");
 }
 
 double Parameters::to_number(const std::string& name, const YAML::Node& node) const {
-  if (!node.IsScalar()) fail(name, std::string("expected a number, got ") + kind_name(node));
-  const std::string& text = node.Scalar();
-  double value = 0.0;
-  if (!YAML::convert<double>::decode(node, value) || text.empty())
-    fail(name, "expected a number, got '" + text + "'");
-  if (!std::isfinite(value)) fail(name, "expected a finite number, got '" + text + "'");
-  return value;
+  double number = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, number))
+    fail(name, "expected a number");
+  return number;
 }
 
-double Parameters::number(const std::string& name) const { return to_number(name, require(name)); }
-
-double Parameters::number(const std::string& name, double fallback) const {
-  return has(name) ? number(name) : fallback;
+double Parameters::number(const std::string& name) const {
+  return to_number(name, value(name, ParameterKind::kNumber));
 }
 
 int Parameters::integer(const std::string& name) const {
-  const double value = number(name);
-  if (value != std::floor(value) || std::abs(value) > std::numeric_limits<int>::max())
-    fail(name, "expected an integer, got " + values_[name].Scalar());
-  return static_cast<int>(value);
+  const double number = to_number(name, value(name, ParameterKind::kInteger));
+  if (std::abs(number) > std::numeric_limits<int>::max())
+    fail(name, "expected an integer, got " + format_number(number));
+  return static_cast<int>(number);
 }
 
-int Parameters::integer(const std::string& name, int fallback) const {
-  return has(name) ? integer(name) : fallback;
-}
-
-bool Parameters::boolean(const std::string& name, bool fallback) const {
-  if (!has(name)) return fallback;
-  bool value = false;
-  const YAML::Node node = values_[name];
-  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
-    fail(name, "expected true or false");
-  return value;
+bool Parameters::boolean(const std::string& name) const {
+  return value(name, ParameterKind::kBoolean).as<bool>();
 }
 
 std::string Parameters::string(const std::string& name) const {
-  const YAML::Node node = require(name);
-  if (!node.IsScalar()) fail(name, std::string("expected a string, got ") + kind_name(node));
-  return node.Scalar();
-}
-
-std::string Parameters::string(const std::string& name, const std::string& fallback) const {
-  return has(name) ? string(name) : fallback;
+  return value(name, ParameterKind::kString).Scalar();
 }
 
 Eigen::VectorXd Parameters::vector(const std::string& name) const {
-  const YAML::Node node = require(name);
+  const YAML::Node node = value(name, ParameterKind::kVector);
   if (node.IsScalar()) return Eigen::VectorXd::Constant(1, to_number(name, node));
-  if (!node.IsSequence())
-    fail(name, std::string("expected a number or a list of numbers, got ") + kind_name(node));
   Eigen::VectorXd v(static_cast<Eigen::Index>(node.size()));
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    if (!node[i].IsScalar())
-      fail(name, "element " + std::to_string(i) + " is not a number (a matrix was given?)");
+  for (std::size_t i = 0; i < node.size(); ++i)
     v(static_cast<Eigen::Index>(i)) = to_number(name, node[i]);
-  }
   return v;
 }
 
-Eigen::VectorXd Parameters::vector(const std::string& name, const Eigen::VectorXd& fallback) const {
-  return has(name) ? vector(name) : fallback;
-}
-
 Eigen::MatrixXd Parameters::matrix(const std::string& name) const {
-  const YAML::Node node = require(name);
+  const YAML::Node node = value(name, ParameterKind::kMatrix);
   if (node.IsScalar()) return Eigen::MatrixXd::Constant(1, 1, to_number(name, node));
-  if (!node.IsSequence() || node.size() == 0) fail(name, "expected a number or a list of rows");
-  if (node[0].IsScalar()) return vector(name).transpose();
+  if (node[0].IsScalar()) {
+    Eigen::MatrixXd row(1, static_cast<Eigen::Index>(node.size()));
+    for (std::size_t i = 0; i < node.size(); ++i)
+      row(0, static_cast<Eigen::Index>(i)) = to_number(name, node[i]);
+    return row;
+  }
   const auto rows = static_cast<Eigen::Index>(node.size());
   const auto cols = static_cast<Eigen::Index>(node[0].size());
   Eigen::MatrixXd m(rows, cols);
-  for (Eigen::Index r = 0; r < rows; ++r) {
-    const YAML::Node row = node[static_cast<std::size_t>(r)];
-    if (!row.IsSequence() || static_cast<Eigen::Index>(row.size()) != cols)
-      fail(name, "row " + std::to_string(r) + " does not have " + std::to_string(cols) +
-                     " elements like row 0");
+  for (Eigen::Index r = 0; r < rows; ++r)
     for (Eigen::Index c = 0; c < cols; ++c)
-      m(r, c) = to_number(name, row[static_cast<std::size_t>(c)]);
-  }
+      m(r, c) = to_number(name, node[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)]);
   return m;
 }
 
-Eigen::MatrixXd Parameters::matrix(const std::string& name, const Eigen::MatrixXd& fallback) const {
-  return has(name) ? matrix(name) : fallback;
+void Parameters::configure_block(Block& block, void* self, std::type_index type) const {
+  if (declaration_ == nullptr)
+    throw std::logic_error("block '" + block_name_ +
+                           "' configured from parameters without its type's declaration");
+  block.adopt(*declaration_);
+  declaration_->assign(self, type, *this);
 }
 
 }  // namespace tandem

@@ -16,15 +16,30 @@ namespace tandem {
 /// Width of a port that takes its width from the wiring (resolved by the compiler).
 inline constexpr int kInheritedWidth = -1;
 
-/// A declared input or output port.
+class BlockDeclaration;
+class Parameters;
+
+/// A declared input or output port (see BlockDeclaration::input).
 struct PortDeclaration {
   std::string name;
   int width = 1;                   ///< number of doubles, or kInheritedWidth
   bool direct_feedthrough = true;  ///< inputs only: output() reads this input
+  std::string doc;                 ///< what the signal is, with its unit
+  std::string width_doc;           ///< the width as documented ("3", "w", "m", "widths[i]")
+
+  /// Marks an input that output() does not read (only update() or derivatives() do), so that
+  /// it does not count toward algebraic loops.
+  PortDeclaration& no_feedthrough() {
+    direct_feedthrough = false;
+    return *this;
+  }
 };
 
-/// Base class of every block. Derived classes declare their ports and states in the
-/// constructor and implement output(); stateful blocks implement derivatives() or update().
+/// Base class of every block. A block class declares its type once in
+/// `static void declare(BlockDeclaration&)` (ports, parameters, documentation); its
+/// constructor, taking `const Parameters& p`, begins with `p.configure(*this)`, declares its
+/// states and sets what the declaration leaves open (widths, family sizes). It implements
+/// output(); stateful blocks implement derivatives() or update().
 class Block {
  public:
   virtual ~Block() = default;
@@ -56,18 +71,27 @@ class Block {
   int continuous_state_size() const { return continuous_state_size_; }
   int discrete_state_size() const { return discrete_state_size_; }
   SampleTime sample_time() const { return sample_time_; }
+  /// Whether the constructor configured the block from its declaration.
+  bool configured() const { return declaration_ != nullptr; }
   /// Overrides the declared sample time (the common `period:` parameter).
   void set_sample_time(SampleTime sample_time) { sample_time_ = sample_time; }
 
  protected:
-  /// Declares an input port and returns its index.
-  int declare_input(std::string name, int width = kInheritedWidth, bool direct_feedthrough = true);
-  /// Declares an output port and returns its index.
-  int declare_output(std::string name, int width = kInheritedWidth);
+  /// Sets the width of declared input `port` (an index into inputs()).
+  void set_input_width(int port, int width);
+  void set_output_width(int port, int width);
+  /// Adds `count` members to the declared input family (`u1`..`u<count>`) of width `width`.
+  void declare_input_family(int count, int width = kInheritedWidth);
+  void declare_output_family(int count, int width = kInheritedWidth);
   void declare_continuous_state(int size) { continuous_state_size_ = size; }
   void declare_discrete_state(int size) { discrete_state_size_ = size; }
 
  private:
+  friend class Parameters;
+  /// Takes the ports of `declaration` (Parameters::configure).
+  void adopt(const BlockDeclaration& declaration);
+
+  const BlockDeclaration* declaration_ = nullptr;
   std::vector<PortDeclaration> inputs_;
   std::vector<PortDeclaration> outputs_;
   int continuous_state_size_ = 0;

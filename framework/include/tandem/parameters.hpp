@@ -1,19 +1,27 @@
 #pragma once
-/// A block's parameters as read from its YAML node, with type checks, defaults and the source
-/// location of each value, so that a bad value is reported where it was written.
+/// A block's parameters as read from its YAML node, checked against the block type's
+/// declaration (kinds, bounds, required ones), with the source location of each value, so that
+/// a bad value is reported where it was written.
 
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <typeindex>
 
 #include "tandem/error.hpp"
+#include "tandem/parameter_declaration.hpp"
 
 namespace tandem {
 
+class Block;
+class BlockDeclaration;
+
 /// The parameters of one block. `$name` references have already been replaced by the
-/// diagram's parameter values; locations still point at the block's own text.
+/// diagram's parameter values; locations still point at the block's own text. Readers return
+/// the value given in the diagram or the declared default; a missing required parameter or a
+/// value the declaration does not allow is a DiagramError located at it.
 class Parameters {
  public:
   Parameters() = default;
@@ -22,24 +30,35 @@ class Parameters {
   Parameters(std::string block_name, YAML::Node values,
              std::map<std::string, SourceLocation> locations, SourceLocation block_location);
 
-  const std::string& block_name() const { return block_name_; }
-  bool has(const std::string& name) const;
+  /// These parameters checked against `declaration` (which must outlive them): every value
+  /// given must be declared and allowed. Throws DiagramError at the first that is not.
+  Parameters declared_by(const BlockDeclaration& declaration) const;
 
-  /// A required number; throws DiagramError if missing or not a number.
+  const std::string& block_name() const { return block_name_; }
+  /// Whether the diagram gives parameter `name`.
+  bool has(const std::string& name) const;
+  /// Whether parameter `name` has a value to read: given, or a declared default.
+  bool readable(const std::string& name) const;
+
+  /// Readers, one per kind; each returns the given value or the declared default. Reading a
+  /// parameter the block type does not declare, or with another kind, is a std::logic_error
+  /// (a bug in the block), as is reading an optional parameter without a default that is
+  /// absent (check has() first).
   double number(const std::string& name) const;
-  double number(const std::string& name, double fallback) const;
-  /// A required integer.
   int integer(const std::string& name) const;
-  int integer(const std::string& name, int fallback) const;
-  bool boolean(const std::string& name, bool fallback) const;
+  bool boolean(const std::string& name) const;
   std::string string(const std::string& name) const;
-  std::string string(const std::string& name, const std::string& fallback) const;
   /// A vector: a sequence of numbers, or a single number (length 1).
   Eigen::VectorXd vector(const std::string& name) const;
-  Eigen::VectorXd vector(const std::string& name, const Eigen::VectorXd& fallback) const;
   /// A matrix: a sequence of rows (each a sequence of numbers), a single row, or a number.
   Eigen::MatrixXd matrix(const std::string& name) const;
-  Eigen::MatrixXd matrix(const std::string& name, const Eigen::MatrixXd& fallback) const;
+
+  /// Declares `block`'s ports as its type declares them and sets its bound parameter members
+  /// (BlockDeclaration::parameter). Every block constructor begins with `p.configure(*this)`.
+  template <class B>
+  void configure(B& block) const {
+    configure_block(block, &block, std::type_index(typeid(B)));
+  }
 
   /// Where parameter `name` was written (the block's location if it was not).
   SourceLocation location(const std::string& name) const;
@@ -48,13 +67,16 @@ class Parameters {
   [[noreturn]] void fail(const std::string& name, const std::string& message) const;
 
  private:
-  YAML::Node require(const std::string& name) const;
+  void configure_block(Block& block, void* self, std::type_index type) const;
+  /// The value of `name` to read as `kind`: given, else the default; throws if neither.
+  YAML::Node value(const std::string& name, ParameterKind kind) const;
   double to_number(const std::string& name, const YAML::Node& node) const;
 
   std::string block_name_;
   YAML::Node values_;
   std::map<std::string, SourceLocation> locations_;
   SourceLocation block_location_;
+  const BlockDeclaration* declaration_ = nullptr;
 };
 
 }  // namespace tandem

@@ -1,6 +1,6 @@
 #pragma once
-/// What the author of a plugin includes: the plugin-API version, tandem::register_block and the
-/// TANDEM_PLUGIN entry-point macro. A plugin is a shared library (a CMake MODULE linked to
+/// What the author of a plugin includes: the plugin-API version, tandem::register_block (from
+/// registry.hpp) and the TANDEM_PLUGIN entry-point macro. A plugin is a shared library (a CMake MODULE linked to
 /// tandem::framework) whose one source file ends with
 ///
 ///     void register_blocks(tandem::BlockRegistry& registry) {
@@ -10,7 +10,7 @@
 ///
 /// tandem loads it when a diagram names it under `plugins:` (see plugin_loader.hpp). This header
 /// brings in registry.hpp and through it everything a block needs: block.hpp (the Block base
-/// class), context.hpp (its run-time values), parameters.hpp, sample_time.hpp, report.hpp and
+/// class), block_declaration.hpp, context.hpp (its run-time values), parameters.hpp, sample_time.hpp, report.hpp and
 /// error.hpp.
 
 #include <memory>
@@ -18,9 +18,10 @@
 #include "tandem/registry.hpp"
 
 /// The version of the binary interface between tandem and its plugins: the layout and virtual
-/// functions of Block, Context, Parameters, BlockInfo and BlockRegistry. tandem refuses a plugin
+/// functions of Block, Context, Parameters, BlockDeclaration, ParameterDeclaration and
+/// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()). tandem refuses a plugin
 /// that reports another version. Raised whenever one of those changes.
-#define TANDEM_PLUGIN_API_VERSION 1
+#define TANDEM_PLUGIN_API_VERSION 2
 
 namespace tandem {
 
@@ -28,16 +29,6 @@ namespace tandem {
 inline constexpr const char* kPluginVersionSymbol = "tandem_plugin_api_version";
 /// Name of the exported `extern "C" void (tandem::BlockRegistry&)` that registers its blocks.
 inline constexpr const char* kPluginRegisterSymbol = "tandem_plugin_register";
-
-/// Registers block class `Class` in `registry` under the type name `Class::info().type`. The
-/// class provides `static BlockInfo info()` and a constructor taking `const Parameters&`.
-/// Throws std::logic_error if `registry` already has that type.
-template <class Class>
-void register_block(BlockRegistry& registry) {
-  registry.add(Class::info(), [](const Parameters& parameters) {
-    return std::unique_ptr<Block>(std::make_unique<Class>(parameters));
-  });
-}
 
 }  // namespace tandem
 

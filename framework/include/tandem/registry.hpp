@@ -1,57 +1,39 @@
 #pragma once
-/// The block registry: block types by name, each with a factory and its documentation.
-/// A block registers itself with TANDEM_REGISTER_BLOCK(Class); the class provides
-/// `static BlockInfo info()` and a constructor taking `const Parameters&`.
+/// The block registry: block types by name, each with its declaration and a factory.
+/// A built-in block registers itself with TANDEM_REGISTER_BLOCK(Class), a plugin's with
+/// tandem::register_block<Class>(registry); the class provides
+/// `static void declare(BlockDeclaration&)` and a constructor taking `const Parameters&` that
+/// begins with `p.configure(*this)`.
 
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "tandem/block.hpp"
+#include "tandem/block_declaration.hpp"
 #include "tandem/parameters.hpp"
 
 namespace tandem {
 
-/// Documentation of one port, for `tandem blocks`.
-struct PortDoc {
-  std::string name;
-  std::string width;  ///< e.g. "1", "n", "widths sum"
-  std::string description;
-};
-
-/// Documentation of one parameter. An empty `default_value` means the parameter is required.
-struct ParameterDoc {
-  std::string name;
-  std::string type;  ///< "number", "integer", "string", "vector", "matrix", "boolean"
-  std::string default_value;
-  std::string description;
-};
-
-/// Everything the registry knows about a block type apart from how to build it.
-struct BlockInfo {
-  std::string type;
-  std::string summary;  ///< one line
-  std::vector<PortDoc> inputs;
-  std::vector<PortDoc> outputs;
-  std::vector<ParameterDoc> parameters;
-};
-
+/// Builds a block from parameters already checked against its type's declaration.
 using BlockFactory = std::function<std::unique_ptr<Block>(const Parameters&)>;
 
-/// Maps block type names to factories. One process-wide instance.
+/// Maps block type names to declarations and factories. One process-wide instance.
 class BlockRegistry {
  public:
   struct Entry {
-    BlockInfo info;
+    BlockDeclaration declaration;
+    /// Checks the parameters against the declaration (DiagramError at the first bad one),
+    /// then builds the block.
     BlockFactory factory;
   };
 
   static BlockRegistry& instance();
 
-  /// Registers a type; returns true. A type registered twice throws std::logic_error.
-  bool add(BlockInfo info, BlockFactory factory);
+  /// Registers a type; returns true. A type registered twice, or a declaration without a type
+  /// name, throws std::logic_error.
+  bool add(BlockDeclaration declaration, BlockFactory factory);
   /// The entry for `type`, or nullptr.
   const Entry* find(const std::string& type) const;
   /// All entries, sorted by type name.
@@ -61,18 +43,31 @@ class BlockRegistry {
   std::map<std::string, Entry> entries_;
 };
 
+/// The declaration of block class `Class` (what its `declare()` says).
+template <class Class>
+BlockDeclaration declaration_of() {
+  BlockDeclaration declaration;
+  Class::declare(declaration);
+  return declaration;
+}
+
+/// Registers block class `Class` in `registry` under the type name its `declare()` gives.
+/// Throws std::logic_error if `registry` already has that type.
+template <class Class>
+bool register_block(BlockRegistry& registry) {
+  return registry.add(declaration_of<Class>(), [](const Parameters& parameters) {
+    return std::unique_ptr<Block>(std::make_unique<Class>(parameters));
+  });
+}
+
 }  // namespace tandem
 
 #define TANDEM_REGISTRY_CONCAT_INNER(a, b) a##b
 #define TANDEM_REGISTRY_CONCAT(a, b) TANDEM_REGISTRY_CONCAT_INNER(a, b)
 
-/// Registers block class `Class` under the type name given by `Class::info().type`.
-#define TANDEM_REGISTER_BLOCK(Class)                                                       \
-  namespace {                                                                              \
-  [[maybe_unused]] const bool TANDEM_REGISTRY_CONCAT(tandem_registered_, __LINE__) =       \
-      ::tandem::BlockRegistry::instance().add(Class::info(),                               \
-                                              [](const ::tandem::Parameters& parameters) { \
-                                                return std::unique_ptr<::tandem::Block>(   \
-                                                    std::make_unique<Class>(parameters));  \
-                                              });                                          \
+/// Registers block class `Class` in the process-wide registry, at static initialisation.
+#define TANDEM_REGISTER_BLOCK(Class)                                                 \
+  namespace {                                                                        \
+  [[maybe_unused]] const bool TANDEM_REGISTRY_CONCAT(tandem_registered_, __LINE__) = \
+      ::tandem::register_block<Class>(::tandem::BlockRegistry::instance());          \
   }

@@ -1,0 +1,122 @@
+#include "tandem/block_declaration.hpp"
+
+#include <stdexcept>
+
+namespace tandem {
+namespace {
+
+PortDeclaration port(std::string name, int width, std::string width_doc, std::string doc) {
+  PortDeclaration declared;
+  declared.name = std::move(name);
+  declared.width = width;
+  declared.doc = std::move(doc);
+  declared.width_doc = std::move(width_doc);
+  return declared;
+}
+
+std::string width_text(int width) {
+  return width == kInheritedWidth ? "w" : std::to_string(width);
+}
+
+}  // namespace
+
+BlockDeclaration::BlockDeclaration() : period_("period", ParameterKind::kNumber) {
+  period_.unit("s").positive().optional("inherited").doc(
+      "sample period: makes the block discrete with this period (an integer multiple of the base "
+      "step)");
+}
+
+BlockDeclaration& BlockDeclaration::type(std::string name) {
+  type_ = std::move(name);
+  return *this;
+}
+
+BlockDeclaration& BlockDeclaration::summary(std::string text) {
+  summary_ = std::move(text);
+  return *this;
+}
+
+PortDeclaration& BlockDeclaration::input(std::string name, int width, std::string doc) {
+  inputs_.push_back(port(std::move(name), width, width_text(width), std::move(doc)));
+  return inputs_.back();
+}
+
+PortDeclaration& BlockDeclaration::input(std::string name, std::string width, std::string doc) {
+  inputs_.push_back(port(std::move(name), kInheritedWidth, std::move(width), std::move(doc)));
+  return inputs_.back();
+}
+
+PortDeclaration& BlockDeclaration::inputs(std::string prefix, std::string width, std::string doc) {
+  input_family_ = port(std::move(prefix), kInheritedWidth, std::move(width), std::move(doc));
+  return *input_family_;
+}
+
+PortDeclaration& BlockDeclaration::output(std::string name, int width, std::string doc) {
+  outputs_.push_back(port(std::move(name), width, width_text(width), std::move(doc)));
+  outputs_.back().direct_feedthrough = false;
+  return outputs_.back();
+}
+
+PortDeclaration& BlockDeclaration::output(std::string name, std::string width, std::string doc) {
+  outputs_.push_back(port(std::move(name), kInheritedWidth, std::move(width), std::move(doc)));
+  outputs_.back().direct_feedthrough = false;
+  return outputs_.back();
+}
+
+PortDeclaration& BlockDeclaration::outputs(std::string prefix, std::string width,
+                                           std::string doc) {
+  output_family_ = port(std::move(prefix), kInheritedWidth, std::move(width), std::move(doc));
+  output_family_->direct_feedthrough = false;
+  return *output_family_;
+}
+
+ParameterDeclaration& BlockDeclaration::add(std::string name, ParameterKind kind) {
+  if (name == "period" || name == "type" || find(name) != nullptr)
+    throw std::logic_error("block type '" + type_ + "' declares parameter '" + name + "' twice");
+  parameters_.emplace_back(std::move(name), kind);
+  return parameters_.back();
+}
+
+ParameterDeclaration& BlockDeclaration::number(std::string name) {
+  return add(std::move(name), ParameterKind::kNumber);
+}
+ParameterDeclaration& BlockDeclaration::integer(std::string name) {
+  return add(std::move(name), ParameterKind::kInteger);
+}
+ParameterDeclaration& BlockDeclaration::boolean(std::string name) {
+  return add(std::move(name), ParameterKind::kBoolean);
+}
+ParameterDeclaration& BlockDeclaration::string(std::string name) {
+  return add(std::move(name), ParameterKind::kString);
+}
+ParameterDeclaration& BlockDeclaration::vector(std::string name) {
+  return add(std::move(name), ParameterKind::kVector);
+}
+ParameterDeclaration& BlockDeclaration::matrix(std::string name) {
+  return add(std::move(name), ParameterKind::kMatrix);
+}
+
+const ParameterDeclaration* BlockDeclaration::find(const std::string& name) const {
+  if (name == "period") return &period_;
+  for (const auto& parameter : parameters_)
+    if (parameter.name() == name) return &parameter;
+  return nullptr;
+}
+
+std::vector<std::string> BlockDeclaration::parameter_names() const {
+  std::vector<std::string> names{"period"};
+  for (const auto& parameter : parameters_) names.push_back(parameter.name());
+  return names;
+}
+
+void BlockDeclaration::assign(void* block, std::type_index type,
+                              const Parameters& parameters) const {
+  if (bindings_.empty()) return;
+  if (*bound_type_ != type)
+    throw std::logic_error("block type '" + type_ +
+                           "': configure() called with a class other than the one whose "
+                           "members its parameters are bound to");
+  for (const auto& binding : bindings_) binding.assign(block, parameters);
+}
+
+}  // namespace tandem
