@@ -20,6 +20,7 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(muparser REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wno-restrict)
@@ -29,7 +30,7 @@ add_compile_options(-Wall -Wextra -Wno-restrict)
 # block registry, and the framework functions a plugin's blocks call (Parameters, Block).
 include(GNUInstallDirs)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-file(GLOB TANDEM_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/src/*.cpp)
+file(GLOB TANDEM_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/src/*.cpp framework/src/passes/*.cpp)
 add_library(tandem_framework SHARED ${TANDEM_FRAMEWORK_SOURCES})
 add_library(tandem::framework ALIAS tandem_framework)
 target_include_directories(tandem_framework PUBLIC
@@ -38,7 +39,7 @@ target_include_directories(tandem_framework PUBLIC
 target_compile_features(tandem_framework PUBLIC cxx_std_20)
 target_link_libraries(tandem_framework
   PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE nlohmann_json::nlohmann_json SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared ${CMAKE_DL_LIBS})
 # Calls inside the library need not go through the PLT: nothing is meant to interpose them.
 target_compile_options(tandem_framework PRIVATE -fno-semantic-interposition)
@@ -59,7 +60,8 @@ target_link_libraries(tandem_blocks_whole INTERFACE
 # --- the command line
 file(GLOB TANDEM_CLI_SOURCES CONFIGURE_DEPENDS tools/tandem/*.cpp)
 add_executable(tandem ${TANDEM_CLI_SOURCES})
-target_link_libraries(tandem PRIVATE tandem_blocks_whole CLI11::CLI11 spdlog::spdlog fmt::fmt)
+target_link_libraries(tandem PRIVATE tandem_blocks_whole CLI11::CLI11 spdlog::spdlog fmt::fmt
+                                     nlohmann_json::nlohmann_json)
 # Installed, bin/tandem finds the framework in ../lib (the build tree uses absolute paths).
 file(RELATIVE_PATH TANDEM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(tandem PROPERTIES INSTALL_RPATH "$ORIGIN/${TANDEM_BIN_TO_LIB}")

@@ -3,7 +3,8 @@ include(GoogleTest)
 
 file(GLOB TANDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(tandem_tests ${TANDEM_TEST_SOURCES} harness.cpp)
-target_link_libraries(tandem_tests PRIVATE tandem_blocks_whole GTest::gtest_main)
+target_link_libraries(tandem_tests PRIVATE tandem_blocks_whole GTest::gtest_main
+                                           nlohmann_json::nlohmann_json)
 target_compile_definitions(tandem_tests PRIVATE
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(tandem_tests tandem)
@@ -60,3 +61,16 @@ add_test(NAME study_statistics
          COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/study
                  -p "test_*.py")
 set_tests_properties(study_statistics PROPERTIES TIMEOUT 120 LABELS study)
+
+# --- the editor, as an editor uses it: yaml-language-server (npm, installed into tests/editor by
+# tools/install-dependencies.sh) driven over stdio with the schema of `tandem schema`.
+find_program(TANDEM_NODE node)
+if(TANDEM_NODE)
+  add_test(NAME Editor.language_server
+           COMMAND ${TANDEM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/editor/lsp_diagram_test.js
+                   $<TARGET_FILE:tandem> $<TARGET_FILE:tandem_test_plugin_scale>
+                   ${CMAKE_CURRENT_BINARY_DIR}/editor_scratch)
+  set_tests_properties(Editor.language_server PROPERTIES TIMEOUT 120 LABELS editor)
+else()
+  message(WARNING "node not found: the language-server test (Editor.language_server) is not run")
+endif()

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "harness.hpp"
@@ -93,7 +94,7 @@ TEST(Cli, RealtimeRunIsPacedToTheWallClockAndReportsItsPacing) {
   EXPECT_NE(r.out.find("real time: 200 steps"), std::string::npos) << r.out;
   const std::string json =
       tandem::testing::read_file(tandem::testing::scratch_folder() / "rt.json");
-  EXPECT_NE(json.find("\"pacing\": {\"steps\": 200"), std::string::npos) << json;
+  EXPECT_EQ(nlohmann::json::parse(json)["pacing"]["steps"], 200) << json;
   // A paced run cannot end before its simulated time has passed on the wall clock.
   const auto at = json.find("\"wall_time\": ");
   ASSERT_NE(at, std::string::npos);
@@ -184,9 +185,14 @@ TEST(Cli, BlocksListsEveryTypeWithPortsAndParameters) {
     EXPECT_NE(("\n" + text.out).find(std::string("\n") + type + " - "), std::string::npos) << type;
   const Result json = tandem("blocks --json");
   EXPECT_EQ(json.code, 0);
-  EXPECT_NE(json.out.find("{\"type\": \"gain\""), std::string::npos);
-  EXPECT_NE(json.out.find("{\"name\": \"k\", \"type\": \"matrix\", \"required\": true"),
-            std::string::npos);
+  const auto catalog = nlohmann::json::parse(json.out);
+  const auto gain = std::find_if(catalog.begin(), catalog.end(),
+                                 [](const auto& entry) { return entry["type"] == "gain"; });
+  ASSERT_NE(gain, catalog.end());
+  const auto& k = (*gain)["parameters"][0];
+  EXPECT_EQ(k["name"], "k");
+  EXPECT_EQ(k["type"], "matrix");
+  EXPECT_EQ(k["required"], true);
 }
 
 }  // namespace

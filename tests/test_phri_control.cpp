@@ -61,7 +61,7 @@ class Rig {
   Rig(const std::string& type, const std::string& parameters, double period = 1.0e-3) {
     const auto* entry = tandem::BlockRegistry::instance().find(type);
     if (entry == nullptr) throw std::runtime_error("no block type " + type);
-    block_ = entry->factory(tandem::Parameters(type, YAML::Load(parameters), {}, {}));
+    block_ = entry->build(tandem::Parameters(type, YAML::Load(parameters), {}, {}));
     for (const auto& port : block_->inputs())
       inputs_.emplace_back(static_cast<std::size_t>(port.width), 0.0);
     for (const auto& port : block_->outputs())

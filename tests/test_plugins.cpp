@@ -224,13 +224,16 @@ blocks:
 TEST(Plugins, RegisterBlockAddsAClassUnderItsTypeName) {
   BlockRegistry registry;
   struct Probe final : Block {
-    explicit Probe(const Parameters&) { declare_output("y", 1); }
-    static BlockInfo info() { return {"probe", "a test block", {}, {{"y", "1", "zero"}}, {}}; }
+    static void declare(BlockDeclaration& d) {
+      d.type("probe").summary("a test block");
+      d.output("y", 1, "zero");
+    }
+    explicit Probe(const Parameters& p) { p.configure(*this); }
     void output(const Context& c) const override { c.output(0).setZero(); }
   };
   register_block<Probe>(registry);
   ASSERT_NE(registry.find("probe"), nullptr);
-  EXPECT_EQ(registry.find("probe")->factory(Parameters())->outputs().size(), 1u);
+  EXPECT_EQ(registry.find("probe")->build(Parameters())->outputs().size(), 1u);
   EXPECT_THROW(register_block<Probe>(registry), std::logic_error);
 }
 

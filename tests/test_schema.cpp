@@ -6,18 +6,16 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
 #include "tandem/block_catalog.hpp"
 #include "tandem/diagram_schema.hpp"
-#include "tandem/json.hpp"
 
 namespace {
 
 using tandem::BlockRegistry;
-using tandem::parameter_default_value;
-using tandem::ParameterDoc;
 
 const BlockRegistry& registry() { return BlockRegistry::instance(); }
 
@@ -25,15 +23,14 @@ bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-TEST(Schema, BuiltInParametersHaveTypesTheSchemaKnows) {
-  const std::set<std::string> known = {"number", "integer", "boolean",
-                                       "string", "vector",  "matrix"};
+TEST(Schema, EveryDeclaredDefaultIsAnAllowedValueOfItsParameter) {
   ASSERT_FALSE(registry().entries().empty());
   for (const auto& [type, entry] : registry().entries())
-    for (const auto& parameter : entry.info.parameters)
-      EXPECT_TRUE(known.count(parameter.type))
-          << type << "." << parameter.name << " has type '" << parameter.type
-          << "'; the schema and docs know number, integer, boolean, string, vector, matrix";
+    for (const auto& parameter : entry.declaration.parameters()) {
+      if (!parameter.default_node()) continue;
+      EXPECT_EQ(parameter.check(*parameter.default_node()), "")
+          << type << "." << parameter.name() << " default " << parameter.default_text();
+    }
 }
 
 TEST(Schema, HasARulePerBlockTypeAndSubsystems) {
@@ -42,7 +39,7 @@ TEST(Schema, HasARulePerBlockTypeAndSubsystems) {
             0u);
   for (const auto& [type, entry] : registry().entries()) {
     EXPECT_TRUE(contains(schema, "\"const\": \"" + type + "\"")) << type;
-    EXPECT_TRUE(contains(schema, tandem::json_quote(entry.info.summary))) << type;
+    EXPECT_TRUE(contains(schema, nlohmann::json(entry.declaration.summary_text()).dump())) << type;
   }
   EXPECT_TRUE(contains(schema, "\"const\": \"subsystem\""));
   EXPECT_EQ(schema, tandem::diagram_schema_json(registry()));  // deterministic
@@ -52,33 +49,14 @@ TEST(Schema, MarkdownHasAHeadingAndIndexEntryPerType) {
   const std::string markdown = tandem::block_catalog_markdown(registry());
   EXPECT_EQ(markdown.rfind("# Block reference\n", 0), 0u);
   for (const auto& [type, entry] : registry().entries()) {
-    EXPECT_TRUE(contains(markdown, "\n## `" + type + "`\n\n" + entry.info.summary + "\n")) << type;
+    EXPECT_TRUE(
+        contains(markdown, "\n## `" + type + "`\n\n" + entry.declaration.summary_text() + "\n"))
+        << type;
     EXPECT_TRUE(contains(markdown, "| [`" + type + "`](#" + type + ") |")) << type;
   }
   // A required parameter's row.
   const std::string gain = markdown.substr(markdown.find("\n## `gain`"));
-  EXPECT_TRUE(contains(gain, "| `k` | matrix | *required* | ")) << gain.substr(0, 600);
-}
-
-TEST(Schema, DefaultValuesAreValuesOfTheirTypeOrNothing) {
-  auto value = [](const std::string& type, const std::string& text) {
-    return parameter_default_value(ParameterDoc{"p", type, text, ""});
-  };
-  EXPECT_FALSE(value("number", ""));  // required
-  EXPECT_EQ(value("number", "1.5")->as<double>(), 1.5);
-  EXPECT_FALSE(value("number", "[1, 2]"));
-  EXPECT_EQ(value("integer", "20")->as<int>(), 20);
-  EXPECT_FALSE(value("integer", "size of x0"));
-  EXPECT_FALSE(value("integer", "2.5"));
-  EXPECT_EQ(value("vector", "[2e3, 1e6]")->size(), 2u);
-  EXPECT_TRUE(value("vector", "0")->IsScalar());
-  EXPECT_FALSE(value("vector", "[[1, 2]]"));
-  EXPECT_EQ(value("matrix", "[[1, 2], [3, 4]]")->size(), 2u);
-  EXPECT_FALSE(value("matrix", "[[1, 2], [3]]"));
-  EXPECT_FALSE(value("matrix", "zeros"));
-  EXPECT_EQ(value("string", "++")->Scalar(), "++");
-  EXPECT_TRUE(value("boolean", "false"));
-  EXPECT_FALSE(value("boolean", "maybe"));
+  EXPECT_TRUE(contains(gain, "| `k` | matrix |  |  | *required* | ")) << gain.substr(0, 600);
 }
 
 int exit_code(const std::string& arguments) {

@@ -4,9 +4,12 @@
 set -euo pipefail
 
 packages=(cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libspdlog-dev
-          libfmt-dev libcli11-dev libmuparser-dev libgtest-dev libbenchmark-dev graphviz
+          libfmt-dev libcli11-dev libmuparser-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev graphviz
           python3 python3-matplotlib python3-jsonschema python3-yaml python3-numpy python3-scipy
           python3-pandas python3-statsmodels)
+
+# Node.js and npm run the editor test (yaml-language-server); Debian's, unless a node is there.
+command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
 for package in "${packages[@]}"; do
@@ -14,7 +17,20 @@ for package in "${packages[@]}"; do
     missing+=("$package")
   fi
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+install_npm_packages() {
+  # The npm packages of the editor test, pinned by tests/editor/package-lock.json.
+  local folder
+  folder="$(dirname "$0")/../tests/editor"
+  if [ ! -d "$folder/node_modules/yaml-language-server" ]; then
+    echo "installing npm packages into tests/editor"
+    (cd "$folder" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+
+if [ ${#missing[@]} -eq 0 ]; then
+  install_npm_packages
+  exit 0
+fi
 
 if [ "$(id -u)" -eq 0 ]; then
   echo "installing: ${missing[*]}"
@@ -29,6 +45,7 @@ if [ "$(id -u)" -eq 0 ]; then
   done
   [ ${#native[@]} -eq 0 ] || apt-get install -y -qq "${native[@]}"
   [ ${#python[@]} -eq 0 ] || apt-get install -y -qq --no-install-recommends "${python[@]}"
+  install_npm_packages
 else
   echo "tandem needs these Debian packages; install them with:" >&2
   echo "  sudo apt-get install -y ${missing[*]}" >&2

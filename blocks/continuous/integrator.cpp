@@ -7,26 +7,22 @@ namespace tandem::blocks {
 
 /// Integrates its input over time, element-wise. The output is the state, so the input is not
 /// direct feed-through (an integrator breaks algebraic loops).
-/// Ports: input `u` (width, units of y per s), output `y` (width).
-/// Parameters: `x0` (vector, initial value, default 0; one value is broadcast), `width`
-/// (integer, default the size of x0).
 class Integrator final : public Block {
  public:
-  explicit Integrator(const Parameters& p) : x0_(initial_state(p)) {
-    const int n = static_cast<int>(x0_.size());
-    declare_input("u", n, /*direct_feedthrough=*/false);
-    declare_output("y", n);
-    declare_continuous_state(n);
-    set_sample_time(SampleTime::continuous());
+  static void declare(BlockDeclaration& d) {
+    d.type("integrator").summary("x' = u, y = x, x(0) = x0");
+    d.input("u", "width", "rate of change of y, units of y per s").no_feedthrough();
+    d.output("y", "width", "the integral");
+    declare_initial_state(d);
   }
 
-  static BlockInfo info() {
-    return {"integrator",
-            "x' = u, y = x, x(0) = x0",
-            {{"u", "width", "rate of change of y, units of y per s"}},
-            {{"y", "width", "the integral"}},
-            {{"x0", "vector", "0", "initial value; one value is broadcast to width"},
-             {"width", "integer", "size of x0", "number of elements"}}};
+  explicit Integrator(const Parameters& p) : x0_(initial_state(p)) {
+    p.configure(*this);
+    const int n = static_cast<int>(x0_.size());
+    set_input_width(0, n);
+    set_output_width(0, n);
+    declare_continuous_state(n);
+    set_sample_time(SampleTime::continuous());
   }
 
   void initialize(const Context& c) const override { c.initial_continuous_state() = x0_; }

@@ -7,20 +7,25 @@
 namespace tandem::blocks {
 
 /// A continuous linear state-space model with n states, m inputs and p outputs. Missing
-/// matrices are zero; the sizes are taken from the matrices given (n from A, else B or C;
-/// m from B, else D, else 1; p from C, else D, else 1). The input is direct feed-through only
-/// if D has a nonzero element.
-/// Ports: input `u` (m), output `y` (p).
-/// Parameters: `A` (n x n), `B` (n x m), `C` (p x n), `D` (p x m) (matrices as lists of rows,
-/// default zeros), `x0` (vector of n, default zeros; one value is broadcast).
+/// matrices are zero; the sizes are taken from the matrices given (n from A, else B or C, else
+/// x0; m from B, else D, else 1; p from C, else D, else 1). The input is direct feed-through
+/// only if D has a nonzero element.
 class StateSpace final : public Block {
  public:
+  static void declare(BlockDeclaration& d) {
+    d.type("state_space").summary("x' = A x + B u, y = C x + D u");
+    d.input("u", "m", "input; direct feed-through only if D has a nonzero element");
+    d.output("y", "p", "output");
+    d.parameter("A", &StateSpace::a_).optional("zeros").doc("n x n state matrix, a list of rows");
+    d.parameter("B", &StateSpace::b_).optional("zeros").doc("n x m input matrix");
+    d.parameter("C", &StateSpace::c_).optional("zeros").doc("p x n output matrix");
+    d.parameter("D", &StateSpace::d_).optional("zeros").doc("p x m feed-through matrix");
+    d.vector("x0").optional("zeros").doc("initial state (n); one value is broadcast");
+  }
+
   explicit StateSpace(const Parameters& p) {
+    p.configure(*this);
     const bool has_a = p.has("A"), has_b = p.has("B"), has_c = p.has("C"), has_d = p.has("D");
-    if (has_a) a_ = p.matrix("A");
-    if (has_b) b_ = p.matrix("B");
-    if (has_c) c_ = p.matrix("C");
-    if (has_d) d_ = p.matrix("D");
     Eigen::VectorXd x0;
     if (p.has("x0")) x0 = p.vector("x0");
 
@@ -56,22 +61,11 @@ class StateSpace final : public Block {
     }
 
     feedthrough_ = (d_.array() != 0.0).any();
-    declare_input("u", static_cast<int>(m), feedthrough_);
-    declare_output("y", static_cast<int>(rows));
+    set_input_width(0, static_cast<int>(m));
+    set_output_width(0, static_cast<int>(rows));
+    set_input_feedthrough(0, feedthrough_);
     declare_continuous_state(static_cast<int>(n));
     set_sample_time(SampleTime::continuous());
-  }
-
-  static BlockInfo info() {
-    return {"state_space",
-            "x' = A x + B u, y = C x + D u",
-            {{"u", "m", "input"}},
-            {{"y", "p", "output"}},
-            {{"A", "matrix", "zeros", "n x n state matrix, a list of rows"},
-             {"B", "matrix", "zeros", "n x m input matrix"},
-             {"C", "matrix", "zeros", "p x n output matrix"},
-             {"D", "matrix", "zeros", "p x m feed-through matrix"},
-             {"x0", "vector", "zeros", "initial state (n); one value is broadcast"}}};
   }
 
   void initialize(const Context& c) const override { c.initial_continuous_state() = x0_; }

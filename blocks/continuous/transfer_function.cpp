@@ -8,18 +8,25 @@ namespace tandem::blocks {
 
 /// A proper SISO transfer function, coefficients highest power of s first, realised in
 /// controllable canonical form with zero initial state. The coefficients are normalised by
-/// den[0]; leading zeros of num are dropped. The input is direct feed-through only if num and
-/// den then have the same degree.
-/// Ports: input `u` (1), output `y` (1).
-/// Parameters: `num`, `den` (vectors, required; len(num) <= len(den), den[0] != 0).
+/// den[0] (which must not be zero); leading zeros of num are dropped, after which
+/// len(num) <= len(den). The input is direct feed-through only if num and den then have the
+/// same degree.
 class TransferFunction final : public Block {
  public:
+  static void declare(BlockDeclaration& d) {
+    d.type("transfer_function").summary("y = num(s) / den(s) u, SISO, proper");
+    d.input("u", 1, "input; direct feed-through only if num and den have the same degree");
+    d.output("y", 1, "output");
+    d.vector("num").min_size(1).doc("numerator coefficients, highest power of s first");
+    d.vector("den").min_size(1).doc(
+        "denominator coefficients, highest power of s first; den[0] != 0");
+  }
+
   explicit TransferFunction(const Parameters& p) {
+    p.configure(*this);
     Eigen::VectorXd num = p.vector("num");
     const Eigen::VectorXd den = p.vector("den");
-    if (den.size() == 0) p.fail("den", "must have at least one coefficient");
     if (den(0) == 0.0) p.fail("den", "the leading coefficient den[0] must not be zero");
-    if (num.size() == 0) p.fail("num", "must have at least one coefficient");
     Eigen::Index first = 0;
     while (first + 1 < num.size() && num(first) == 0.0) ++first;
     num = num.tail(num.size() - first).eval();
@@ -40,19 +47,9 @@ class TransferFunction final : public Block {
     c_ = b.tail(n_) - a_ * d_;
     feedthrough_ = num.size() == den.size();
 
-    declare_input("u", 1, feedthrough_);
-    declare_output("y", 1);
+    set_input_feedthrough(0, feedthrough_);
     declare_continuous_state(n_);
     set_sample_time(SampleTime::continuous());
-  }
-
-  static BlockInfo info() {
-    return {"transfer_function",
-            "y = num(s) / den(s) u, SISO, proper",
-            {{"u", "1", "input"}},
-            {{"y", "1", "output"}},
-            {{"num", "vector", "", "numerator coefficients, highest power of s first"},
-             {"den", "vector", "", "denominator coefficients, highest power of s first"}}};
   }
 
   void initialize(const Context& c) const override { c.initial_continuous_state().setZero(); }

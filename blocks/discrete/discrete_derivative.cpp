@@ -1,30 +1,29 @@
 /// discrete_derivative: y[k] = (u[k] - u[k-1]) / T, the backward difference.
 
-#include "../parameter_helpers.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::blocks {
 
 /// Differentiates its input by the backward difference over its period T, element-wise, as a
 /// controller differentiates a measured signal. The first output, with no previous sample, is 0.
-/// Ports: input `u` (width), output `y` (width, units of u per s).
-/// Parameters: `width` (integer, default 1).
 class DiscreteDerivative final : public Block {
  public:
-  explicit DiscreteDerivative(const Parameters& p) : width_(p.integer("width", 1)) {
-    if (width_ < 1) p.fail("width", "must be at least 1");
-    declare_input("u", width_);
-    declare_output("y", width_);
-    declare_discrete_state(width_ + 1);  // previous input, and whether there is one
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("discrete_derivative").summary("y[k] = (u[k] - u[k-1]) / T, backward difference");
+    d.input("u", "width", "signal");
+    d.output("y", "width", "its rate of change, units of u per s");
+    d.parameter("width", &DiscreteDerivative::width_)
+        .default_value(1)
+        .at_least(1)
+        .doc("number of elements");
   }
 
-  static BlockInfo info() {
-    return {"discrete_derivative",
-            "y[k] = (u[k] - u[k-1]) / T, backward difference",
-            {{"u", "width", "signal"}},
-            {{"y", "width", "its rate of change, units of u per s"}},
-            {{"width", "integer", "1", "number of elements"}}};
+  explicit DiscreteDerivative(const Parameters& p) {
+    p.configure(*this);
+    set_input_width(0, width_);
+    set_output_width(0, width_);
+    declare_discrete_state(width_ + 1);  // previous input, and whether there is one
+    set_sample_time(SampleTime::discrete());
   }
 
   void initialize(const Context& c) const override { c.discrete_state().setZero(); }
@@ -45,7 +44,7 @@ class DiscreteDerivative final : public Block {
   }
 
  private:
-  int width_;
+  int width_ = 1;
 };
 
 TANDEM_REGISTER_BLOCK(DiscreteDerivative)

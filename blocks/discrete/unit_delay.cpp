@@ -6,27 +6,24 @@
 namespace tandem::blocks {
 
 /// Delays its input by one sample period (the base step unless `period:` is given),
-/// element-wise. The output is the state, so the input is not direct feed-through.
-/// Ports: input `u` (width), output `y` (width).
-/// Parameters: `x0` (vector, output before the first update, default 0; one value is
-/// broadcast), `width` (integer, default the size of x0).
+/// element-wise; x0 is the output before the first update. The output is the state, so the
+/// input is not direct feed-through.
 class UnitDelay final : public Block {
  public:
-  explicit UnitDelay(const Parameters& p) : x0_(initial_state(p)) {
-    const int n = static_cast<int>(x0_.size());
-    declare_input("u", n, /*direct_feedthrough=*/false);
-    declare_output("y", n);
-    declare_discrete_state(n);
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("unit_delay").summary("y[k] = u[k-1], y[0] = x0");
+    d.input("u", "width", "input").no_feedthrough();
+    d.output("y", "width", "input one sample period ago");
+    declare_initial_state(d);
   }
 
-  static BlockInfo info() {
-    return {"unit_delay",
-            "y[k] = u[k-1], y[0] = x0",
-            {{"u", "width", "input"}},
-            {{"y", "width", "input one sample period ago"}},
-            {{"x0", "vector", "0", "initial output; one value is broadcast to width"},
-             {"width", "integer", "size of x0", "number of elements"}}};
+  explicit UnitDelay(const Parameters& p) : x0_(initial_state(p)) {
+    p.configure(*this);
+    const int n = static_cast<int>(x0_.size());
+    set_input_width(0, n);
+    set_output_width(0, n);
+    declare_discrete_state(n);
+    set_sample_time(SampleTime::discrete());
   }
 
   void initialize(const Context& c) const override { c.discrete_state() = x0_; }

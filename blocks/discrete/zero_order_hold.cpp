@@ -6,23 +6,18 @@ namespace tandem::blocks {
 
 /// Samples its input at its period (the base step unless `period:` is given). The simulator
 /// holds a discrete block's outputs between its hits, so y = u at each hit is all it does.
-/// Ports: input `u` (w), output `y` (w).
-/// Parameters: none besides the common `period` (s).
 class ZeroOrderHold final : public Block {
  public:
-  explicit ZeroOrderHold(const Parameters& p) {
-    (void)p;
-    declare_input("u");
-    declare_output("y");
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("zero_order_hold")
+        .summary("y = u sampled at the block's period and held between samples");
+    d.input("u", kInheritedWidth, "input");
+    d.output("y", kInheritedWidth, "input at the latest hit");
   }
 
-  static BlockInfo info() {
-    return {"zero_order_hold",
-            "y = u sampled at the block's period and held between samples",
-            {{"u", "w", "input"}},
-            {{"y", "w", "input at the latest hit"}},
-            {}};
+  explicit ZeroOrderHold(const Parameters& p) {
+    p.configure(*this);
+    set_sample_time(SampleTime::discrete());
   }
 
   void output(const Context& c) const override { c.output(0) = c.input(0); }

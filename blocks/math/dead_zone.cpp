@@ -1,32 +1,25 @@
 /// dead_zone: y = 0 inside [lower, upper], u - upper above it, u - lower below it.
 
-#include <string>
-#include <tuple>
-
 #include "../parameter_helpers.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::blocks {
 
 /// A dead zone as in Simulink: zero output inside the zone, and outside it the input shifted
-/// by the nearer edge, so the output is continuous. Element-wise.
-/// Ports: input `u` (w), output `y` (w).
-/// Parameters: `lower`, `upper` (numbers in the units of u, required, lower <= upper).
+/// by the nearer edge, so the output is continuous. Element-wise, in the units of u.
 class DeadZone final : public Block {
  public:
-  explicit DeadZone(const Parameters& p) {
-    std::tie(lower_, upper_) = read_interval(p);
-    declare_input("u");
-    declare_output("y");
+  static void declare(BlockDeclaration& d) {
+    d.type("dead_zone").summary("y = 0 in [lower, upper], u - upper above, u - lower below");
+    d.input("u", kInheritedWidth, "input");
+    d.output("y", kInheritedWidth, "input outside the dead zone, shifted to be continuous");
+    d.parameter("lower", &DeadZone::lower_).doc("lower edge of the zone, in the units of u");
+    d.parameter("upper", &DeadZone::upper_).doc("upper edge of the zone, >= lower");
   }
 
-  static BlockInfo info() {
-    return {"dead_zone",
-            "y = 0 in [lower, upper], u - upper above, u - lower below",
-            {{"u", "w", "input"}},
-            {{"y", "w", "input outside the dead zone, shifted to be continuous"}},
-            {{"lower", "number", "", "lower edge of the zone"},
-             {"upper", "number", "", "upper edge of the zone"}}};
+  explicit DeadZone(const Parameters& p) {
+    p.configure(*this);
+    check_interval(p, lower_, upper_);
   }
 
   void output(const Context& c) const override {

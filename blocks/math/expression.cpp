@@ -11,15 +11,24 @@ namespace tandem::blocks {
 
 /// Evaluates a formula such as `14*tanh(u1/0.01)` (muParser syntax: + - * / ^, functions such
 /// as sin, cos, tanh, exp, sqrt, abs, min, max, and the ternary `c ? a : b`). The formula is
-/// parsed and compiled once, when the block is built.
-/// Ports: inputs `u1` ... `un` (1 each), output `y` (1).
-/// Parameters: `expr` (string, required), `inputs` (integer >= 1, default 1). The variable `t`
-/// is the simulation time in s. The sample time is inherited from the inputs, except that a
-/// formula using `t` is continuous.
+/// parsed and compiled once, when the block is built. The variable `t` is the simulation time
+/// in s. The sample time is inherited from the inputs, except that a formula using `t` is
+/// continuous.
 class Expression final : public Block {
  public:
-  explicit Expression(const Parameters& p) : inputs_(p.integer("inputs", 1)) {
-    if (inputs_ < 1) p.fail("inputs", "must be at least 1, got " + std::to_string(inputs_));
+  static void declare(BlockDeclaration& d) {
+    d.type("expression").summary("y = a scalar formula of u1..un and t (muParser syntax)");
+    d.inputs("u", "1", "variables u1..un of the formula");
+    d.output("y", 1, "value of the formula");
+    d.string("expr").doc("the formula, e.g. \"14*tanh(u1/0.01)\"; t is the time in s");
+    d.parameter("inputs", &Expression::inputs_)
+        .default_value(1)
+        .at_least(1)
+        .doc("number of inputs n");
+  }
+
+  explicit Expression(const Parameters& p) {
+    p.configure(*this);
     const std::string expr = p.string("expr");
     values_.assign(static_cast<std::size_t>(inputs_), 0.0);
     bool uses_time = false;
@@ -36,8 +45,7 @@ class Expression final : public Block {
     } catch (const mu::Parser::exception_type& e) {
       p.fail("expr", syntax_error(e));
     }
-    for (int i = 0; i < inputs_; ++i) declare_input("u" + std::to_string(i + 1), 1);
-    declare_output("y", 1);
+    declare_input_family(inputs_, 1);
     // A formula of t changes even when its inputs do not, so it cannot inherit a constant or
     // held rate from them.
     if (uses_time) set_sample_time(SampleTime::continuous());
@@ -45,15 +53,6 @@ class Expression final : public Block {
   // The parser holds pointers to values_ and time_: the block must stay where it was built.
   Expression(const Expression&) = delete;
   Expression& operator=(const Expression&) = delete;
-
-  static BlockInfo info() {
-    return {"expression",
-            "y = a scalar formula of u1..un and t (muParser syntax)",
-            {{"u1..un", "1", "variables u1..un of the formula"}},
-            {{"y", "1", "value of the formula"}},
-            {{"expr", "string", "", "the formula, e.g. \"14*tanh(u1/0.01)\"; t is the time, s"},
-             {"inputs", "integer", "1", "number of inputs n"}}};
-  }
 
   void output(const Context& c) const override {
     for (int i = 0; i < inputs_; ++i) values_[static_cast<std::size_t>(i)] = c.input(i)(0);
@@ -79,7 +78,7 @@ class Expression final : public Block {
     return text + ": " + message;
   }
 
-  int inputs_;
+  int inputs_ = 1;
   // muParser reads its variables through the pointers bound by DefineVar, so the values of
   // u1..un and t must be written inside the const output(): they are scratch, not state.
   mutable std::vector<double> values_;

@@ -4,23 +4,24 @@
 
 namespace tandem::blocks {
 
-/// Multiplies its input by a scalar or a matrix.
-/// Ports: input `u` (n, or cols(k)), output `y` (n, or rows(k)).
-/// Parameters: `k` (number or matrix).
+/// Multiplies its input by a scalar (element-wise, the width comes from the wiring) or a
+/// matrix (u has cols(k) elements, y has rows(k)).
 class Gain final : public Block {
  public:
-  explicit Gain(const Parameters& p) : k_(p.matrix("k")) {
-    scalar_ = k_.rows() == 1 && k_.cols() == 1;
-    declare_input("u", scalar_ ? kInheritedWidth : static_cast<int>(k_.cols()));
-    declare_output("y", scalar_ ? kInheritedWidth : static_cast<int>(k_.rows()));
+  static void declare(BlockDeclaration& d) {
+    d.type("gain").summary("y = k u, k a scalar (element-wise) or a matrix");
+    d.input("u", "n (cols of k)", "input");
+    d.output("y", "n (rows of k)", "k u");
+    d.parameter("k", &Gain::k_).doc("gain: a number or a matrix given as a list of rows");
   }
 
-  static BlockInfo info() {
-    return {"gain",
-            "y = k u, k a scalar (element-wise) or a matrix",
-            {{"u", "n (cols of k)", "input"}},
-            {{"y", "n (rows of k)", "k u"}},
-            {{"k", "matrix", "", "gain: a number or a matrix given as a list of rows"}}};
+  explicit Gain(const Parameters& p) {
+    p.configure(*this);
+    scalar_ = k_.rows() == 1 && k_.cols() == 1;
+    if (!scalar_) {
+      set_input_width(0, static_cast<int>(k_.cols()));
+      set_output_width(0, static_cast<int>(k_.rows()));
+    }
   }
 
   void output(const Context& c) const override {

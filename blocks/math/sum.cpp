@@ -8,12 +8,18 @@
 namespace tandem::blocks {
 
 /// Adds and subtracts its inputs element-wise; all inputs and the output have one width.
-/// Ports: inputs `u1` ... `un` (n = number of signs, width w each), output `y` (w).
-/// Parameters: `signs` (string of + and -, one per input, default "++").
 class Sum final : public Block {
  public:
+  static void declare(BlockDeclaration& d) {
+    d.type("sum").summary("y = sum of sign_i u_i, element-wise");
+    d.inputs("u", "w", "one input per sign");
+    d.output("y", kInheritedWidth, "signed sum");
+    d.string("signs").default_value("++").doc("one + or - per input, e.g. \"+-\" for u1 - u2");
+  }
+
   explicit Sum(const Parameters& p) {
-    const std::string signs = p.string("signs", "++");
+    p.configure(*this);
+    const std::string signs = p.string("signs");
     if (signs.empty()) p.fail("signs", "must have at least one character (+ or -)");
     for (std::size_t i = 0; i < signs.size(); ++i) {
       if (signs[i] != '+' && signs[i] != '-') {
@@ -21,17 +27,8 @@ class Sum final : public Block {
                             "' at character " + std::to_string(i + 1) + " of \"" + signs + "\"");
       }
       signs_.push_back(signs[i] == '+' ? 1.0 : -1.0);
-      declare_input("u" + std::to_string(i + 1));
     }
-    declare_output("y");
-  }
-
-  static BlockInfo info() {
-    return {"sum",
-            "y = sum of sign_i u_i, element-wise",
-            {{"u1..un", "w", "one input per sign"}},
-            {{"y", "w", "signed sum"}},
-            {{"signs", "string", "++", "one + or - per input, e.g. \"+-\" for u1 - u2"}}};
+    declare_input_family(static_cast<int>(signs_.size()));
   }
 
   void output(const Context& c) const override {

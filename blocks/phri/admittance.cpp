@@ -15,36 +15,27 @@ namespace tandem::phri {
 ///   v[k+1] = v[k] + h M_r^-1 (u_2[k] - u_2,m[k] - D_r v[k]),   x[k+1] = x[k] + h v[k+1],
 /// stable for h < 2 min(M_r / D_r) (0.08 s with the paper's numbers). The outputs are the
 /// state, so the inputs are not direct feed-through and the block breaks the loop through the
-/// arm servo and the wrist sensor.
-///
-/// Ports: inputs `command` (2: commanded force u_2 from effort sharing, N, inertial),
-/// `measured` (3: measured wrench u_2,m that the robot applies to the table, N m, N, N,
-/// inertial); outputs `pose` (3: commanded grasp pose x_2, rad, m, m) and `velocity` (3: x_2',
-/// rad/s, m/s, m/s).
-/// Parameters: `robot_mass` (diag M_r), `robot_damping` (diag D_r), `x0` (3: initial grasp pose,
-/// required; the initial velocity is zero). Discrete at the base rate.
+/// arm servo and the wrist sensor. The initial velocity is zero. Discrete at the base rate.
 class Admittance final : public Block {
  public:
-  explicit Admittance(const Parameters& p)
-      : mass_(read_robot_mass(p)), damping_(read_robot_damping(p)), x0_(fixed_vector<3>(p, "x0")) {
-    declare_input("command", 2, /*direct_feedthrough=*/false);
-    declare_input("measured", 3, /*direct_feedthrough=*/false);
-    declare_output("pose", 3);
-    declare_output("velocity", 3);
-    declare_discrete_state(6);
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("admittance")
+        .summary("eq. 21: M_r x_2'' + D_r x_2' = (0, command) - measured, semi-implicit Euler");
+    d.input("command", 2, "commanded robot force u_2 from effort sharing (N), inertial")
+        .no_feedthrough();
+    d.input("measured", 3, "measured robot wrench u_2,m on the table (N m, N, N), inertial")
+        .no_feedthrough();
+    d.output("pose", 3, "commanded grasp pose x_2 (rad, m, m)");
+    d.output("velocity", 3, "commanded grasp velocity x_2' (rad/s, m/s, m/s)");
+    declare_robot_admittance(d);
+    d.vector("x0").unit("rad, m, m").size(3).doc("initial grasp pose");
   }
 
-  static BlockInfo info() {
-    std::vector<ParameterDoc> parameters = robot_admittance_docs();
-    parameters.push_back({"x0", "vector", "", "initial grasp pose (rad, m, m)"});
-    return {"admittance",
-            "eq. 21: M_r x_2'' + D_r x_2' = (0, command) - measured, semi-implicit Euler",
-            {{"command", "2", "commanded robot force u_2 (N), inertial"},
-             {"measured", "3", "measured robot wrench u_2,m on the table (N m, N, N), inertial"}},
-            {{"pose", "3", "commanded grasp pose x_2 (rad, m, m)"},
-             {"velocity", "3", "commanded grasp velocity x_2' (rad/s, m/s, m/s)"}},
-            parameters};
+  explicit Admittance(const Parameters& p)
+      : mass_(read_robot_mass(p)), damping_(read_robot_damping(p)), x0_(fixed_vector<3>(p, "x0")) {
+    p.configure(*this);
+    declare_discrete_state(6);
+    set_sample_time(SampleTime::discrete());
   }
 
   void initialize(const Context& c) const override {

@@ -1,6 +1,7 @@
 /// base_follower: the mobile base's three P-controllers of eq. 22 (paper section 4.2, Fig. 10).
 
 #include <algorithm>
+#include <vector>
 
 #include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
@@ -13,37 +14,47 @@ namespace tandem::phri {
 /// x_d^R = (reach_x, reach_y), e_dst and e_tng are the components of x_m^R - x_d^R along and
 /// across the base's x axis, and e_hdg is the gripper's heading relative to the base minus
 /// `heading`.
-/// Ports: inputs `base_pose`, `gripper_pose` (3 each, inertial); output `command` (3: base
-/// velocity phi' rad/s, x' m/s, y' m/s in R).
-/// Parameters: `gains` (3: K_hdg, K_dst, K_tng, 1/s), `reach` (2: desired gripper position in
-/// R, m), `heading` (desired gripper heading in R, rad), `max_speed` (m/s), `max_rate` (rad/s).
+/// The commanded speed and turn rate are limited (the speed by scaling the planar velocity, so
+/// that its direction is kept). Discrete at the base rate.
 class BaseFollower final : public Block {
  public:
-  explicit BaseFollower(const Parameters& p)
-      : gains_(positive_vector<3>(p, "gains", Vector3(2.0, 2.0, 2.0))),
-        reach_(fixed_vector<2>(p, "reach", Vector2(0.6, 0.0))),
-        heading_(p.number("heading", 0.0)),
-        max_speed_(p.number("max_speed", 1.5)),
-        max_rate_(p.number("max_rate", 1.5)) {
-    if (max_speed_ <= 0) p.fail("max_speed", "must be positive");
-    if (max_rate_ <= 0) p.fail("max_rate", "must be positive");
-    declare_input("base_pose", 3);
-    declare_input("gripper_pose", 3);
-    declare_output("command", 3);
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("base_follower")
+        .summary("base velocity from heading, distance and tangential errors (eq. 22)");
+    d.input("base_pose", 3, "base pose (rad, m, m), inertial");
+    d.input("gripper_pose", 3, "gripper pose (rad, m, m), inertial");
+    d.output("command", 3, "base velocity in the robot frame R (rad/s, m/s, m/s)");
+    d.vector("gains")
+        .default_value(std::vector<double>{2.0, 2.0, 2.0})
+        .unit("1/s")
+        .size(3)
+        .positive()
+        .doc("K_hdg, K_dst, K_tng");
+    d.vector("reach")
+        .default_value(std::vector<double>{0.6, 0.0})
+        .unit("m")
+        .size(2)
+        .doc("desired gripper position x_d^R in R");
+    d.parameter("heading", &BaseFollower::heading_)
+        .default_value(0.0)
+        .unit("rad")
+        .doc("desired gripper heading in R");
+    d.parameter("max_speed", &BaseFollower::max_speed_)
+        .default_value(1.5)
+        .unit("m/s")
+        .positive()
+        .doc("limit of the commanded speed");
+    d.parameter("max_rate", &BaseFollower::max_rate_)
+        .default_value(1.5)
+        .unit("rad/s")
+        .positive()
+        .doc("limit of the commanded turn rate");
   }
 
-  static BlockInfo info() {
-    return {"base_follower",
-            "base velocity from heading, distance and tangential errors (eq. 22)",
-            {{"base_pose", "3", "base pose, inertial"},
-             {"gripper_pose", "3", "gripper pose, inertial"}},
-            {{"command", "3", "base velocity in the robot frame"}},
-            {{"gains", "vector", "[2, 2, 2]", "K_hdg, K_dst, K_tng, 1/s"},
-             {"reach", "vector", "[0.6, 0]", "desired gripper position in R, m"},
-             {"heading", "number", "0", "desired gripper heading in R, rad"},
-             {"max_speed", "number", "1.5", "limit of the commanded speed, m/s"},
-             {"max_rate", "number", "1.5", "limit of the commanded turn rate, rad/s"}}};
+  explicit BaseFollower(const Parameters& p)
+      : gains_(fixed_vector<3>(p, "gains")), reach_(fixed_vector<2>(p, "reach")) {
+    p.configure(*this);
+    set_sample_time(SampleTime::discrete());
   }
 
   void output(const Context& c) const override {

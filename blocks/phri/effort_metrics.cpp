@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "control_parameters.hpp"
+#include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::phri {
@@ -38,53 +38,47 @@ namespace tandem::phri {
 ///   values outside [-1, 1] go to the end bins); sums to 1.
 /// With T_acc = 0 the means and the histogram are 0.
 ///
-/// Ports: inputs `human` (2: the human's measured force u_1,m, N, inertial), `robot` (3: the
-/// robot's measured wrench u_2,m, N m, N, N, inertial), `pose` (3: x_c, rad, m, m), `velocity`
-/// (3: x_c', rad/s, m/s, m/s), `alpha` (1), `done` (1: nonzero once the task is complete); none
-/// is direct feed-through; no outputs.
-/// Parameters: `grasp_human`, `grasp_robot` (r_ic, m), `cutoff` (Hz, default 15), `discard`
-/// (s, default 0.3), `disagreement_threshold` (N, default 1), `bins` (default 20). Discrete at
-/// the base rate; every accumulator is discrete state.
+/// None of the inputs is direct feed-through (the block has no outputs). Discrete at the base
+/// rate; every accumulator is discrete state.
 class EffortMetrics final : public Block {
  public:
-  explicit EffortMetrics(const Parameters& p)
-      : grasp_human_(read_grasp_human(p)),
-        grasp_robot_(read_grasp_robot(p)),
-        cutoff_(positive_number(p, "cutoff", 15.0)),
-        discard_(p.number("discard", 0.3)),
-        threshold_(p.number("disagreement_threshold", 1.0)),
-        bins_(p.integer("bins", 20)) {
-    if (!(discard_ >= 0.0) || !std::isfinite(discard_))
-      p.fail("discard", "must be a non-negative time in s");
-    if (!(threshold_ >= 0.0) || !std::isfinite(threshold_))
-      p.fail("disagreement_threshold", "must be a non-negative force in N");
-    if (bins_ < 1) p.fail("bins", "must be at least 1, got " + std::to_string(bins_));
-    declare_input("human", 2, false);
-    declare_input("robot", 3, false);
-    declare_input("pose", 3, false);
-    declare_input("velocity", 3, false);
-    declare_input("alpha", 1, false);
-    declare_input("done", 1, false);
-    declare_discrete_state(kHistogram + bins_);
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("effort_metrics")
+        .summary("section 6.1 measures: completion time, mean forces, work, ADI, alpha histogram");
+    d.input("human", 2, "human's measured force u_1,m (N), inertial").no_feedthrough();
+    d.input("robot", 3, "robot's measured wrench u_2,m (N m, N, N), inertial").no_feedthrough();
+    d.input("pose", 3, "table pose x_c (rad, m, m)").no_feedthrough();
+    d.input("velocity", 3, "table velocity x_c' (rad/s, m/s, m/s)").no_feedthrough();
+    d.input("alpha", 1, "policy parameter alpha in [-1, 1]").no_feedthrough();
+    d.input("done", 1, "nonzero once the task is complete").no_feedthrough();
+    declare_grasp_human(d);
+    declare_grasp_robot(d);
+    d.parameter("cutoff", &EffortMetrics::cutoff_)
+        .default_value(15.0)
+        .unit("Hz")
+        .positive()
+        .doc("cutoff of the first-order force filter");
+    d.parameter("discard", &EffortMetrics::discard_)
+        .default_value(0.3)
+        .unit("s")
+        .non_negative()
+        .doc("data before this time is not accumulated");
+    d.parameter("disagreement_threshold", &EffortMetrics::threshold_)
+        .default_value(1.0)
+        .unit("N")
+        .non_negative()
+        .doc("|u_I| below this is no disagreement");
+    d.parameter("bins", &EffortMetrics::bins_)
+        .default_value(20)
+        .at_least(1)
+        .doc("number of bins of the alpha histogram over [-1, 1]");
   }
 
-  static BlockInfo info() {
-    return {"effort_metrics",
-            "section 6.1 measures: completion time, mean forces, work, ADI, alpha histogram",
-            {{"human", "2", "human's measured force u_1,m (N), inertial"},
-             {"robot", "3", "robot's measured wrench u_2,m (N m, N, N), inertial"},
-             {"pose", "3", "table pose x_c (rad, m, m)"},
-             {"velocity", "3", "table velocity x_c' (rad/s, m/s, m/s)"},
-             {"alpha", "1", "policy parameter alpha in [-1, 1]"},
-             {"done", "1", "nonzero once the task is complete"}},
-            {},
-            {grasp_human_doc(),
-             grasp_robot_doc(),
-             {"cutoff", "number", "15", "cutoff of the first-order force filter, Hz"},
-             {"discard", "number", "0.3", "data before this time is not accumulated, s"},
-             {"disagreement_threshold", "number", "1", "|u_I| below this is no disagreement, N"},
-             {"bins", "integer", "20", "number of bins of the alpha histogram over [-1, 1]"}}};
+  explicit EffortMetrics(const Parameters& p)
+      : grasp_human_(read_grasp_human(p)), grasp_robot_(read_grasp_robot(p)) {
+    p.configure(*this);
+    declare_discrete_state(kHistogram + bins_);
+    set_sample_time(SampleTime::discrete());
   }
 
   void initialize(const Context& c) const override { c.discrete_state().setZero(); }

@@ -18,41 +18,31 @@ namespace tandem::phri {
 /// forces give the estimate and the torque residual (model error, or a torque the human cannot
 /// apply) is distributed in the least-squares sense.
 ///
-/// Ports: inputs `pose` (3: x_c, rad, m, m), `velocity` (3: x_c', rad/s, m/s, m/s),
-/// `acceleration` (3: x_c'', rad/s^2, m/s^2, m/s^2), `robot` (3: measured robot wrench u_2,m on
-/// the table at its grasp, N m, N, N, inertial), all direct feed-through; outputs `human`
-/// (2: u_1,est, N, inertial) and `human_y` (1: its component along y^C, (R^T u_1,est)_y, N).
-/// Parameters: `mass`, `friction_force`, `friction_torque`, `friction_speed`, `friction_rate`
-/// (the table of eq. 1), `grasp_human`, `grasp_robot` (r_ic, m). Discrete at the base rate.
+/// All inputs feed through. Discrete at the base rate.
 class HumanEstimator final : public Block {
  public:
+  static void declare(BlockDeclaration& d) {
+    d.type("human_estimator")
+        .summary("eq. 20: u_1,est = G_1^+ (M_c x_c'' + f_c(x_c') - G_2 u_2,m)");
+    d.input("pose", 3, "measured table pose x_c (rad, m, m)");
+    d.input("velocity", 3, "measured table velocity x_c' (rad/s, m/s, m/s)");
+    d.input("acceleration", 3, "measured table acceleration x_c'' (rad/s^2, m/s^2, m/s^2)");
+    d.input("robot", 3,
+            "measured robot wrench u_2,m on the table at its grasp (N m, N, N), inertial");
+    d.output("human", 2, "estimated human force u_1,est (N), inertial");
+    d.output("human_y", 1, "its component along y^C, (R^T u_1,est)_y (N)");
+    declare_table(d);
+    declare_grasp_human(d);
+    declare_grasp_robot(d);
+  }
+
   explicit HumanEstimator(const Parameters& p)
       : mass_(read_table_mass(p)),
         friction_(read_table_friction(p)),
         grasp_human_(read_grasp_human(p)),
         grasp_robot_(read_grasp_robot(p)) {
-    declare_input("pose", 3);
-    declare_input("velocity", 3);
-    declare_input("acceleration", 3);
-    declare_input("robot", 3);
-    declare_output("human", 2);
-    declare_output("human_y", 1);
+    p.configure(*this);
     set_sample_time(SampleTime::discrete());
-  }
-
-  static BlockInfo info() {
-    std::vector<ParameterDoc> parameters = table_parameter_docs();
-    parameters.push_back(grasp_human_doc());
-    parameters.push_back(grasp_robot_doc());
-    return {"human_estimator",
-            "eq. 20: u_1,est = G_1^+ (M_c x_c'' + f_c(x_c') - G_2 u_2,m)",
-            {{"pose", "3", "measured table pose x_c (rad, m, m)"},
-             {"velocity", "3", "measured table velocity x_c' (rad/s, m/s, m/s)"},
-             {"acceleration", "3", "measured table acceleration x_c'' (rad/s^2, m/s^2, m/s^2)"},
-             {"robot", "3", "measured robot wrench u_2,m on the table (N m, N, N), inertial"}},
-            {{"human", "2", "estimated human force u_1,est (N), inertial"},
-             {"human_y", "1", "its component along y^C, (R^T u_1,est)_y (N)"}},
-            parameters};
   }
 
   void output(const Context& c) const override {

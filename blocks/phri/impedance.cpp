@@ -1,6 +1,8 @@
 /// impedance: the object-centred feedback wrench of eq. 25, K_p (x_d - x) + K_d (v_d - v).
 
-#include "control_parameters.hpp"
+#include <vector>
+
+#include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::phri {
@@ -10,34 +12,36 @@ namespace tandem::phri {
 /// with K_p and K_d diagonal and the heading error wrapped to (-pi, pi] (wrap_angle), so that
 /// a heading that has turned through a full circle is not pulled back.
 ///
-/// Ports: inputs `pose_desired`, `velocity_desired`, `pose`, `velocity` (3 each: rad, m, m and
-/// rad/s, m/s, m/s), all direct feed-through; output `wrench` (3: N m, N, N; inertial).
-/// Parameters: `stiffness` (diag K_p: N m/rad, N/m, N/m, default [200, 200, 200]), `damping`
-/// (diag K_d: N m s/rad, N s/m, N s/m, default [50, 50, 50]); section 5.1. Discrete at the base
+/// The gains are the paper's (section 5.1). All inputs feed through. Discrete at the base
 /// rate.
 class Impedance final : public Block {
  public:
-  explicit Impedance(const Parameters& p)
-      : stiffness_(non_negative_diagonal(p, "stiffness", Vector3::Constant(200.0))),
-        damping_(non_negative_diagonal(p, "damping", Vector3::Constant(50.0))) {
-    declare_input("pose_desired", 3);
-    declare_input("velocity_desired", 3);
-    declare_input("pose", 3);
-    declare_input("velocity", 3);
-    declare_output("wrench", 3);
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("impedance")
+        .summary("eq. 25: u_c,imp = K_p (x_d - x) + K_d (v_d - v), heading error wrapped");
+    d.input("pose_desired", 3, "desired table pose x_c,d (rad, m, m)");
+    d.input("velocity_desired", 3, "desired table velocity x_c,d' (rad/s, m/s, m/s)");
+    d.input("pose", 3, "measured table pose x_c (rad, m, m)");
+    d.input("velocity", 3, "measured table velocity x_c' (rad/s, m/s, m/s)");
+    d.output("wrench", 3, "feedback wrench u_c,imp (N m, N, N), inertial");
+    d.vector("stiffness")
+        .default_value(std::vector<double>{200.0, 200.0, 200.0})
+        .unit("N m/rad, N/m, N/m")
+        .size(3)
+        .non_negative()
+        .doc("diagonal of K_p");
+    d.vector("damping")
+        .default_value(std::vector<double>{50.0, 50.0, 50.0})
+        .unit("N m s/rad, N s/m, N s/m")
+        .size(3)
+        .non_negative()
+        .doc("diagonal of K_d");
   }
 
-  static BlockInfo info() {
-    return {"impedance",
-            "eq. 25: u_c,imp = K_p (x_d - x) + K_d (v_d - v), heading error wrapped",
-            {{"pose_desired", "3", "desired table pose x_c,d (rad, m, m)"},
-             {"velocity_desired", "3", "desired table velocity x_c,d' (rad/s, m/s, m/s)"},
-             {"pose", "3", "measured table pose x_c (rad, m, m)"},
-             {"velocity", "3", "measured table velocity x_c' (rad/s, m/s, m/s)"}},
-            {{"wrench", "3", "feedback wrench u_c,imp (N m, N, N), inertial"}},
-            {{"stiffness", "vector", "[200, 200, 200]", "diagonal of K_p: N m/rad, N/m, N/m"},
-             {"damping", "vector", "[50, 50, 50]", "diagonal of K_d: N m s/rad, N s/m, N s/m"}}};
+  explicit Impedance(const Parameters& p)
+      : stiffness_(fixed_vector<3>(p, "stiffness")), damping_(fixed_vector<3>(p, "damping")) {
+    p.configure(*this);
+    set_sample_time(SampleTime::discrete());
   }
 
   void output(const Context& c) const override {

@@ -19,38 +19,29 @@ namespace tandem::phri {
 /// the grasp acceleration, evaluated, like f, at the desired velocity (eq. 24's M(x_c, x_c,d'),
 /// f(x_c, x_c,d')). f_c is the regularised Coulomb friction of TableFriction.
 ///
-/// Ports: inputs `pose` (3: measured x_c, rad, m, m), `velocity` (3: desired x_c,d', rad/s,
-/// m/s), `acceleration` (3: desired x_c,d'', rad/s^2, m/s^2), all direct feed-through; output
-/// `wrench` (3: u_c,dyn, N m, N, N; inertial).
-/// Parameters: `mass` (diag M_c), `friction_force`, `friction_torque`, `friction_speed`,
-/// `friction_rate` (f_c), `grasp_robot` (r_2c, m), `robot_mass` (diag M_r), `robot_damping`
-/// (diag D_r). Discrete at the base rate.
+/// All inputs feed through. Discrete at the base rate.
 class InverseDynamics final : public Block {
  public:
+  static void declare(BlockDeclaration& d) {
+    d.type("inverse_dynamics")
+        .summary("eq. 24: u_c,dyn = M x_c,d'' + f, table (eq. 1) plus rendered robot (eq. 21)");
+    d.input("pose", 3, "measured table pose x_c (phi rad, x m, y m)");
+    d.input("velocity", 3, "desired table velocity x_c,d' (rad/s, m/s, m/s)");
+    d.input("acceleration", 3, "desired table acceleration x_c,d'' (rad/s^2, m/s^2, m/s^2)");
+    d.output("wrench", 3, "feedforward wrench u_c,dyn (N m, N, N), inertial");
+    declare_table(d);
+    declare_grasp_robot(d);
+    declare_robot_admittance(d);
+  }
+
   explicit InverseDynamics(const Parameters& p)
       : mass_(read_table_mass(p)),
         friction_(read_table_friction(p)),
         grasp_robot_(read_grasp_robot(p)),
         robot_mass_(read_robot_mass(p)),
         robot_damping_(read_robot_damping(p)) {
-    declare_input("pose", 3);
-    declare_input("velocity", 3);
-    declare_input("acceleration", 3);
-    declare_output("wrench", 3);
+    p.configure(*this);
     set_sample_time(SampleTime::discrete());
-  }
-
-  static BlockInfo info() {
-    std::vector<ParameterDoc> parameters = table_parameter_docs();
-    parameters.push_back(grasp_robot_doc());
-    for (auto& doc : robot_admittance_docs()) parameters.push_back(doc);
-    return {"inverse_dynamics",
-            "eq. 24: u_c,dyn = M x_c,d'' + f, table (eq. 1) plus rendered robot (eq. 21)",
-            {{"pose", "3", "measured table pose x_c (phi rad, x m, y m)"},
-             {"velocity", "3", "desired table velocity x_c,d' (rad/s, m/s, m/s)"},
-             {"acceleration", "3", "desired table acceleration x_c,d'' (rad/s^2, m/s^2, m/s^2)"}},
-            {{"wrench", "3", "feedforward wrench u_c,dyn (N m, N, N), inertial"}},
-            parameters};
   }
 
   void output(const Context& c) const override {

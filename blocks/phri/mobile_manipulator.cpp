@@ -2,6 +2,7 @@
 /// carrying an arm that is a stiff position servo of its gripper (paper section 5.1, Fig. 9).
 
 #include <algorithm>
+#include <vector>
 
 #include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
@@ -12,63 +13,65 @@ namespace tandem::phri {
 /// the gripper is a mass driven by a PD position servo toward the commanded pose, disturbed
 /// by the reaction of the wrench it applies to the table. The commanded gripper position is
 /// clamped to the arm's workspace box in the base frame, as the arm's controller would.
-/// Ports: inputs `pose_command`, `velocity_command` (3 each: gripper pose and velocity from
-/// the admittance controller, inertial), `base_command` (3: base velocity phi', x', y' in R,
-/// from base_follower), `wrench` (3: wrench the gripper applies to the table); outputs
-/// `gripper_pose`, `gripper_velocity` (3 each, inertial), `base_pose` (3, inertial), `reach`
-/// (2: gripper position in the base frame, m).
-/// Parameters: `base_x0` (3), `gripper_x0` (3), `gripper_mass` (3: kg m^2, kg, kg),
-/// `servo_frequency` (Hz), `servo_damping` (ratio), `base_time_constant` (s), `workspace`
-/// (4: x_min, x_max, y_min, y_max of the gripper in the base frame, m).
+/// The servo's gains follow from its bandwidth and damping ratio, per axis K = m omega^2 and
+/// D = 2 zeta omega m with omega = 2 pi servo_frequency, zeta = servo_damping and m the
+/// gripper's mass. The inputs act only through the state (no direct feed-through). Continuous.
 class MobileManipulator final : public Block {
  public:
+  static void declare(BlockDeclaration& d) {
+    d.type("mobile_manipulator")
+        .summary("omnidirectional base with a position-servoed arm (robot plant)");
+    d.input("pose_command", 3, "commanded gripper pose (rad, m, m), inertial, from admittance")
+        .no_feedthrough();
+    d.input("velocity_command", 3,
+            "commanded gripper velocity (rad/s, m/s, m/s), inertial, from admittance")
+        .no_feedthrough();
+    d.input("base_command", 3, "base velocity (rad/s, m/s, m/s) in the robot frame R")
+        .no_feedthrough();
+    d.input("wrench", 3, "wrench applied by the gripper to the table (N m, N, N)").no_feedthrough();
+    d.output("gripper_pose", 3, "gripper pose (rad, m, m), inertial");
+    d.output("gripper_velocity", 3, "gripper velocity (rad/s, m/s, m/s), inertial");
+    d.output("base_pose", 3, "base pose (rad, m, m), inertial");
+    d.output("reach", 2, "gripper position in the base frame (m)");
+    d.vector("base_x0").unit("rad, m, m").size(3).doc("initial base pose");
+    d.vector("gripper_x0").unit("rad, m, m").size(3).doc("initial gripper pose");
+    d.vector("gripper_mass")
+        .default_value(std::vector<double>{0.05, 3.0, 3.0})
+        .unit("kg m^2, kg, kg")
+        .size(3)
+        .positive()
+        .doc("inertia and mass of the gripper");
+    d.number("servo_frequency")
+        .default_value(20.0)
+        .unit("Hz")
+        .positive()
+        .doc("arm servo bandwidth");
+    d.number("servo_damping").default_value(0.7).positive().doc("arm servo damping ratio");
+    d.parameter("base_time_constant", &MobileManipulator::base_time_constant_)
+        .default_value(0.1)
+        .unit("s")
+        .positive()
+        .doc("base velocity lag");
+    d.vector("workspace")
+        .default_value(std::vector<double>{0.2, 1.0, -0.5, 0.5})
+        .unit("m")
+        .size(4)
+        .doc("gripper box in the base frame: x_min, x_max, y_min, y_max");
+  }
+
   explicit MobileManipulator(const Parameters& p)
       : base_x0_(fixed_vector<3>(p, "base_x0")),
         gripper_x0_(fixed_vector<3>(p, "gripper_x0")),
-        gripper_mass_(positive_vector<3>(p, "gripper_mass", Vector3(0.05, 3.0, 3.0))),
-        workspace_(fixed_vector<4>(p, "workspace", Eigen::Vector4d(0.2, 1.0, -0.5, 0.5))) {
-    const double frequency = p.number("servo_frequency", 20.0);
-    const double ratio = p.number("servo_damping", 0.7);
-    base_time_constant_ = p.number("base_time_constant", 0.1);
-    if (frequency <= 0) p.fail("servo_frequency", "must be positive");
-    if (ratio <= 0) p.fail("servo_damping", "must be positive");
-    if (base_time_constant_ <= 0) p.fail("base_time_constant", "must be positive");
+        gripper_mass_(fixed_vector<3>(p, "gripper_mass")),
+        workspace_(fixed_vector<4>(p, "workspace")) {
+    p.configure(*this);
     if (workspace_(0) >= workspace_(1) || workspace_(2) >= workspace_(3))
       p.fail("workspace", "expected x_min < x_max and y_min < y_max");
-    const double omega = 2.0 * M_PI * frequency;
+    const double omega = 2.0 * M_PI * p.number("servo_frequency");
     servo_stiffness_ = gripper_mass_ * omega * omega;
-    servo_damping_ = gripper_mass_ * (2.0 * ratio * omega);
-    declare_input("pose_command", 3, false);
-    declare_input("velocity_command", 3, false);
-    declare_input("base_command", 3, false);
-    declare_input("wrench", 3, false);
-    declare_output("gripper_pose", 3);
-    declare_output("gripper_velocity", 3);
-    declare_output("base_pose", 3);
-    declare_output("reach", 2);
+    servo_damping_ = gripper_mass_ * (2.0 * p.number("servo_damping") * omega);
     declare_continuous_state(12);  // base pose, base velocity (inertial), gripper pose, velocity
     set_sample_time(SampleTime::continuous());
-  }
-
-  static BlockInfo info() {
-    return {"mobile_manipulator",
-            "omnidirectional base with a position-servoed arm (robot plant)",
-            {{"pose_command", "3", "commanded gripper pose, inertial"},
-             {"velocity_command", "3", "commanded gripper velocity, inertial"},
-             {"base_command", "3", "base velocity in the robot frame"},
-             {"wrench", "3", "wrench applied by the gripper to the table"}},
-            {{"gripper_pose", "3", "gripper pose, inertial"},
-             {"gripper_velocity", "3", "gripper velocity, inertial"},
-             {"base_pose", "3", "base pose, inertial"},
-             {"reach", "2", "gripper position in the base frame, m"}},
-            {{"base_x0", "vector", "", "initial base pose"},
-             {"gripper_x0", "vector", "", "initial gripper pose"},
-             {"gripper_mass", "vector", "[0.05, 3, 3]", "kg m^2, kg, kg"},
-             {"servo_frequency", "number", "20", "arm servo bandwidth, Hz"},
-             {"servo_damping", "number", "0.7", "arm servo damping ratio"},
-             {"base_time_constant", "number", "0.1", "base velocity lag, s"},
-             {"workspace", "vector", "[0.2, 1.0, -0.5, 0.5]",
-              "gripper box in the base frame: x_min, x_max, y_min, y_max, m"}}};
   }
 
   void initialize(const Context& c) const override {

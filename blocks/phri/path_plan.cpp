@@ -10,53 +10,31 @@ namespace tandem::phri {
 /// The plan as a reference for inverse dynamics (eq. 24) and impedance (eq. 25): the course
 /// point closest to the table, with the planned speed profile applied there (DESIGN.md,
 /// "Progress"). Each leg ends in a parking configuration where the plan waits `dwell` s.
-/// Ports: input `pose` (3: measured table pose phi rad, x m, y m); outputs `pose` (3: x_c,d),
-/// `velocity` (3: rad/s, m/s), `acceleration` (3: rad/s^2, m/s^2), `progress` (1: m along the
-/// course), `leg` (1: index of the current leg), `done` (1: 1 once the course is complete).
-/// Parameters: `parking` (matrix, rows x m, y m, phi rad: start, the parking configurations
-/// and back), `speed` (m/s), `acceleration` (m/s^2), `start_speed` (m/s), `dwell` (s),
-/// `tolerance` (m).
+/// The input feeds through (the reference depends on where the table is). Discrete at the
+/// base rate; the progress along the course is discrete state (CourseProgress).
 class PathPlan final : public Block {
  public:
-  explicit PathPlan(const Parameters& p) : path_(read_course(p)) {
-    profile_.speed = p.number("speed", 0.5);
-    profile_.acceleration = p.number("acceleration", 0.3);
-    profile_.start_speed = p.number("start_speed", 0.05);
-    dwell_ = p.number("dwell", 1.0);
-    tolerance_ = p.number("tolerance", 0.03);
-    if (profile_.speed <= 0) p.fail("speed", "must be positive");
-    if (profile_.acceleration <= 0) p.fail("acceleration", "must be positive");
-    if (profile_.start_speed <= 0 || profile_.start_speed > profile_.speed)
-      p.fail("start_speed", "must be positive and at most speed");
-    if (tolerance_ <= 0) p.fail("tolerance", "must be positive");
-    if (dwell_ < 0) p.fail("dwell", "must not be negative");
-    declare_input("pose", 3);
-    declare_output("pose", 3);
-    declare_output("velocity", 3);
-    declare_output("acceleration", 3);
-    declare_output("progress", 1);
-    declare_output("leg", 1);
-    declare_output("done", 1);
-    declare_discrete_state(CourseProgress::kSize);
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("path_plan")
+        .summary("shared plan through parking configurations, advancing with the table");
+    d.input("pose", 3, "measured table pose (phi rad, x m, y m)");
+    d.output("pose", 3, "desired pose x_c,d (rad, m, m)");
+    d.output("velocity", 3, "desired velocity (rad/s, m/s, m/s)");
+    d.output("acceleration", 3, "desired acceleration (rad/s^2, m/s^2, m/s^2)");
+    d.output("progress", 1, "distance along the course (m)");
+    d.output("leg", 1, "current leg (0-based)");
+    d.output("done", 1, "1 once the course is complete");
+    declare_course(d);
   }
 
-  static BlockInfo info() {
-    return {"path_plan",
-            "shared plan through parking configurations, advancing with the table",
-            {{"pose", "3", "measured table pose (phi, x, y)"}},
-            {{"pose", "3", "desired pose x_c,d"},
-             {"velocity", "3", "desired velocity"},
-             {"acceleration", "3", "desired acceleration"},
-             {"progress", "1", "distance along the course, m"},
-             {"leg", "1", "current leg (0-based)"},
-             {"done", "1", "1 once the course is complete"}},
-            {{"parking", "matrix", "", "rows (x m, y m, phi rad): start, parkings, end"},
-             {"speed", "number", "0.5", "cruise speed, m/s"},
-             {"acceleration", "number", "0.3", "acceleration and deceleration, m/s^2"},
-             {"start_speed", "number", "0.05", "planned speed when a leg starts, m/s"},
-             {"dwell", "number", "1.0", "wait in each parking configuration, s"},
-             {"tolerance", "number", "0.03", "distance to a leg's end that completes it, m"}}};
+  explicit PathPlan(const Parameters& p)
+      : path_(read_course(p)),
+        profile_(read_speed_profile(p)),
+        dwell_(p.number("dwell")),
+        tolerance_(p.number("tolerance")) {
+    p.configure(*this);
+    declare_discrete_state(CourseProgress::kSize);
+    set_sample_time(SampleTime::discrete());
   }
 
   void initialize(const Context& c) const override { c.discrete_state().setZero(); }
@@ -82,8 +60,8 @@ class PathPlan final : public Block {
  private:
   CoursePath path_;
   SpeedProfile profile_;
-  double dwell_ = 1.0;
-  double tolerance_ = 0.03;
+  double dwell_;      ///< s
+  double tolerance_;  ///< m
 };
 
 TANDEM_REGISTER_BLOCK(PathPlan)

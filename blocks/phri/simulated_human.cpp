@@ -27,77 +27,80 @@ namespace tandem::phri {
 /// the human wants to stop: x_1,d' = 0, so it brakes the table against the plan. Determinism: the
 /// noise and the episodes come from a generator seeded with `seed` when the run is initialised; it
 /// lives in the block (as a mutable member, not in the context's doubles) and is reseeded by every
-/// initialize(), so the same seed gives the same run. Ports: inputs `pose`, `velocity` (3 each: the
-/// table); output `force` (2, N). Parameters: `parking` (as path_plan), `speed`, `acceleration`,
-/// `start_speed`, `dwell`, `tolerance` (the human's own speed profile, as path_plan),
-/// `reaction_delay` (s), `bandwidth` (Hz), `noise` (N, standard deviation of the filtered noise per
-/// axis), `stiffness` (N/m), `damping` (N s/m), `max_force` (N), `disagreement_rate` (1/s),
-/// `disagreement_duration` (s), `seed`, `rate` (Hz, the model's sampling rate), `grasp_human`.
+/// initialize(), so the same seed gives the same run. The course and the speed profile are
+/// declared as path_plan's (declare_course), but the profile here is the human's own
+/// preferred one. The model is sampled at `rate` (its own period, 1 / rate); a delay is a
+/// whole number of those periods, kept in a ring buffer of the discrete state. The inputs
+/// act only through the state (no direct feed-through).
 class SimulatedHuman final : public Block {
  public:
+  static void declare(BlockDeclaration& d) {
+    d.type("simulated_human")
+        .summary("human partner: plan-aware impedance with delay, bandwidth, noise, disagreement");
+    d.input("pose", 3, "table pose (rad, m, m)").no_feedthrough();
+    d.input("velocity", 3, "table velocity (rad/s, m/s, m/s)").no_feedthrough();
+    d.output("force", 2, "applied force at the human's grasp (N), inertial");
+    declare_course(d);
+    d.parameter("reaction_delay", &SimulatedHuman::delay_)
+        .default_value(0.15)
+        .unit("s")
+        .non_negative()
+        .doc("age of the percept the intention comes from");
+    d.parameter("bandwidth", &SimulatedHuman::bandwidth_)
+        .default_value(3.0)
+        .unit("Hz")
+        .positive()
+        .doc("cutoff of the first-order low-pass of the force");
+    d.parameter("noise", &SimulatedHuman::noise_)
+        .default_value(1.5)
+        .unit("N")
+        .non_negative()
+        .doc("standard deviation of the filtered force noise, per axis");
+    d.parameter("stiffness", &SimulatedHuman::stiffness_)
+        .default_value(300.0)
+        .unit("N/m")
+        .doc("arm stiffness K, across the course");
+    d.parameter("damping", &SimulatedHuman::damping_)
+        .default_value(80.0)
+        .unit("N s/m")
+        .doc("arm damping D");
+    d.parameter("max_force", &SimulatedHuman::max_force_)
+        .default_value(80.0)
+        .unit("N")
+        .positive()
+        .doc("limit of the force's magnitude");
+    d.parameter("disagreement_rate", &SimulatedHuman::disagreement_rate_)
+        .default_value(0.05)
+        .unit("1/s")
+        .doc("mean number of disagreement episodes per second (Poisson arrivals)");
+    d.parameter("disagreement_duration", &SimulatedHuman::disagreement_duration_)
+        .default_value(1.5)
+        .unit("s")
+        .doc("mean length of an episode");
+    d.integer("seed").default_value(1).doc("seed of the noise and the episodes");
+    d.parameter("rate", &SimulatedHuman::rate_)
+        .default_value(1000.0)
+        .unit("Hz")
+        .positive()
+        .doc("sampling rate of the model");
+    declare_grasp_human(d);
+  }
+
   explicit SimulatedHuman(const Parameters& p)
       : path_(read_course(p)),
-        grasp_(fixed_vector<2>(p, "grasp_human", Vector2(0.0, 0.9))),
-        rate_(p.number("rate", 1000.0)),
-        delay_(p.number("reaction_delay", 0.15)),
-        bandwidth_(p.number("bandwidth", 3.0)),
-        noise_(p.number("noise", 1.5)),
-        stiffness_(p.number("stiffness", 300.0)),
-        damping_(p.number("damping", 80.0)),
-        max_force_(p.number("max_force", 80.0)),
-        disagreement_rate_(p.number("disagreement_rate", 0.05)),
-        disagreement_duration_(p.number("disagreement_duration", 1.5)),
-        dwell_(p.number("dwell", 1.0)),
-        tolerance_(p.number("tolerance", 0.03)),
-        seed_(static_cast<std::uint64_t>(p.integer("seed", 1))) {
-    profile_.speed = p.number("speed", 0.5);
-    profile_.acceleration = p.number("acceleration", 0.3);
-    profile_.start_speed = p.number("start_speed", 0.05);
-    if (rate_ <= 0) p.fail("rate", "must be positive");
-    if (delay_ < 0) p.fail("reaction_delay", "must not be negative");
-    if (bandwidth_ <= 0) p.fail("bandwidth", "must be positive");
-    if (noise_ < 0) p.fail("noise", "must not be negative");
-    if (max_force_ <= 0) p.fail("max_force", "must be positive");
-    if (profile_.speed <= 0) p.fail("speed", "must be positive");
-    if (profile_.acceleration <= 0) p.fail("acceleration", "must be positive");
-    if (tolerance_ <= 0) p.fail("tolerance", "must be positive");
-    if (dwell_ < 0) p.fail("dwell", "must not be negative");
-    if (profile_.start_speed <= 0 || profile_.start_speed > profile_.speed)
-      p.fail("start_speed", "must be positive and at most speed");
+        profile_(read_speed_profile(p)),
+        grasp_(read_grasp_human(p)),
+        dwell_(p.number("dwell")),
+        tolerance_(p.number("tolerance")),
+        seed_(static_cast<std::uint64_t>(p.integer("seed"))) {
+    p.configure(*this);
     delay_ticks_ = static_cast<int>(std::lround(delay_ * rate_));
     const double step = 1.0 / rate_;
     smoothing_ = 1.0 - std::exp(-2.0 * M_PI * bandwidth_ * step);
     // White noise of this deviation has, after the low-pass, the requested deviation.
     white_noise_ = noise_ * std::sqrt((2.0 - smoothing_) / smoothing_);
-    declare_input("pose", 3, false);
-    declare_input("velocity", 3, false);
-    declare_output("force", 2);
     declare_discrete_state(kRing + 6 * (delay_ticks_ + 1));
     set_sample_time(SampleTime::discrete(step));
-  }
-
-  static BlockInfo info() {
-    return {"simulated_human",
-            "human partner: plan-aware impedance with delay, bandwidth, noise, disagreement",
-            {{"pose", "3", "table pose"}, {"velocity", "3", "table velocity"}},
-            {{"force", "2", "applied force at the human's grasp, inertial, N"}},
-            {{"parking", "matrix", "", "the course, as path_plan"},
-             {"speed", "number", "0.5", "preferred cruise speed, m/s"},
-             {"acceleration", "number", "0.3", "preferred acceleration, m/s^2"},
-             {"start_speed", "number", "0.05", "speed when a leg starts, m/s"},
-             {"dwell", "number", "1.0", "wait in each parking configuration, s"},
-             {"tolerance", "number", "0.03", "distance that completes a leg, m"},
-             {"reaction_delay", "number", "0.15", "s"},
-             {"bandwidth", "number", "3", "force bandwidth, Hz"},
-             {"noise", "number", "1.5", "force noise, N (std per axis)"},
-             {"stiffness", "number", "300", "arm stiffness, N/m"},
-             {"damping", "number", "80", "arm damping, N s/m"},
-             {"max_force", "number", "80", "N"},
-             {"disagreement_rate", "number", "0.05", "episodes per s"},
-             {"disagreement_duration", "number", "1.5", "mean episode length, s"},
-             {"seed", "integer", "1", "random seed"},
-             {"rate", "number", "1000", "sampling rate of the model, Hz"},
-             {"grasp_human", "vector", "[0, 0.9]", "r_1c, object frame, m"}}};
   }
 
   void initialize(const Context& c) const override {
@@ -186,9 +189,10 @@ class SimulatedHuman final : public Block {
   CoursePath path_;
   SpeedProfile profile_;
   Vector2 grasp_;
-  double rate_, delay_, bandwidth_, noise_, stiffness_, damping_, max_force_;
-  double disagreement_rate_, disagreement_duration_, dwell_, tolerance_;
+  double dwell_, tolerance_;
   std::uint64_t seed_;
+  double rate_, delay_, bandwidth_, noise_, stiffness_, damping_, max_force_;
+  double disagreement_rate_, disagreement_duration_;
   int delay_ticks_ = 0;
   double smoothing_ = 1.0, white_noise_ = 0.0;
   mutable std::mt19937_64 generator_;

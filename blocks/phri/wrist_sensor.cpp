@@ -1,6 +1,8 @@
 /// wrist_sensor: the robot's wrist force/torque sensor and grasp flange as a stiff
 /// spring-damper between the gripper and the table's grasp point (DESIGN.md, "Coupling").
 
+#include <vector>
+
 #include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
 
@@ -10,34 +12,37 @@ namespace tandem::phri {
 /// (u_2,m of eq. 20, 21): w = K (x_g - x_2) + D (x_g' - x_2'), with x_2, x_2' the table's grasp
 /// pose and velocity from eq. 4-5 and x_g the gripper pose. The heading error is wrapped.
 /// A stiff sensor makes the coupled plant stiff; that is what CVODE BDF is for.
-/// Ports: inputs `gripper_pose`, `gripper_velocity` (3 each), `pose`, `velocity` (3 each: the
-/// table); output `wrench` (3: torque N m, fx N, fy N, inertial).
-/// Parameters: `stiffness` (3: N m/rad, N/m, N/m), `damping` (3: N m s/rad, N s/m, N s/m),
-/// `grasp_robot` (2: r_2c, m).
+/// All inputs feed through; inherited sample time.
 class WristSensor final : public Block {
  public:
-  explicit WristSensor(const Parameters& p)
-      : stiffness_(positive_vector<3>(p, "stiffness", Vector3(2.0e3, 1.0e6, 1.0e6))),
-        damping_(positive_vector<3>(p, "damping", Vector3(5.0, 2.0e3, 2.0e3))),
-        grasp_(fixed_vector<2>(p, "grasp_robot", Vector2(0.0, -0.9))) {
-    declare_input("gripper_pose", 3);
-    declare_input("gripper_velocity", 3);
-    declare_input("pose", 3);
-    declare_input("velocity", 3);
-    declare_output("wrench", 3);
+  static void declare(BlockDeclaration& d) {
+    d.type("wrist_sensor")
+        .summary("stiff spring-damper wrist sensor between gripper and table grasp");
+    d.input("gripper_pose", 3, "gripper pose x_g (rad, m, m), inertial");
+    d.input("gripper_velocity", 3, "gripper velocity x_g' (rad/s, m/s, m/s), inertial");
+    d.input("pose", 3, "table pose (rad, m, m)");
+    d.input("velocity", 3, "table velocity (rad/s, m/s, m/s)");
+    d.output("wrench", 3, "wrench applied to the table (= measured) (N m, N, N), inertial");
+    d.vector("stiffness")
+        .default_value(std::vector<double>{2.0e3, 1.0e6, 1.0e6})
+        .unit("N m/rad, N/m, N/m")
+        .size(3)
+        .positive()
+        .doc("diagonal of K");
+    d.vector("damping")
+        .default_value(std::vector<double>{5.0, 2.0e3, 2.0e3})
+        .unit("N m s/rad, N s/m, N s/m")
+        .size(3)
+        .positive()
+        .doc("diagonal of D");
+    declare_grasp_robot(d);
   }
 
-  static BlockInfo info() {
-    return {"wrist_sensor",
-            "stiff spring-damper wrist sensor between gripper and table grasp",
-            {{"gripper_pose", "3", "gripper pose"},
-             {"gripper_velocity", "3", "gripper velocity"},
-             {"pose", "3", "table pose"},
-             {"velocity", "3", "table velocity"}},
-            {{"wrench", "3", "wrench applied to the table (= measured), inertial"}},
-            {{"stiffness", "vector", "[2e3, 1e6, 1e6]", "N m/rad, N/m, N/m"},
-             {"damping", "vector", "[5, 2e3, 2e3]", "N m s/rad, N s/m, N s/m"},
-             {"grasp_robot", "vector", "[0, -0.9]", "r_2c, object frame, m"}}};
+  explicit WristSensor(const Parameters& p)
+      : stiffness_(fixed_vector<3>(p, "stiffness")),
+        damping_(fixed_vector<3>(p, "damping")),
+        grasp_(read_grasp_robot(p)) {
+    p.configure(*this);
   }
 
   void output(const Context& c) const override {

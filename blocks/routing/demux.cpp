@@ -1,7 +1,6 @@
 /// demux: splits u into consecutive parts y1, y2, ..., yn.
 
 #include <numeric>
-#include <string>
 #include <vector>
 
 #include "../parameter_helpers.hpp"
@@ -10,23 +9,21 @@
 namespace tandem::blocks {
 
 /// Splits its input into consecutive parts: y1 is the first widths[0] elements, and so on.
-/// Ports: input `u` (sum of widths), outputs `y1` ... `yn` (widths[i] each).
-/// Parameters: `widths` (vector of positive integers, one per output, required).
 class Demux final : public Block {
  public:
-  explicit Demux(const Parameters& p) : widths_(integer_vector(p, "widths", 1)) {
-    declare_input("u", std::accumulate(widths_.begin(), widths_.end(), 0));
-    for (std::size_t i = 0; i < widths_.size(); ++i) {
-      declare_output("y" + std::to_string(i + 1), widths_[i]);
-    }
+  static void declare(BlockDeclaration& d) {
+    d.type("demux").summary("splits u into y1..yn of the given widths");
+    d.input("u", "widths sum", "input");
+    d.outputs("y", "widths[i]", "consecutive parts of u, y1 first");
+    d.vector("widths").at_least(1).min_size(1).doc("width of each output, positive integers");
   }
 
-  static BlockInfo info() {
-    return {"demux",
-            "splits u into y1..yn of the given widths",
-            {{"u", "widths sum", "input"}},
-            {{"y1..yn", "widths[i]", "consecutive parts of u"}},
-            {{"widths", "vector", "", "width of each output, positive integers"}}};
+  explicit Demux(const Parameters& p) : widths_(integer_vector(p, "widths")) {
+    p.configure(*this);
+    set_input_width(0, std::accumulate(widths_.begin(), widths_.end(), 0));
+    declare_output_family(static_cast<int>(widths_.size()));
+    for (std::size_t i = 0; i < widths_.size(); ++i)
+      set_output_width(static_cast<int>(i), widths_[i]);
   }
 
   void output(const Context& c) const override {

@@ -11,23 +11,21 @@ namespace tandem::blocks {
 
 /// Picks elements of its input by 0-based index. The input width comes from the wiring; an
 /// index at or beyond it is rejected when widths are resolved.
-/// Ports: input `u` (w, inherited), output `y` (number of indices).
-/// Parameters: `indices` (vector of integers >= 0, required).
 class Selector final : public Block {
  public:
-  explicit Selector(const Parameters& p)
-      : indices_(integer_vector(p, "indices", 0)),
-        max_index_(*std::max_element(indices_.begin(), indices_.end())) {
-    declare_input("u");
-    declare_output("y", static_cast<int>(indices_.size()));
+  static void declare(BlockDeclaration& d) {
+    d.type("selector").summary("y[i] = u[indices[i]], 0-based");
+    d.input("u", kInheritedWidth, "input");
+    d.output("y", "number of indices", "selected elements");
+    d.vector("indices").at_least(0).min_size(1).doc(
+        "0-based indices into u, integers, each < width of u");
   }
 
-  static BlockInfo info() {
-    return {"selector",
-            "y[i] = u[indices[i]], 0-based",
-            {{"u", "w", "input"}},
-            {{"y", "number of indices", "selected elements"}},
-            {{"indices", "vector", "", "0-based indices into u, each < width of u"}}};
+  explicit Selector(const Parameters& p)
+      : indices_(integer_vector(p, "indices")),
+        max_index_(*std::max_element(indices_.begin(), indices_.end())) {
+    p.configure(*this);
+    set_output_width(0, static_cast<int>(indices_.size()));
   }
 
   /// The input width is not determined by the output; once it is known, every index must be

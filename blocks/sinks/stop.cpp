@@ -6,14 +6,14 @@ namespace tandem::blocks {
 
 /// Ends the run after the major step in which its input is nonzero, so that a diagram can
 /// finish when its task is done rather than at a fixed duration.
-/// Ports: input `u` (1). No parameters.
 class Stop final : public Block {
  public:
-  explicit Stop(const Parameters&) { declare_input("u", 1); }
-
-  static BlockInfo info() {
-    return {"stop", "ends the run when u is nonzero", {{"u", "1", "stop condition"}}, {}, {}};
+  static void declare(BlockDeclaration& d) {
+    d.type("stop").summary("ends the run when u is nonzero");
+    d.input("u", 1, "stop condition");
   }
+
+  explicit Stop(const Parameters& p) { p.configure(*this); }
 
   void output(const Context& c) const override {
     if (c.input(0)(0) != 0.0) c.request_stop();

@@ -5,18 +5,16 @@
 namespace tandem::blocks {
 
 /// Outputs the simulation time.
-/// Ports: output `y` (1, s).
-/// Parameters: none.
 class Clock final : public Block {
  public:
-  explicit Clock(const Parameters& p) {
-    (void)p;
-    declare_output("y", 1);
-    set_sample_time(SampleTime::continuous());
+  static void declare(BlockDeclaration& d) {
+    d.type("clock").summary("y = t, the simulation time in s");
+    d.output("y", 1, "time, s");
   }
 
-  static BlockInfo info() {
-    return {"clock", "y = t, the simulation time in s", {}, {{"y", "1", "time, s"}}, {}};
+  explicit Clock(const Parameters& p) {
+    p.configure(*this);
+    set_sample_time(SampleTime::continuous());
   }
 
   void output(const Context& c) const override { c.output(0)(0) = c.time(); }

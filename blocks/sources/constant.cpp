@@ -5,22 +5,20 @@
 namespace tandem::blocks {
 
 /// Outputs a fixed value. Its sample time is constant, so it is computed once.
-/// Ports: output `y` (size of value).
-/// Parameters: `value` (vector, in the units of the signal; required).
 class Constant final : public Block {
  public:
-  explicit Constant(const Parameters& p) : value_(p.vector("value")) {
-    if (value_.size() == 0) p.fail("value", "must have at least one element");
-    declare_output("y", static_cast<int>(value_.size()));
-    set_sample_time(SampleTime::constant());
+  static void declare(BlockDeclaration& d) {
+    d.type("constant").summary("y = value (scalar or vector), computed once");
+    d.output("y", "size of value", "value");
+    d.parameter("value", &Constant::value_)
+        .min_size(1)
+        .doc("the output: a number or a list of numbers, in the units of the signal");
   }
 
-  static BlockInfo info() {
-    return {"constant",
-            "y = value (scalar or vector), computed once",
-            {},
-            {{"y", "size of value", "value"}},
-            {{"value", "vector", "", "the output: a number or a list of numbers"}}};
+  explicit Constant(const Parameters& p) {
+    p.configure(*this);
+    set_output_width(0, static_cast<int>(value_.size()));
+    set_sample_time(SampleTime::constant());
   }
 
   void output(const Context& c) const override { c.output(0) = value_; }

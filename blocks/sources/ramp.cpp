@@ -7,27 +7,21 @@
 namespace tandem::blocks {
 
 /// A ramp that starts rising at time `start`.
-/// Ports: output `y` (1).
-/// Parameters: `slope` (units of y per s, default 1), `start` (s, default 0), `initial` (value
-/// before the start, default 0).
 class Ramp final : public Block {
  public:
-  explicit Ramp(const Parameters& p)
-      : slope_(p.number("slope", 1.0)),
-        start_(p.number("start", 0.0)),
-        initial_(p.number("initial", 0.0)) {
-    declare_output("y", 1);
-    set_sample_time(SampleTime::continuous());
+  static void declare(BlockDeclaration& d) {
+    d.type("ramp").summary("y = initial + slope max(0, t - start)");
+    d.output("y", 1, "the ramp");
+    d.parameter("slope", &Ramp::slope_).default_value(1.0).doc("rate of rise, units of y per s");
+    d.parameter("start", &Ramp::start_).default_value(0.0).unit("s").doc("time the ramp starts");
+    d.parameter("initial", &Ramp::initial_)
+        .default_value(0.0)
+        .doc("value before the start, in the units of y");
   }
 
-  static BlockInfo info() {
-    return {"ramp",
-            "y = initial + slope max(0, t - start)",
-            {},
-            {{"y", "1", "the ramp"}},
-            {{"slope", "number", "1", "rate of rise, units of y per s"},
-             {"start", "number", "0", "time the ramp starts, s"},
-             {"initial", "number", "0", "value before the start"}}};
+  explicit Ramp(const Parameters& p) {
+    p.configure(*this);
+    set_sample_time(SampleTime::continuous());
   }
 
   void output(const Context& c) const override {
@@ -35,9 +29,9 @@ class Ramp final : public Block {
   }
 
  private:
-  double slope_;
-  double start_;
-  double initial_;
+  double slope_ = 1.0;
+  double start_ = 0.0;
+  double initial_ = 0.0;
 };
 
 TANDEM_REGISTER_BLOCK(Ramp)

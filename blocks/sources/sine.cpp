@@ -8,29 +8,22 @@
 namespace tandem::blocks {
 
 /// A sine wave of time.
-/// Ports: output `y` (1).
-/// Parameters: `amplitude` (default 1), `frequency` (Hz, default 1), `phase` (rad, default 0),
-/// `bias` (default 0).
 class Sine final : public Block {
  public:
-  explicit Sine(const Parameters& p)
-      : amplitude_(p.number("amplitude", 1.0)),
-        omega_(2.0 * std::numbers::pi * p.number("frequency", 1.0)),
-        phase_(p.number("phase", 0.0)),
-        bias_(p.number("bias", 0.0)) {
-    declare_output("y", 1);
-    set_sample_time(SampleTime::continuous());
+  static void declare(BlockDeclaration& d) {
+    d.type("sine").summary("y = bias + amplitude sin(2 pi frequency t + phase)");
+    d.output("y", 1, "the sine wave");
+    d.parameter("amplitude", &Sine::amplitude_)
+        .default_value(1.0)
+        .doc("peak deviation from the bias");
+    d.number("frequency").default_value(1.0).unit("Hz").doc("frequency");
+    d.parameter("phase", &Sine::phase_).default_value(0.0).unit("rad").doc("phase at t = 0");
+    d.parameter("bias", &Sine::bias_).default_value(0.0).doc("offset added to the wave");
   }
 
-  static BlockInfo info() {
-    return {"sine",
-            "y = bias + amplitude sin(2 pi frequency t + phase)",
-            {},
-            {{"y", "1", "the sine wave"}},
-            {{"amplitude", "number", "1", "peak deviation from the bias"},
-             {"frequency", "number", "1", "frequency, Hz"},
-             {"phase", "number", "0", "phase at t = 0, rad"},
-             {"bias", "number", "0", "offset added to the wave"}}};
+  explicit Sine(const Parameters& p) : omega_(2.0 * std::numbers::pi * p.number("frequency")) {
+    p.configure(*this);
+    set_sample_time(SampleTime::continuous());
   }
 
   void output(const Context& c) const override {
@@ -38,10 +31,10 @@ class Sine final : public Block {
   }
 
  private:
-  double amplitude_;
+  double amplitude_ = 1.0;
   double omega_;  ///< rad/s
-  double phase_;
-  double bias_;
+  double phase_ = 0.0;
+  double bias_ = 0.0;
 };
 
 TANDEM_REGISTER_BLOCK(Sine)

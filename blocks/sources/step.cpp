@@ -7,26 +7,19 @@ namespace tandem::blocks {
 /// A step at time `time`. The block is discrete at the base rate, so it switches at the first
 /// tick at or after `time` and a variable-step solver never straddles the jump (the value is
 /// held constant over every integration step).
-/// Ports: output `y` (1).
-/// Parameters: `time` (s, default 1), `before` (default 0), `after` (default 1).
 class Step final : public Block {
  public:
-  explicit Step(const Parameters& p)
-      : time_(p.number("time", 1.0)),
-        before_(p.number("before", 0.0)),
-        after_(p.number("after", 1.0)) {
-    declare_output("y", 1);
-    set_sample_time(SampleTime::discrete());
+  static void declare(BlockDeclaration& d) {
+    d.type("step").summary("y = before for t < time, after from the first tick at or after time");
+    d.output("y", 1, "before or after");
+    d.parameter("time", &Step::time_).default_value(1.0).unit("s").doc("switch time");
+    d.parameter("before", &Step::before_).default_value(0.0).doc("value before the switch");
+    d.parameter("after", &Step::after_).default_value(1.0).doc("value from the switch on");
   }
 
-  static BlockInfo info() {
-    return {"step",
-            "y = before for t < time, after from the first tick at or after time",
-            {},
-            {{"y", "1", "before or after"}},
-            {{"time", "number", "1", "switch time, s"},
-             {"before", "number", "0", "value before the switch"},
-             {"after", "number", "1", "value from the switch on"}}};
+  explicit Step(const Parameters& p) {
+    p.configure(*this);
+    set_sample_time(SampleTime::discrete());
   }
 
   void output(const Context& c) const override {
@@ -37,9 +30,9 @@ class Step final : public Block {
   }
 
  private:
-  double time_;
-  double before_;
-  double after_;
+  double time_ = 1.0;
+  double before_ = 0.0;
+  double after_ = 1.0;
 };
 
 TANDEM_REGISTER_BLOCK(Step)

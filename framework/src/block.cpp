@@ -22,6 +22,10 @@ void Block::set_output_width(int port, int width) {
   outputs_.at(static_cast<std::size_t>(port)).width = width;
 }
 
+void Block::set_input_feedthrough(int port, bool direct_feedthrough) {
+  inputs_.at(static_cast<std::size_t>(port)).direct_feedthrough = direct_feedthrough;
+}
+
 namespace {
 
 void add_family(std::vector<PortDeclaration>& ports, const PortDeclaration* family, int count,

@@ -14,16 +14,18 @@ PortDeclaration port(std::string name, int width, std::string width_doc, std::st
   return declared;
 }
 
-std::string width_text(int width) {
-  return width == kInheritedWidth ? "w" : std::to_string(width);
-}
+std::string width_text(int width) { return width == kInheritedWidth ? "w" : std::to_string(width); }
 
 }  // namespace
 
 BlockDeclaration::BlockDeclaration() : period_("period", ParameterKind::kNumber) {
-  period_.unit("s").positive().optional("inherited").doc(
-      "sample period: makes the block discrete with this period (an integer multiple of the base "
-      "step)");
+  period_.unit("s")
+      .positive()
+      .optional("inherited")
+      .doc(
+          "sample period: makes the block discrete with this period (an integer multiple of the "
+          "base "
+          "step)");
 }
 
 BlockDeclaration& BlockDeclaration::type(std::string name) {
@@ -63,8 +65,7 @@ PortDeclaration& BlockDeclaration::output(std::string name, std::string width, s
   return outputs_.back();
 }
 
-PortDeclaration& BlockDeclaration::outputs(std::string prefix, std::string width,
-                                           std::string doc) {
+PortDeclaration& BlockDeclaration::outputs(std::string prefix, std::string width, std::string doc) {
   output_family_ = port(std::move(prefix), kInheritedWidth, std::move(width), std::move(doc));
   output_family_->direct_feedthrough = false;
   return *output_family_;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -10,125 +11,25 @@
 
 #include "tandem/block_catalog.hpp"
 #include "tandem/diagram_spec.hpp"
-#include "tandem/json.hpp"
+#include "yaml_json.hpp"
 
 namespace tandem {
 namespace {
 
-/// A JSON value built in memory and written with two-space indentation; object keys keep the
-/// order they were set in.
-class Json {
- public:
-  Json() = default;  // null
-  Json(bool value) : kind_(Kind::kBool), boolean_(value) {}
-  Json(int value) : kind_(Kind::kNumber), number_(value) {}
-  Json(double value) : kind_(Kind::kNumber), number_(value) {}
-  Json(const char* text) : kind_(Kind::kString), text_(text) {}
-  Json(std::string text) : kind_(Kind::kString), text_(std::move(text)) {}
-
-  static Json array(std::vector<Json> items = {}) {
-    Json json;
-    json.kind_ = Kind::kArray;
-    json.items_ = std::move(items);
-    return json;
-  }
-  static Json object() {
-    Json json;
-    json.kind_ = Kind::kObject;
-    return json;
-  }
-
-  /// Sets `key` of this object, replacing an earlier value of the same key.
-  Json& set(const std::string& key, Json value) {
-    for (std::size_t i = 0; i < keys_.size(); ++i)
-      if (keys_[i] == key) {
-        items_[i] = std::move(value);
-        return *this;
-      }
-    keys_.push_back(key);
-    items_.push_back(std::move(value));
-    return *this;
-  }
-  /// Appends to this array.
-  Json& push(Json value) {
-    items_.push_back(std::move(value));
-    return *this;
-  }
-
-  std::string dump() const {
-    std::string out;
-    write(out, 0);
-    return out + "\n";
-  }
-
- private:
-  enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject };
-
-  bool is_container() const { return kind_ == Kind::kArray || kind_ == Kind::kObject; }
-
-  void write(std::string& out, int indent) const {
-    switch (kind_) {
-      case Kind::kNull:
-        out += "null";
-        return;
-      case Kind::kBool:
-        out += boolean_ ? "true" : "false";
-        return;
-      case Kind::kNumber:  // whole numbers as integers: 100000, not 1e+05
-        out += number_ == std::floor(number_) && std::abs(number_) < 1e15
-                   ? std::to_string(static_cast<long long>(number_))
-                   : json_number(number_);
-        return;
-      case Kind::kString:
-        out += json_quote(text_);
-        return;
-      case Kind::kArray:
-      case Kind::kObject:
-        break;
-    }
-    const bool object = kind_ == Kind::kObject;
-    if (items_.empty()) {
-      out += object ? "{}" : "[]";
-      return;
-    }
-    bool flat = !object;  // an array of scalars goes on one line
-    for (const auto& item : items_) flat = flat && !item.is_container();
-    if (flat) {
-      out += "[";
-      for (std::size_t i = 0; i < items_.size(); ++i) {
-        if (i) out += ", ";
-        items_[i].write(out, indent);
-      }
-      out += "]";
-      return;
-    }
-    const std::string inner(static_cast<std::size_t>(indent + 2), ' ');
-    out += object ? "{\n" : "[\n";
-    for (std::size_t i = 0; i < items_.size(); ++i) {
-      out += inner;
-      if (object) out += json_quote(keys_[i]) + ": ";
-      items_[i].write(out, indent + 2);
-      out += i + 1 < items_.size() ? ",\n" : "\n";
-    }
-    out += std::string(static_cast<std::size_t>(indent), ' ') + (object ? "}" : "]");
-  }
-
-  Kind kind_ = Kind::kNull;
-  bool boolean_ = false;
-  double number_ = 0.0;
-  std::string text_;
-  std::vector<std::string> keys_;  ///< of an object, parallel to items_
-  std::vector<Json> items_;
-};
+using Json = nlohmann::ordered_json;
 
 /// An object from key-value pairs.
 Json object(std::initializer_list<std::pair<std::string, Json>> members) {
   Json json = Json::object();
-  for (const auto& [key, value] : members) json.set(key, value);
+  for (const auto& [key, value] : members) json[key] = value;
   return json;
 }
 
-Json array(std::initializer_list<Json> items) { return Json::array(items); }
+Json array(std::initializer_list<Json> items) {
+  Json json = Json::array();
+  for (const auto& item : items) json.push_back(item);
+  return json;
+}
 
 /// A reference to `$defs/name`.
 Json ref(const std::string& name) { return object({{"$ref", "#/$defs/" + name}}); }
@@ -141,93 +42,105 @@ const std::string kSignal = "^" + kName + "(\\." + kName + ")+$";
 const std::string kWire =
     "^\\s*" + kName + "\\." + kName + "\\s*->\\s*" + kName + "\\." + kName + "\\s*$";
 
-/// The parameter value types of BlockInfo, each a `$defs` entry of the same name.
-const std::vector<std::string> kValueTypes = {"number", "integer", "boolean",
-                                              "string", "vector",  "matrix"};
-
 /// What a subsystem block is, for the type's completion.
 const char* const kSubsystemSummary =
     "another diagram file included as a block: `file:` names it, its `inputs:` and `outputs:` "
     "are the block's ports, the other keys set its parameters";
 
-bool is_value_type(const std::string& type) {
-  for (const auto& known : kValueTypes)
-    if (known == type) return true;
-  return false;
-}
-
 /// The definitions every block schema refers to: `$name` references and the value types.
 Json value_definitions(Json defs) {
-  defs.set("identifier", object({{"type", "string"}, {"pattern", kIdentifier}}));
-  defs.set("reference",
-           object({{"type", "string"},
-                   {"pattern", "^\\$" + kName + "$"},
-                   {"description",
-                    "a reference to a diagram parameter: `$name` stands for the value of "
-                    "`name` under `parameters:`"}}));
+  defs["identifier"] = object({{"type", "string"}, {"pattern", kIdentifier}});
+  defs["reference"] =
+      (object({{"type", "string"},
+               {"pattern", "^\\$" + kName + "$"},
+               {"description",
+                "a reference to a diagram parameter: `$name` stands for the value of "
+                "`name` under `parameters:`"}}));
   auto with_reference = [](Json schema) {
     return object({{"anyOf", array({std::move(schema), ref("reference")})}});
   };
-  defs.set("number", with_reference(object({{"type", "number"}})));
-  defs.set("integer", with_reference(object({{"type", "integer"}})));
-  defs.set("boolean", with_reference(object({{"type", "boolean"}})));
-  defs.set("string", with_reference(object({{"type", "string"}})));
+  defs["number"] = with_reference(object({{"type", "number"}}));
+  defs["integer"] = with_reference(object({{"type", "integer"}}));
+  defs["boolean"] = with_reference(object({{"type", "boolean"}}));
+  defs["string"] = with_reference(object({{"type", "string"}}));
   const Json numbers = object({{"type", "array"}, {"items", ref("number")}});
-  defs.set("vector",
-           object({{"description", "a number or a list of numbers"},
-                   {"anyOf", array({object({{"type", "number"}}), numbers, ref("reference")})}}));
+  defs["vector"] =
+      (object({{"description", "a number or a list of numbers"},
+               {"anyOf", array({object({{"type", "number"}}), numbers, ref("reference")})}}));
   const Json rows = object(
       {{"type", "array"}, {"items", object({{"anyOf", array({numbers, ref("reference")})}})}});
-  defs.set(
-      "matrix",
-      object({{"description", "a number, a list of numbers (one row) or a list of rows"},
-              {"anyOf", array({object({{"type", "number"}}), numbers, rows, ref("reference")})}}));
-  defs.set("period",
-           object({{"description",
-                    "sample period, s: makes the block discrete with this period (an integer "
-                    "multiple of the base step)"},
-                   {"anyOf", array({object({{"type", "number"}, {"exclusiveMinimum", 0}}),
-                                    ref("reference")})}}));
+  defs["matrix"] =
+      (object({{"description", "a number, a list of numbers (one row) or a list of rows"},
+               {"anyOf", array({object({{"type", "number"}}), numbers, rows, ref("reference")})}}));
+  defs["period"] =
+      (object({{"description",
+                "sample period, s: makes the block discrete with this period (an integer "
+                "multiple of the base step)"},
+               {"anyOf", array({object({{"type", "number"}, {"exclusiveMinimum", 0}}),
+                                ref("reference")})}}));
   return defs;
 }
 
-/// The schema of one documented parameter: its type, its description and, when the default
-/// is a plain value, that default (completion inserts it).
-Json parameter_schema(const ParameterDoc& parameter) {
-  std::string text = parameter.description;
-  text += (text.empty() ? "(" : " (") + parameter.type;
-  text += parameter.default_value.empty() ? "; required)"
-                                          : "; default " + parameter.default_value + ")";
+/// The schema of one declared parameter: its kind, its bounds or choices, its description
+/// and, when it has a fixed default, that default (completion inserts it).
+Json parameter_schema(const ParameterDeclaration& parameter) {
   Json schema = Json::object();
-  if (is_value_type(parameter.type)) schema.set("$ref", "#/$defs/" + parameter.type);
-  schema.set("description", text);
-  const std::optional<YAML::Node> value = parameter_default_value(parameter);
-  if (value && value->IsScalar()) {
-    if (parameter.type == "string") {
-      schema.set("default", value->Scalar());
-    } else if (parameter.type == "boolean") {
-      schema.set("default", value->as<bool>());
-    } else {
-      schema.set("default", value->as<double>());
-    }
+  const char* kind = parameter_kind_name(parameter.kind());
+  Json bounded = Json::object();
+  if (parameter.lower())
+    bounded[parameter.lower_open() ? "exclusiveMinimum" : "minimum"] = *parameter.lower();
+  if (parameter.upper())
+    bounded[parameter.upper_open() ? "exclusiveMaximum" : "maximum"] = *parameter.upper();
+  const bool numeric =
+      parameter.kind() == ParameterKind::kNumber || parameter.kind() == ParameterKind::kInteger;
+  if (numeric && !bounded.empty()) {
+    bounded["type"] = kind;
+    schema["anyOf"] = array({bounded, ref("reference")});
+  } else if (parameter.kind() == ParameterKind::kString && !parameter.choices().empty()) {
+    Json choices = Json::array();
+    for (const auto& choice : parameter.choices()) choices.push_back(choice);
+    schema["anyOf"] = array({object({{"enum", choices}}), ref("reference")});
+  } else {
+    schema["$ref"] = std::string("#/$defs/") + kind;
   }
+  schema["description"] = parameter_summary(parameter);
+  if (parameter.default_node()) schema["default"] = yaml_to_json(*parameter.default_node());
   return schema;
 }
 
+/// What hovering a block's `type:` shows: the type's summary, ports and parameters.
+std::string type_hover(const BlockDeclaration& d) {
+  std::string text = "**" + d.type_name() + "**: " + d.summary_text() + "\n";
+  auto ports = [&](const char* title, const std::vector<PortDeclaration>& list) {
+    if (list.empty()) return;
+    text += std::string("\n") + title + ":\n";
+    for (const auto& port : list)
+      text += "- `" + port.name + "` [" + port_width_text(port) + "] " + port.doc + "\n";
+  };
+  ports("Inputs", documented_inputs(d));
+  ports("Outputs", documented_outputs(d));
+  if (!d.parameters().empty()) {
+    text += "\nParameters:\n";
+    for (const auto& parameter : d.parameters())
+      text += "- `" + parameter.name() + "`: " + parameter_summary(parameter) + "\n";
+  }
+  return text;
+}
+
 /// `if type is T then T's parameters, nothing else`.
-Json block_type_rule(const std::string& type, const BlockInfo& info) {
-  Json properties = object({{"type", object({{"const", type}, {"description", info.summary}})},
-                            {"period", ref("period")}});
+Json block_type_rule(const std::string& type, const BlockDeclaration& d) {
+  const std::string hover = type_hover(d);
+  Json properties = object(
+      {{"type", object({{"const", type}, {"description", hover}, {"markdownDescription", hover}})},
+       {"period", ref("period")}});
   Json required = array({"type"});
-  for (const auto& parameter : info.parameters) {
-    if (parameter.name == "type") continue;
-    properties.set(parameter.name, parameter_schema(parameter));
-    if (parameter.default_value.empty()) required.push(parameter.name);
+  for (const auto& parameter : d.parameters()) {
+    properties[parameter.name()] = parameter_schema(parameter);
+    if (parameter.required()) required.push_back(parameter.name());
   }
   return object({{"if", object({{"properties", object({{"type", object({{"const", type}})}})},
                                 {"required", array({"type"})}})},
-                 {"then", object({{"description", info.summary},
-                                  {"properties", std::move(properties)},
+                 {"then", object({{"properties", std::move(properties)},
                                   {"required", std::move(required)},
                                   {"additionalProperties", false}})}});
 }
@@ -237,8 +150,7 @@ Json subsystem_rule() {
       {{"if", object({{"properties", object({{"type", object({{"const", "subsystem"}})}})},
                       {"required", array({"type"})}})},
        {"then",
-        object({{"description", kSubsystemSummary},
-                {"properties",
+        object({{"properties",
                  object({{"type",
                           object({{"const", "subsystem"}, {"description", kSubsystemSummary}})},
                          {"file", object({{"type", "string"},
@@ -249,27 +161,27 @@ Json subsystem_rule() {
 }
 
 /// `$defs` for blocks: the per-type rules, and a block with a known type (`block`) or, in
-/// diagrams that load plugins, with any type (`plugin_block`).
-Json block_definitions(Json defs, const BlockRegistry& registry) {
+/// diagrams that load plugins the schema was not made with, with any type (`plugin_block`).
+Json block_definitions(Json defs, const BlockRegistry& registry, bool closed) {
   std::map<std::string, std::string> summaries = {{"subsystem", kSubsystemSummary}};
+  std::map<std::string, std::string> hovers = {{"subsystem", kSubsystemSummary}};
   Json rules = Json::array();
   for (const auto& [type, entry] : registry.entries()) {
     if (type == "subsystem") continue;  // the loader's, not a registered block
-    summaries[type] = entry.info.summary;
-    rules.push(block_type_rule(type, entry.info));
+    summaries[type] = entry.declaration.summary_text();
+    hovers[type] = type_hover(entry.declaration);
+    rules.push_back(block_type_rule(type, entry.declaration));
   }
-  rules.push(subsystem_rule());
-  defs.set("block_types", object({{"allOf", std::move(rules)}}));
+  rules.push_back(subsystem_rule());
+  defs["block_types"] = object({{"allOf", std::move(rules)}});
 
-  Json names = Json::array();
-  Json descriptions = Json::array();
-  for (const auto& [type, summary] : summaries) {
-    names.push(type);
-    descriptions.push(summary);
-  }
-  const Json known = object({{"enum", names}, {"enumDescriptions", descriptions}});
-  const std::string about =
-      "the block type (`tandem blocks` lists them, docs/blocks.md documents them)";
+  // One branch per type rather than an enum: completion offers each with its summary, and a
+  // hover shows the type under the cursor, not the list of all of them.
+  Json branches = Json::array();
+  for (const auto& [type, summary] : summaries)
+    branches.push_back(
+        object({{"const", type}, {"description", summary}, {"markdownDescription", hovers[type]}}));
+  const Json known = object({{"anyOf", branches}});
   auto block = [&](Json type) {
     return object({{"type", "object"},
                    {"description", "a block: `type:` and the type's parameters"},
@@ -278,13 +190,15 @@ Json block_definitions(Json defs, const BlockRegistry& registry) {
                    {"allOf", array({ref("block_types")})}});
   };
   Json strict = known;
-  strict.set("type", "string");
-  strict.set("description", about);
-  defs.set("block", block(std::move(strict)));
-  defs.set("plugin_block",
-           block(object({{"type", "string"},
-                         {"description", about + "; a plugin's types are not checked"},
-                         {"anyOf", array({known, object({{"type", "string"}})})}})));
+  strict["type"] = "string";
+  strict["errorMessage"] = "unknown block type (`tandem blocks` lists them)";
+  defs["block"] = block(strict);
+  // Without the plugins' declarations a plugin's type cannot be told from a misspelt one;
+  // with them (`tandem schema --plugin`) the list is closed in diagrams with plugins too.
+  defs["plugin_block"] =
+      closed ? block(strict)
+             : block(object(
+                   {{"type", "string"}, {"anyOf", array({known, object({{"type", "string"}})})}}));
   return defs;
 }
 
@@ -349,7 +263,7 @@ Json port_schema(const char* text) {
 
 }  // namespace
 
-std::string diagram_schema_json(const BlockRegistry& registry) {
+std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
   const DiagramSpec defaults;
   const std::string extension_rule =
       "a diagram that extends another may set only name, duration, solver, parameters and log";
@@ -411,7 +325,7 @@ std::string diagram_schema_json(const BlockRegistry& registry) {
   // A variant may have only these sections; `errorMessage` is the language server's message.
   Json extension_sections = Json::object();
   for (const char* key : {"name", "duration", "solver", "parameters", "log", "extends"})
-    extension_sections.set(key, true);
+    extension_sections[key] = true;
   // Which block schema applies depends on `plugins:`; not offered as completions twice.
   auto blocks_of = [](const char* block) {
     return object({{"properties", object({{"blocks", object({{"additionalProperties", ref(block)},
@@ -436,8 +350,8 @@ std::string diagram_schema_json(const BlockRegistry& registry) {
        {"properties", std::move(properties)},
        {"additionalProperties", false},
        {"allOf", std::move(rules)}});
-  schema.set("$defs", block_definitions(value_definitions(Json::object()), registry));
-  return schema.dump();
+  schema["$defs"] = block_definitions(value_definitions(Json::object()), registry, closed);
+  return schema.dump(2) + "\n";
 }
 
 }  // namespace tandem

@@ -205,7 +205,8 @@ std::string ParameterDeclaration::constraint_text() const {
   }
   auto add = [&](const std::string& part) { text += (text.empty() ? "" : "; ") + part; };
   if (size_ >= 0) add(std::to_string(size_) + (size_ == 1 ? " element" : " elements"));
-  if (min_size_ >= 0) add("at least " + std::to_string(min_size_) + " elements");
+  if (min_size_ >= 0)
+    add("at least " + std::to_string(min_size_) + (min_size_ == 1 ? " element" : " elements"));
   return text;
 }
 
@@ -246,8 +247,10 @@ std::string ParameterDeclaration::check(const YAML::Node& value) const {
       return "must have " + std::to_string(size_) + (size_ == 1 ? " element" : " elements") +
              ", got " + std::to_string(count);
     if (min_size_ >= 0 && count < static_cast<std::size_t>(min_size_))
-      return "must have at least " + std::to_string(min_size_) + " elements, got " +
-             std::to_string(count);
+      return "must have at least " +
+             (min_size_ == 1 ? std::string("one element")
+                             : std::to_string(min_size_) + " elements") +
+             ", got " + std::to_string(count);
     return "";
   };
   switch (kind_) {
@@ -270,7 +273,7 @@ std::string ParameterDeclaration::check(const YAML::Node& value) const {
     }
     case ParameterKind::kVector: {
       if (value.IsScalar()) {
-        std::string error = scalar_number(value, "a number or a list of numbers");
+        std::string error = scalar_number(value, "a number");
         return error.empty() ? count_check(1) : error;
       }
       if (!value.IsSequence())
@@ -279,7 +282,7 @@ std::string ParameterDeclaration::check(const YAML::Node& value) const {
       return error.empty() ? count_check(value.size()) : error;
     }
     case ParameterKind::kMatrix: {
-      if (value.IsScalar()) return scalar_number(value, "a number or a list of rows");
+      if (value.IsScalar()) return scalar_number(value, "a number");
       if (!value.IsSequence() || value.size() == 0) return "expected a number or a list of rows";
       if (value[0].IsScalar()) return elements(value, "");
       const std::size_t cols = value[0].IsSequence() ? value[0].size() : 0;

@@ -27,9 +27,8 @@ Parameters Parameters::declared_by(const BlockDeclaration& declaration) const {
     if (key == "type") continue;
     const ParameterDeclaration* declared = declaration.find(key);
     if (declared == nullptr)
-      throw DiagramError(location(key), "block '" + block_name_ + "' (" +
-                                            declaration.type_name() + ") has no parameter '" +
-                                            key + "'" +
+      throw DiagramError(location(key), "block '" + block_name_ + "' (" + declaration.type_name() +
+                                            ") has no parameter '" + key + "'" +
                                             did_you_mean(key, declaration.parameter_names()));
     if (it->second.IsNull()) continue;
     const std::string error = declared->check(it->second);
@@ -42,11 +41,11 @@ bool Parameters::has(const std::string& name) const {
   return values_.IsMap() && values_[name].IsDefined() && !values_[name].IsNull();
 }
 
-bool Parameters::readable(const std::string& name) const {
-  if (has(name)) return true;
+bool Parameters::absent_optional(const std::string& name) const {
+  if (has(name)) return false;
   const ParameterDeclaration* declared =
       declaration_ != nullptr ? declaration_->find(name) : nullptr;
-  return declared != nullptr && declared->default_node().has_value();
+  return declared != nullptr && !declared->required() && !declared->default_node();
 }
 
 SourceLocation Parameters::location(const std::string& name) const {
@@ -67,10 +66,10 @@ YAML::Node Parameters::value(const std::string& name, ParameterKind wanted) cons
   if (declared == nullptr)
     throw std::logic_error("block type '" + declaration_->type_name() + "' reads parameter '" +
                            name + "', which its declare() does not declare");
-  const bool as_number = wanted == ParameterKind::kNumber &&
-                         declared->kind() == ParameterKind::kInteger;
-  const bool as_matrix = wanted == ParameterKind::kMatrix &&
-                         declared->kind() == ParameterKind::kVector;
+  const bool as_number =
+      wanted == ParameterKind::kNumber && declared->kind() == ParameterKind::kInteger;
+  const bool as_matrix =
+      wanted == ParameterKind::kMatrix && declared->kind() == ParameterKind::kVector;
   if (declared->kind() != wanted && !as_number && !as_matrix)
     throw std::logic_error("block type '" + declaration_->type_name() + "' reads " +
                            parameter_kind_name(declared->kind()) + " parameter '" + name +

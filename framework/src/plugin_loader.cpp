@@ -188,7 +188,7 @@ void load_plugin(const PluginSpec& plugin, BlockRegistry& registry) {
     throw DiagramError(plugin.location, "plugin '" + file + "' registers a block type twice: " +
                                             conflicts + " (nothing of the plugin was loaded)");
   for (const auto& [type, entry] : staged)
-    registry.add(entry.info, PluginFactory{&loaded, entry.factory});
+    registry.add(entry.declaration, PluginFactory{&loaded, entry.factory});
 }
 
 void load_plugins(const DiagramSpec& spec, BlockRegistry& registry) {

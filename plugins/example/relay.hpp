@@ -8,37 +8,30 @@ namespace example {
 /// Switches on when its input reaches `on_point` and off when it falls to `off_point`; in
 /// between it keeps its previous state (hysteresis), so a noisy input near one threshold does
 /// not make it chatter. It starts off. Discrete, at the base step unless `period:` is given.
-/// Ports: input `u` (width), output `y` (width): `on_value` or `off_value`.
-/// Parameters: `on_point` (number, in units of u), `off_point` (number, <= on_point),
-/// `on_value` (number, default 1), `off_value` (number, default 0), `width` (integer,
-/// default 1).
 class Relay final : public tandem::Block {
  public:
-  explicit Relay(const tandem::Parameters& p)
-      : on_point_(p.number("on_point")),
-        off_point_(p.number("off_point")),
-        on_value_(p.number("on_value", 1.0)),
-        off_value_(p.number("off_value", 0.0)) {
-    if (off_point_ > on_point_)
-      p.fail("off_point", "must not be above on_point (the band between them is the hysteresis)");
-    const int width = p.integer("width", 1);
-    if (width < 1) p.fail("width", "must be at least 1");
-    declare_input("u", width);
-    declare_output("y", width);
-    declare_discrete_state(width);  // 1 where on, 0 where off
-    set_sample_time(tandem::SampleTime::discrete());
+  static void declare(tandem::BlockDeclaration& d) {
+    d.type("relay").summary("on/off with hysteresis: on at u >= on_point, off at u <= off_point");
+    d.input("u", "width", "input");
+    d.output("y", "width", "on_value or off_value");
+    d.parameter("on_point", &Relay::on_point_)
+        .doc("input at or above which the relay switches on, in the units of u");
+    d.parameter("off_point", &Relay::off_point_)
+        .doc("input at or below which it switches off (<= on_point)");
+    d.parameter("on_value", &Relay::on_value_).default_value(1.0).doc("output when on");
+    d.parameter("off_value", &Relay::off_value_).default_value(0.0).doc("output when off");
+    d.integer("width").default_value(1).at_least(1).doc("number of elements");
   }
 
-  static tandem::BlockInfo info() {
-    return {"relay",
-            "on/off with hysteresis: on at u >= on_point, off at u <= off_point",
-            {{"u", "width", "input"}},
-            {{"y", "width", "on_value or off_value"}},
-            {{"on_point", "number", "", "input at or above which the relay switches on"},
-             {"off_point", "number", "", "input at or below which it switches off (<= on_point)"},
-             {"on_value", "number", "1", "output when on"},
-             {"off_value", "number", "0", "output when off"},
-             {"width", "integer", "1", "number of elements"}}};
+  explicit Relay(const tandem::Parameters& p) {
+    p.configure(*this);
+    if (off_point_ > on_point_)
+      p.fail("off_point", "must not be above on_point (the band between them is the hysteresis)");
+    const int width = p.integer("width");
+    set_input_width(0, width);
+    set_output_width(0, width);
+    declare_discrete_state(width);  // 1 where on, 0 where off
+    set_sample_time(tandem::SampleTime::discrete());
   }
 
   void initialize(const tandem::Context& c) const override { c.discrete_state().setZero(); }
@@ -65,10 +58,10 @@ class Relay final : public tandem::Block {
     return was_on;
   }
 
-  double on_point_;
-  double off_point_;
-  double on_value_;
-  double off_value_;
+  double on_point_ = 0.0;
+  double off_point_ = 0.0;
+  double on_value_ = 1.0;
+  double off_value_ = 0.0;
 };
 
 }  // namespace example

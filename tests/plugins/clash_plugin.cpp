@@ -5,22 +5,18 @@
 
 namespace {
 
-/// y = u. Ports: input `u` (n), output `y` (n). No parameters.
+/// y = u, under the type name `test_clash_first` (kTag 0) or `gain` (kTag 1), which clashes
+/// with the built-in block.
 template <int kTag>
 class PassThrough final : public tandem::Block {
  public:
-  explicit PassThrough(const tandem::Parameters&) {
-    declare_input("u");
-    declare_output("y");
+  static void declare(tandem::BlockDeclaration& d) {
+    d.type(kTag == 0 ? "test_clash_first" : "gain").summary("y = u (a test plugin's block)");
+    d.input("u", tandem::kInheritedWidth, "input");
+    d.output("y", tandem::kInheritedWidth, "u");
   }
 
-  static tandem::BlockInfo info() {
-    return {kTag == 0 ? "test_clash_first" : "gain",
-            "y = u (a test plugin's block)",
-            {{"u", "n", "input"}},
-            {{"y", "n", "u"}},
-            {}};
-  }
+  explicit PassThrough(const tandem::Parameters& p) { p.configure(*this); }
 
   void output(const tandem::Context& c) const override { c.output(0) = c.input(0); }
 };

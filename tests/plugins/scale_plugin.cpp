@@ -5,27 +5,22 @@
 
 namespace {
 
-/// y = k u, element-wise. Ports: input `u` (n), output `y` (n). Parameters: `k` (number,
-/// default 2).
+/// y = k u, element-wise.
 class Scale final : public tandem::Block {
  public:
-  explicit Scale(const tandem::Parameters& p) : k_(p.number("k", 2.0)) {
-    declare_input("u");
-    declare_output("y");
+  static void declare(tandem::BlockDeclaration& d) {
+    d.type("test_scale").summary("y = k u (a test plugin's block)");
+    d.input("u", tandem::kInheritedWidth, "input");
+    d.output("y", tandem::kInheritedWidth, "k u");
+    d.parameter("k", &Scale::k_).default_value(2.0).doc("factor");
   }
 
-  static tandem::BlockInfo info() {
-    return {"test_scale",
-            "y = k u (a test plugin's block)",
-            {{"u", "n", "input"}},
-            {{"y", "n", "k u"}},
-            {{"k", "number", "2", "factor"}}};
-  }
+  explicit Scale(const tandem::Parameters& p) { p.configure(*this); }
 
   void output(const tandem::Context& c) const override { c.output(0) = k_ * c.input(0); }
 
  private:
-  double k_;
+  double k_ = 2.0;
 };
 
 void register_blocks(tandem::BlockRegistry& registry) { tandem::register_block<Scale>(registry); }

@@ -9,13 +9,13 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "sweep_command.hpp"
 #include "tandem/block_catalog.hpp"
 #include "tandem/compiler.hpp"
 #include "tandem/diagram_schema.hpp"
 #include "tandem/graph_writer.hpp"
-#include "tandem/json.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/plugin_loader.hpp"
 #include "tandem/simulator.hpp"
@@ -139,45 +139,40 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     fmt::print("  {} = {}\n", signal.name, text);
   }
   if (!run_options.summary.empty()) {
-    std::ofstream out(run_options.summary);
-    out << "{\n  \"diagram\": " << tandem::json_quote(diagram.spec.name)
-        << ",\n  \"file\": " << tandem::json_quote(diagram.spec.file)
-        << ",\n  \"steps\": " << simulator.tick()
-        << ",\n  \"simulated_time\": " << tandem::json_number(simulated)
-        << ",\n  \"wall_time\": " << tandem::json_number(wall)
-        << ",\n  \"realtime_factor\": " << tandem::json_number(factor)
-        << ",\n  \"solver\": " << tandem::json_quote(diagram.spec.solver.method)
-        << ",\n  \"solver_restarts\": " << simulator.solver_resets();
+    nlohmann::ordered_json summary = {{"diagram", diagram.spec.name},
+                                      {"file", diagram.spec.file},
+                                      {"steps", simulator.tick()},
+                                      {"simulated_time", simulated},
+                                      {"wall_time", wall},
+                                      {"realtime_factor", factor},
+                                      {"solver", diagram.spec.solver.method},
+                                      {"solver_restarts", simulator.solver_resets()}};
     if (run_options.realtime) {
       const auto& pacing = simulator.pacing();
-      out << ",\n  \"pacing\": {\"steps\": " << pacing.steps
-          << ", \"overruns\": " << pacing.overruns
-          << ", \"max_lateness\": " << tandem::json_number(pacing.max_lateness)
-          << ", \"max_compute\": " << tandem::json_number(pacing.max_compute)
-          << ", \"max_wake_jitter\": " << tandem::json_number(pacing.max_wake_jitter) << "}";
+      summary["pacing"] = {{"steps", pacing.steps},
+                           {"overruns", pacing.overruns},
+                           {"max_lateness", pacing.max_lateness},
+                           {"max_compute", pacing.max_compute},
+                           {"max_wake_jitter", pacing.max_wake_jitter}};
     }
-    out << ",\n  \"final\": {";
-    for (std::size_t s = 0; s < diagram.logged.size(); ++s) {
-      const auto value = simulator.value(diagram.logged[s]);
-      out << (s ? ", " : "") << tandem::json_quote(diagram.logged[s].name) << ": [";
-      for (Eigen::Index i = 0; i < value.size(); ++i)
-        out << (i ? ", " : "") << tandem::json_number(value(i));
-      out << "]";
+    nlohmann::ordered_json final_values = nlohmann::ordered_json::object();
+    for (const auto& signal : diagram.logged) {
+      const auto value = simulator.value(signal);
+      final_values[signal.name] = std::vector<double>(value.data(), value.data() + value.size());
     }
-    out << "},\n  \"stopped_early\": " << (simulator.stopped_early() ? "true" : "false")
-        << ",\n  \"metrics\": {";
-    for (std::size_t r = 0; r < report.size(); ++r) {
-      out << (r ? ",\n    " : "\n    ") << tandem::json_quote(report[r].name) << ": ";
-      if (report[r].values.size() == 1) {
-        out << tandem::json_number(report[r].values[0]);
+    summary["final"] = std::move(final_values);
+    summary["stopped_early"] = simulator.stopped_early();
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
+    for (const auto& entry : report) {
+      if (entry.values.size() == 1) {
+        metrics[entry.name] = entry.values[0];
       } else {
-        out << "[";
-        for (std::size_t i = 0; i < report[r].values.size(); ++i)
-          out << (i ? ", " : "") << tandem::json_number(report[r].values[i]);
-        out << "]";
+        metrics[entry.name] = entry.values;
       }
     }
-    out << (report.empty() ? "}" : "\n  }") << "\n}\n";
+    summary["metrics"] = std::move(metrics);
+    std::ofstream out(run_options.summary);
+    out << summary.dump(2) << "\n";
     if (!out) throw tandem::RuntimeFailure("cannot write summary '" + run_options.summary + "'");
   }
   return 0;
@@ -262,7 +257,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*schema_command) {
-      std::cout << tandem::diagram_schema_json(tandem::BlockRegistry::instance());
+      std::cout << tandem::diagram_schema_json(tandem::BlockRegistry::instance(),
+                                               !extra_plugins.empty());
       return 0;
     }
   } catch (const tandem::DiagramError& e) {

@@ -80,6 +80,9 @@ class Block {
   /// Sets the width of declared input `port` (an index into inputs()).
   void set_input_width(int port, int width);
   void set_output_width(int port, int width);
+  /// Sets whether output() reads declared input `port` when that depends on the parameters
+  /// (a state-space model with D = 0 does not).
+  void set_input_feedthrough(int port, bool direct_feedthrough);
   /// Adds `count` members to the declared input family (`u1`..`u<count>`) of width `width`.
   void declare_input_family(int count, int width = kInheritedWidth);
   void declare_output_family(int count, int width = kInheritedWidth);

@@ -1,10 +1,7 @@
 #pragma once
 /// The registered block types as text for people, as Markdown for the block reference
-/// (docs/blocks.md) and as JSON for tools (`tandem blocks`).
+/// (docs/blocks.md) and as JSON for tools (`tandem blocks`), all from the block declarations.
 
-#include <yaml-cpp/yaml.h>
-
-#include <optional>
 #include <string>
 
 #include "tandem/registry.hpp"
@@ -13,16 +10,23 @@ namespace tandem {
 
 /// Every block type with its summary, ports and parameters, as plain text.
 std::string block_catalog_text(const BlockRegistry& registry);
-/// The same as a JSON array of objects {type, summary, inputs, outputs, parameters}.
+/// One block type as plain text (`tandem blocks TYPE`).
+std::string block_type_text(const BlockDeclaration& declaration);
+/// The same as a JSON array of objects {type, summary, inputs, outputs, parameters}; a
+/// parameter is {name, type, required, default (a JSON value), unit, allowed, description}.
 std::string block_catalog_json(const BlockRegistry& registry);
 /// The same as a Markdown reference: an index, then a heading per type with its summary, a
 /// table of its ports and a table of its parameters (what `tandem blocks --markdown` prints and
 /// docs/blocks.md holds).
 std::string block_catalog_markdown(const BlockRegistry& registry);
 
-/// The documented default of `parameter` as a YAML value of the parameter's type (a number, a
-/// list of numbers, a list of rows, a string or a boolean), or nothing when the parameter is
-/// required or its default is prose such as "size of x0" or "zeros".
-std::optional<YAML::Node> parameter_default_value(const ParameterDoc& parameter);
+/// A port's width as documented ("3", "w", "widths[i]") and a family's name ("u1..un").
+std::string port_width_text(const PortDeclaration& port);
+/// A parameter's description for docs and editors: its doc, then unit, allowed values and
+/// default, e.g. "time constant (s; > 0; default 0.1)".
+std::string parameter_summary(const ParameterDeclaration& parameter);
+/// The ports of `declaration` in document order with the family written `u1..un`.
+std::vector<PortDeclaration> documented_inputs(const BlockDeclaration& declaration);
+std::vector<PortDeclaration> documented_outputs(const BlockDeclaration& declaration);
 
 }  // namespace tandem

@@ -132,7 +132,7 @@ ParameterDeclaration& BlockDeclaration::parameter(std::string name, T B::*member
   bound_type_ = std::type_index(typeid(B));
   ParameterDeclaration& declared = add(name, kind_of<T>());
   bindings_.push_back({[name, member](void* block, const Parameters& p) {
-    if (!p.readable(name)) return;  // optional, absent: the member keeps its initialiser
+    if (p.absent_optional(name)) return;  // the member keeps its initialiser
     B& self = *static_cast<B*>(block);
     if constexpr (std::is_same_v<T, double>) {
       self.*member = p.number(name);

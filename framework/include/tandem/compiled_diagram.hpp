@@ -28,7 +28,8 @@ struct CompiledBlock {
   int state_offset = 0;     ///< into the continuous state vector
   int discrete_offset = 0;  ///< into the discrete state vector
   Rate rate = Rate::kContinuous;
-  std::int64_t period_ticks = 1;  ///< kDiscrete: runs when tick % period_ticks == 0
+  std::int64_t period_ticks = 1;   ///< kDiscrete: runs when tick % period_ticks == 0
+  SourceLocation period_location;  ///< where `period:` was given (line 0 if it was not)
 };
 
 /// A signal named in the diagram's `log:` section, resolved to its slice of the signal buffer.

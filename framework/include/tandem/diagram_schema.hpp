@@ -13,7 +13,11 @@ namespace tandem {
 /// block's parameters with their types, defaults and descriptions (unknown parameters are
 /// errors, required ones required), plus `period`, `type: subsystem` blocks and `$name`
 /// references. Diagrams that list `plugins:` may use block types the registry does not know.
-/// Uses only keywords that draft-07 language servers understand as well.
-std::string diagram_schema_json(const BlockRegistry& registry);
+/// `closed`: the registry holds every plugin the diagrams load (`tandem schema --plugin`), so a
+/// type it does not know is an error in diagrams with `plugins:` too; otherwise such diagrams
+/// may use any type (their known types' parameters are still checked). Hovering a block's
+/// `type:` shows that type's summary, ports and parameters. Uses only keywords that draft-07
+/// language servers understand as well.
+std::string diagram_schema_json(const BlockRegistry& registry, bool closed = false);
 
 }  // namespace tandem

@@ -37,8 +37,9 @@ class Parameters {
   const std::string& block_name() const { return block_name_; }
   /// Whether the diagram gives parameter `name`.
   bool has(const std::string& name) const;
-  /// Whether parameter `name` has a value to read: given, or a declared default.
-  bool readable(const std::string& name) const;
+  /// Whether parameter `name` is absent and declared optional without a default (so there is
+  /// nothing to read; a required one that is absent is an error when read).
+  bool absent_optional(const std::string& name) const;
 
   /// Readers, one per kind; each returns the given value or the declared default. Reading a
   /// parameter the block type does not declare, or with another kind, is a std::logic_error

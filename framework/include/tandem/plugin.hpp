@@ -1,7 +1,7 @@
 #pragma once
 /// What the author of a plugin includes: the plugin-API version, tandem::register_block (from
-/// registry.hpp) and the TANDEM_PLUGIN entry-point macro. A plugin is a shared library (a CMake MODULE linked to
-/// tandem::framework) whose one source file ends with
+/// registry.hpp) and the TANDEM_PLUGIN entry-point macro. A plugin is a shared library (a CMake
+/// MODULE linked to tandem::framework) whose one source file ends with
 ///
 ///     void register_blocks(tandem::BlockRegistry& registry) {
 ///       tandem::register_block<RateLimiter>(registry);
@@ -10,8 +10,8 @@
 ///
 /// tandem loads it when a diagram names it under `plugins:` (see plugin_loader.hpp). This header
 /// brings in registry.hpp and through it everything a block needs: block.hpp (the Block base
-/// class), block_declaration.hpp, context.hpp (its run-time values), parameters.hpp, sample_time.hpp, report.hpp and
-/// error.hpp.
+/// class), block_declaration.hpp, context.hpp (its run-time values), parameters.hpp,
+/// sample_time.hpp, report.hpp and error.hpp.
 
 #include <memory>
 
@@ -19,8 +19,8 @@
 
 /// The version of the binary interface between tandem and its plugins: the layout and virtual
 /// functions of Block, Context, Parameters, BlockDeclaration, ParameterDeclaration and
-/// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()). tandem refuses a plugin
-/// that reports another version. Raised whenever one of those changes.
+/// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()). tandem
+/// refuses a plugin that reports another version. Raised whenever one of those changes.
 #define TANDEM_PLUGIN_API_VERSION 2
 
 namespace tandem {

@@ -16,7 +16,8 @@
 
 namespace tandem {
 
-/// Builds a block from parameters already checked against its type's declaration.
+/// Builds a block from parameters already checked against its type's declaration (use
+/// BlockRegistry::Entry::build, which checks them).
 using BlockFactory = std::function<std::unique_ptr<Block>(const Parameters&)>;
 
 /// Maps block type names to declarations and factories. One process-wide instance.
@@ -24,9 +25,12 @@ class BlockRegistry {
  public:
   struct Entry {
     BlockDeclaration declaration;
-    /// Checks the parameters against the declaration (DiagramError at the first bad one),
-    /// then builds the block.
-    BlockFactory factory;
+    BlockFactory factory;  ///< as registered: expects checked parameters
+
+    /// Checks `parameters` against the declaration (DiagramError at the first bad one), then
+    /// builds the block; a constructor that does not call p.configure(*this) is a
+    /// std::logic_error.
+    std::unique_ptr<Block> build(const Parameters& parameters) const;
   };
 
   static BlockRegistry& instance();

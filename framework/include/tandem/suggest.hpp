@@ -6,7 +6,8 @@
 
 namespace tandem {
 
-/// The candidate closest to `name` by edit distance, if it is close enough to be a likely
+/// The candidate closest to `name` by Damerau-Levenshtein distance (a swap of two neighbouring
+/// letters is one edit), if it is close enough to be a likely
 /// typo; otherwise "".
 std::string closest_match(const std::string& name, const std::vector<std::string>& candidates);
 

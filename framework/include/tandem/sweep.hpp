@@ -30,7 +30,7 @@ struct SweepSpec {
   std::string file;
   std::string diagram;         ///< path of the base diagram (resolved against the sweep file)
   std::string seed_parameter;  ///< diagram parameter that receives each run's seed ("" = none)
-  SolverSpec solver;                     ///< solver settings given by the sweep file
+  SolverSpec solver;           ///< solver settings given by the sweep file
   std::vector<std::string> solver_keys;  ///< which of them it gives (the rest stay the diagram's)
   std::vector<std::string> label_columns;
   std::vector<SweepRun> runs;

@@ -1,0 +1,104 @@
+// Lookups of blocks and ports by name, shared by the compiler's passes.
+
+#include "../yaml_location.hpp"
+#include "passes.hpp"
+#include "tandem/suggest.hpp"
+
+namespace tandem::passes {
+namespace {
+
+std::string port_names(const std::vector<PortDeclaration>& ports) {
+  if (ports.empty()) return "none";
+  std::string names;
+  for (const auto& port : ports) names += (names.empty() ? "" : ", ") + port.name;
+  return names;
+}
+
+std::vector<std::string> names_of(const std::vector<PortDeclaration>& ports) {
+  std::vector<std::string> names;
+  for (const auto& port : ports) names.push_back(port.name);
+  return names;
+}
+
+const ExposedPortSpec& exposed(const std::vector<ExposedPortSpec>& ports,
+                               const std::string& subsystem, const DiagramSpec& inner,
+                               const std::string& port, const char* direction,
+                               const SourceLocation& where) {
+  std::vector<std::string> names;
+  for (const auto& candidate : ports) {
+    if (candidate.name == port) return candidate;
+    names.push_back(candidate.name);
+  }
+  std::string list;
+  for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+  throw DiagramError(where, "subsystem '" + subsystem + "' (" + inner.file + ") has no " +
+                                direction + " port '" + port + "'" + did_you_mean(port, names) +
+                                "; its " + direction + "s are: " + (list.empty() ? "none" : list));
+}
+
+}  // namespace
+
+const BlockSpec& local_block(const DiagramSpec& spec, const std::string& prefix,
+                             const std::string& name, const SourceLocation& where) {
+  std::vector<std::string> names;
+  for (const auto& block : spec.blocks) {
+    if (block.name == name) return block;
+    names.push_back(block.name);
+  }
+  throw DiagramError(where, "unknown block '" + prefix + name + "'" + did_you_mean(name, names));
+}
+
+Endpoint resolve_output(const DiagramSpec& spec, const std::string& prefix, const std::string& name,
+                        const std::string& port, const SourceLocation& where) {
+  const BlockSpec& block = local_block(spec, prefix, name, where);
+  if (block.subsystem.empty()) return {prefix + name, port, where};
+  const DiagramSpec& inner = block.subsystem.front();
+  const ExposedPortSpec& out = exposed(inner.outputs, prefix + name, inner, port, "output", where);
+  const auto& [inner_block, inner_port] = out.targets.front();
+  return resolve_output(inner, prefix + name + ".", inner_block, inner_port, out.location);
+}
+
+std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string& prefix,
+                                     const std::string& name, const std::string& port,
+                                     const SourceLocation& where) {
+  const BlockSpec& block = local_block(spec, prefix, name, where);
+  if (block.subsystem.empty()) return {{prefix + name, port, where}};
+  const DiagramSpec& inner = block.subsystem.front();
+  const ExposedPortSpec& in = exposed(inner.inputs, prefix + name, inner, port, "input", where);
+  std::vector<Endpoint> sinks;
+  for (const auto& [inner_block, inner_port] : in.targets)
+    for (auto& sink :
+         resolve_inputs(inner, prefix + name + ".", inner_block, inner_port, in.location))
+      sinks.push_back(std::move(sink));
+  return sinks;
+}
+
+int find_block(const CompiledDiagram& diagram, const std::string& name,
+               const SourceLocation& where) {
+  const int index = diagram.find_block(name);
+  if (index >= 0) return index;
+  std::vector<std::string> names;
+  for (const auto& block : diagram.blocks) names.push_back(block.name);
+  throw DiagramError(where, "unknown block '" + name + "'" + did_you_mean(name, names));
+}
+
+int find_port(const CompiledBlock& block, const std::vector<PortDeclaration>& ports,
+              const std::string& port, const char* direction, const SourceLocation& where) {
+  for (std::size_t i = 0; i < ports.size(); ++i)
+    if (ports[i].name == port) return static_cast<int>(i);
+  throw DiagramError(where, "block '" + block.name + "' (" + block.type + ") has no " + direction +
+                                " port '" + port + "'" + did_you_mean(port, names_of(ports)) +
+                                "; its " + direction + "s are: " + port_names(ports));
+}
+
+SourceLocation value_location(const std::string& file, const YAML::const_iterator& it,
+                              const BlockSpec& spec) {
+  const auto set = spec.overridden.find(it->first.Scalar());
+  if (set != spec.overridden.end()) return set->second;
+  SourceLocation where = location_of(file, it->second);
+  if (where.line == 0) where = location_of(file, it->first);
+  if (where.line == 0) where = spec.location;
+  return where;
+}
+
+}  // namespace tandem::passes

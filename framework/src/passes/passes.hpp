@@ -1,0 +1,120 @@
+#pragma once
+/// The compiler's passes (internal to the framework). compile() in compiler.cpp runs them in
+/// this order, each reading what the earlier ones produced:
+///
+///   flatten_subsystems      DiagramSpec          -> FlatDiagram (blocks with full names, wires)
+///   build_blocks            FlatDiagram          -> CompiledDiagram::blocks (built, checked)
+///   resolve_wires           wires, blocks        -> Connections (the driver of every input)
+///   infer_widths            Connections          -> each block's port widths
+///   resolve_sample_times    Connections          -> each block's rate and period in ticks
+///   sort_blocks             Connections          -> CompiledDiagram::order (no algebraic loop)
+///   lay_out_signals         Connections          -> offsets into the signal and state buffers
+///   resolve_logged_signals  DiagramSpec's log:   -> CompiledDiagram::logged
+///
+/// Each throws DiagramError, located in the diagram, at the first bad input it finds.
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "tandem/compiled_diagram.hpp"
+#include "tandem/diagram_spec.hpp"
+#include "tandem/registry.hpp"
+
+namespace tandem::passes {
+
+/// A port of a built block: (block index, port index).
+struct PortRef {
+  int block = -1;
+  int port = -1;
+};
+
+/// A block of the flattened diagram: its spec (with its full name, `role.sharing`), the
+/// parameters its `$name` references resolve against, and the subsystems it sits in (for
+/// messages).
+struct FlatBlock {
+  BlockSpec spec;
+  const std::vector<DiagramParameter>* scope = nullptr;
+  std::string trail;
+};
+
+/// A diagram with its subsystems replaced by their blocks and their exposed ports by the inner
+/// ports. `scopes` holds the parameters of each subsystem instance, which blocks point into.
+struct FlatDiagram {
+  std::vector<FlatBlock> blocks;
+  std::vector<WireSpec> wires;
+  std::deque<std::vector<DiagramParameter>> scopes;
+};
+
+/// For each input port of each block: the output that drives it and the index of the wire
+/// (into FlatDiagram::wires) that connects them.
+struct Connections {
+  std::vector<std::vector<PortRef>> driver;
+  std::vector<std::vector<int>> wire;
+};
+
+/// Flattens `spec`: subsystems are replaced by their contents (names prefixed by the
+/// subsystem's), their parameters evaluated in the including scope, wires through their
+/// exposed ports connected to the inner ports.
+FlatDiagram flatten_subsystems(const DiagramSpec& spec);
+
+/// Builds every block of `flat` with the factories of `registry`, after resolving its `$name`
+/// references and checking its parameters against its type's declaration. Appends to
+/// `out.blocks` in diagram order.
+void build_blocks(const FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out);
+
+/// Connects each wire to the ports it names; every input must be driven exactly once.
+Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiagram& diagram);
+
+/// Gives every port a width: declared widths flow along wires and through the blocks'
+/// infer_widths() until nothing changes. Sets CompiledBlock::input_widths/output_widths.
+void infer_widths(const Connections& connections, const std::vector<WireSpec>& wires,
+                  CompiledDiagram& diagram);
+
+/// Gives every block a rate: its declared sample time, or the combined rate of its drivers
+/// for inherited ones. Sets CompiledBlock::rate and period_ticks.
+void resolve_sample_times(const Connections& connections, CompiledDiagram& diagram);
+
+/// The execution order: each block after the blocks whose outputs it reads directly (its
+/// feed-through inputs); names the loop when there is none.
+std::vector<int> sort_blocks(const Connections& connections, const CompiledDiagram& diagram);
+
+/// Places every output in the signal buffer and every state in the state vectors; points each
+/// input at its driver's slice.
+void lay_out_signals(const Connections& connections, CompiledDiagram& diagram);
+
+/// Resolves the `log:` signals of `spec` (which may name ports inside subsystems) to slices of
+/// the signal buffer.
+void resolve_logged_signals(const DiagramSpec& spec, CompiledDiagram& diagram);
+
+// --- lookups shared by the passes ------------------------------------------------------------
+
+/// A port of the flattened diagram, and where it was named (a wire, or the `inputs:` or
+/// `outputs:` entry of the subsystem that exposes it).
+struct Endpoint {
+  std::string block, port;
+  SourceLocation where;
+};
+
+/// The block `name` of one level of the diagram (not flattened); `prefix` is that level's.
+const BlockSpec& local_block(const DiagramSpec& spec, const std::string& prefix,
+                             const std::string& name, const SourceLocation& where);
+/// The flat port an output `name.port` of one level stands for.
+Endpoint resolve_output(const DiagramSpec& spec, const std::string& prefix, const std::string& name,
+                        const std::string& port, const SourceLocation& where);
+/// The flat ports an input `name.port` of one level feeds.
+std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string& prefix,
+                                     const std::string& name, const std::string& port,
+                                     const SourceLocation& where);
+/// Index of built block `name`; DiagramError at `where` with a suggestion if there is none.
+int find_block(const CompiledDiagram& diagram, const std::string& name,
+               const SourceLocation& where);
+/// Index of port `port` of `block` among `ports`; DiagramError listing the ports otherwise.
+int find_port(const CompiledBlock& block, const std::vector<PortDeclaration>& ports,
+              const std::string& port, const char* direction, const SourceLocation& where);
+/// Where the value of parameter `it` of block `spec` (in `file`) was written: its `--set`,
+/// else the value, else the key, else the block.
+SourceLocation value_location(const std::string& file, const YAML::const_iterator& it,
+                              const BlockSpec& spec);
+
+}  // namespace tandem::passes
