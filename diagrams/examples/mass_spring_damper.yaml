@@ -8,7 +8,7 @@ parameters: {m: 2.0, k: 50.0, c: 1.0}
 blocks:
   force: {type: step, time: 1.0, after: 1.0}
   accel: {type: sum, signs: "+--"}
-  inv_m: {type: gain, k: 0.5}
+  inv_m: {type: gain, k: 1/$m}
   v:     {type: integrator, x0: 0.0}
   x:     {type: integrator, x0: 0.0}
   spring: {type: gain, k: $k}

@@ -29,16 +29,21 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry) {
   CompiledDiagram out;
   out.spec = spec;
   out.step = 1.0 / spec.rate;
-  // The pipeline; each pass is a file of its own under passes/ (see passes.hpp).
-  const passes::FlatDiagram flat = passes::flatten_subsystems(spec);
+  // The pipeline; each pass is a file of its own under passes/ (see passes.hpp). The first
+  // passes collect every independent error; the run stops after one that found any.
+  passes::Diagnostics diagnostics;
+  passes::FlatDiagram flat = passes::flatten_subsystems(spec, diagnostics);
   out.wires = flat.wires;
-  passes::build_blocks(flat, registry, out);
-  const passes::Connections connections = passes::resolve_wires(flat.wires, out);
-  passes::infer_widths(connections, flat.wires, out);
+  passes::build_blocks(flat, registry, out, diagnostics);
+  const passes::Connections connections = passes::resolve_wires(flat.wires, out, diagnostics);
+  diagnostics.throw_if_any();
+  passes::infer_widths(connections, flat.wires, out, diagnostics);
+  diagnostics.throw_if_any();
   passes::resolve_sample_times(connections, out);
   out.order = passes::sort_blocks(connections, out);
   passes::lay_out_signals(connections, out);
   passes::resolve_logged_signals(spec, out);
+  out.warnings = passes::unused_parameters(flat);
   return out;
 }
 

@@ -56,22 +56,34 @@ Json value_definitions(Json defs) {
                {"description",
                 "a reference to a diagram parameter: `$name` stands for the value of "
                 "`name` under `parameters:`"}}));
+  // A number may be written as a formula (`1/$m`, `2*pi`): a string with an operator, a
+  // parenthesis or a `$` in it, or the constants pi and e.
+  defs["expression"] =
+      object({{"type", "string"},
+              {"pattern", "^(?!.*\\$(?![A-Za-z_]))(?=.*[-+*/^($])[-+*/^%()., 0-9A-Za-z_$?:<>=!&|]+$|^\\s*(pi|e)\\s*$"},
+              {"description",
+               "a formula evaluated when the diagram is compiled: numbers, $name references to "
+               "diagram parameters, + - * / ^, pi, e and functions such as sqrt, sin, exp"}});
   auto with_reference = [](Json schema) {
     return object({{"anyOf", array({std::move(schema), ref("reference")})}});
   };
-  defs["number"] = with_reference(object({{"type", "number"}}));
-  defs["integer"] = with_reference(object({{"type", "integer"}}));
+  auto numeric = [](Json schema) {
+    return object({{"anyOf", array({std::move(schema), ref("reference"), ref("expression")})}});
+  };
+  defs["number"] = numeric(object({{"type", "number"}}));
+  defs["integer"] = numeric(object({{"type", "integer"}}));
   defs["boolean"] = with_reference(object({{"type", "boolean"}}));
   defs["string"] = with_reference(object({{"type", "string"}}));
   const Json numbers = object({{"type", "array"}, {"items", ref("number")}});
-  defs["vector"] =
-      (object({{"description", "a number or a list of numbers"},
-               {"anyOf", array({object({{"type", "number"}}), numbers, ref("reference")})}}));
+  defs["vector"] = (object({{"description", "a number or a list of numbers"},
+                            {"anyOf", array({object({{"type", "number"}}), numbers,
+                                             ref("reference"), ref("expression")})}}));
   const Json rows = object(
       {{"type", "array"}, {"items", object({{"anyOf", array({numbers, ref("reference")})}})}});
   defs["matrix"] =
       (object({{"description", "a number, a list of numbers (one row) or a list of rows"},
-               {"anyOf", array({object({{"type", "number"}}), numbers, rows, ref("reference")})}}));
+               {"anyOf", array({object({{"type", "number"}}), numbers, rows, ref("reference"),
+                                ref("expression")})}}));
   defs["period"] =
       (object({{"description",
                 "sample period, s: makes the block discrete with this period (an integer "
@@ -95,7 +107,7 @@ Json parameter_schema(const ParameterDeclaration& parameter) {
       parameter.kind() == ParameterKind::kNumber || parameter.kind() == ParameterKind::kInteger;
   if (numeric && !bounded.empty()) {
     bounded["type"] = kind;
-    schema["anyOf"] = array({bounded, ref("reference")});
+    schema["anyOf"] = array({bounded, ref("reference"), ref("expression")});
   } else if (parameter.kind() == ParameterKind::kString && !parameter.choices().empty()) {
     Json choices = Json::array();
     for (const auto& choice : parameter.choices()) choices.push_back(choice);

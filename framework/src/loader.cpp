@@ -52,35 +52,62 @@ class Reader {
     for (auto it = root.begin(); it != root.end(); ++it) {
       const std::string key = it->first.as<std::string>();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      if (extension &&
-          std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end())
-        fail(it->first, "a diagram that extends another cannot have '" + key +
-                            "'; it may set only name, duration, solver, parameters and log");
-      fail(it->first, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
+      collect([&] {
+        if (extension &&
+            std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end())
+          fail(it->first, "a diagram that extends another cannot have '" + key +
+                              "'; it may set only name, duration, solver, parameters and log");
+        fail(it->first, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
+      });
     }
-    if (extension) return read_extension(root);
+    if (extension) {
+      DiagramSpec spec;
+      collect([&] { spec = read_extension(root); });
+      throw_collected();
+      return spec;
+    }
     DiagramSpec spec;
     spec.file = file_;
-    spec.name = root["name"] ? scalar(root["name"], "name") : std::string("diagram");
-    if (root["rate"]) {
+    // Each section is read on its own, so that the mistakes of several are reported together.
+    collect([&] { spec.name = root["name"] ? scalar(root["name"], "name") : "diagram"; });
+    collect([&] {
+      if (!root["rate"]) return;
       spec.rate = positive(root["rate"], "rate");
       const double step = 1.0 / spec.rate;
       if (!std::isfinite(step)) fail(root["rate"], "rate must be a positive number of Hz");
-    }
-    if (root["duration"]) {
+    });
+    collect([&] {
+      if (!root["duration"]) return;
       spec.duration = number(root["duration"], "duration");
       spec.duration_location = location_of(file_, root["duration"]);
       if (spec.duration < 0) fail(root["duration"], "duration must not be negative");
-    }
-    if (root["solver"]) spec.solver = read_solver(root["solver"]);
-    if (root["parameters"]) spec.parameters = read_parameters(root["parameters"]);
-    if (!root["blocks"]) fail(root, "the diagram has no 'blocks:' section");
-    spec.blocks = read_blocks(root["blocks"]);
-    if (root["wires"]) spec.wires = read_wires(root["wires"]);
-    if (root["log"]) spec.log = read_log(root["log"]);
-    if (root["plugins"]) spec.plugins = read_plugins(root["plugins"]);
-    if (root["inputs"]) spec.inputs = read_exposed(root["inputs"], "inputs", true);
-    if (root["outputs"]) spec.outputs = read_exposed(root["outputs"], "outputs", false);
+    });
+    collect([&] {
+      if (root["solver"]) spec.solver = read_solver(root["solver"]);
+    });
+    collect([&] {
+      if (root["parameters"]) spec.parameters = read_parameters(root["parameters"]);
+    });
+    collect([&] {
+      if (!root["blocks"]) fail(root, "the diagram has no 'blocks:' section");
+      spec.blocks = read_blocks(root["blocks"]);
+    });
+    collect([&] {
+      if (root["wires"]) spec.wires = read_wires(root["wires"]);
+    });
+    collect([&] {
+      if (root["log"]) spec.log = read_log(root["log"]);
+    });
+    collect([&] {
+      if (root["plugins"]) spec.plugins = read_plugins(root["plugins"]);
+    });
+    collect([&] {
+      if (root["inputs"]) spec.inputs = read_exposed(root["inputs"], "inputs", true);
+    });
+    collect([&] {
+      if (root["outputs"]) spec.outputs = read_exposed(root["outputs"], "outputs", false);
+    });
+    throw_collected();
     return spec;
   }
 
@@ -123,6 +150,21 @@ class Reader {
       }
     }
     return spec;
+  }
+
+  /// Runs `read`, keeping a DiagramError it throws for throw_collected().
+  template <class Read>
+  void collect(Read read) const {
+    try {
+      read();
+    } catch (const DiagramError& e) {
+      errors_.push_back(e);
+    }
+  }
+
+  /// Throws every error collected so far, sorted by location, as one DiagramError.
+  void throw_collected() const {
+    if (!errors_.empty()) throw DiagramError(errors_);
   }
 
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
@@ -205,6 +247,13 @@ class Reader {
     std::vector<BlockSpec> blocks;
     std::set<std::string> names;
     for (auto it = node.begin(); it != node.end(); ++it) {
+      collect([&] { blocks.push_back(read_block(it, names)); });
+    }
+    return blocks;
+  }
+
+  BlockSpec read_block(const YAML::const_iterator& it, std::set<std::string>& names) const {
+    {
       BlockSpec block;
       block.name = it->first.as<std::string>();
       block.location = location_of(file_, it->first);
@@ -220,9 +269,8 @@ class Reader {
       block.type_location = location_of(file_, body["type"]);
       block.parameters = body;  // keeps source marks; `type` is skipped by the compiler
       if (block.type == "subsystem") block.subsystem.push_back(read_subsystem(block, body));
-      blocks.push_back(std::move(block));
+      return block;
     }
-    return blocks;
   }
 
   std::vector<PluginSpec> read_plugins(const YAML::Node& node) const {
@@ -314,7 +362,7 @@ class Reader {
   std::vector<WireSpec> read_wires(const YAML::Node& node) const {
     if (!node.IsSequence()) fail(node, "'wires' must be a list of \"block.port -> block.port\"");
     std::vector<WireSpec> wires;
-    for (const auto& entry : node) wires.push_back(read_wire(entry));
+    for (const auto& entry : node) collect([&] { wires.push_back(read_wire(entry)); });
     return wires;
   }
 
@@ -345,6 +393,7 @@ class Reader {
 
   std::string file_;
   std::vector<std::string> chain_;  ///< files extended on the way here, for cycle detection
+  mutable std::vector<DiagramError> errors_;  ///< collected by collect()
 };
 
 DiagramSpec parse(const std::string& text, const std::string& file_name,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tandem/parameter_expression.hpp"
+
 namespace tandem {
 namespace {
 
@@ -61,6 +63,23 @@ std::optional<double> yaml_number(const YAML::Node& value) {
   double number = 0.0;
   if (!YAML::convert<double>::decode(value, number) || !std::isfinite(number)) return std::nullopt;
   return number;
+}
+
+std::optional<double> scalar_value(const YAML::Node& value, std::string& error) {
+  if (!value.IsScalar() || value.Scalar().empty()) return std::nullopt;
+  double number = 0.0;
+  if (YAML::convert<double>::decode(value, number)) {
+    if (std::isfinite(number)) return number;
+    error = "expected a finite number, got '" + value.Scalar() + "'";
+    return std::nullopt;
+  }
+  const std::string& text = value.Scalar();
+  // A bare word is a string where a number belongs, not a formula with an unknown name.
+  const bool word =
+      text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ_") ==
+      std::string::npos;
+  if (word && text != "pi" && text != "e") return std::nullopt;
+  return evaluate_parameter_expression(text, error);
 }
 
 std::string format_number(double value) {
@@ -225,10 +244,10 @@ std::string ParameterDeclaration::check_number(double value) const {
 std::string ParameterDeclaration::check(const YAML::Node& value) const {
   auto scalar_number = [&](const YAML::Node& node, const std::string& what) -> std::string {
     if (!node.IsScalar()) return "expected " + what + ", got " + node_kind(node);
-    double number = 0.0;
-    if (node.Scalar().empty() || !YAML::convert<double>::decode(node, number))
-      return "expected " + what + ", got '" + node.Scalar() + "'";
-    if (!std::isfinite(number)) return "expected a finite number, got '" + node.Scalar() + "'";
+    std::string error;
+    const auto value = scalar_value(node, error);
+    if (!value) return error.empty() ? "expected " + what + ", got '" + node.Scalar() + "'" : error;
+    const double number = *value;
     if (kind_ == ParameterKind::kInteger && number != std::floor(number))
       return "expected an integer, got " + node.Scalar();
     return check_number(number);

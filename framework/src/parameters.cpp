@@ -18,22 +18,42 @@ Parameters::Parameters(std::string block_name, YAML::Node values,
       locations_(std::move(locations)),
       block_location_(std::move(block_location)) {}
 
+std::vector<DiagramError> Parameters::errors_against(
+    const BlockDeclaration& declaration, const std::set<std::string>& unresolved) const {
+  std::vector<DiagramError> errors;
+  if (values_.IsMap()) {
+    for (auto it = values_.begin(); it != values_.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (key == "type") continue;
+      const ParameterDeclaration* declared = declaration.find(key);
+      if (declared == nullptr) {
+        errors.emplace_back(location(key), "block '" + block_name_ + "' (" +
+                                               declaration.type_name() + ") has no parameter '" +
+                                               key + "'" +
+                                               did_you_mean(key, declaration.parameter_names()));
+        continue;
+      }
+      if (it->second.IsNull()) continue;
+      const std::string error = declared->check(it->second);
+      if (!error.empty())
+        errors.emplace_back(location(key),
+                            "block '" + block_name_ + "', parameter '" + key + "': " + error);
+    }
+  }
+  for (const auto& parameter : declaration.parameters())
+    if (parameter.required() && !has(parameter.name()) && unresolved.count(parameter.name()) == 0)
+      errors.emplace_back(
+          block_location_,
+          "block '" + block_name_ + "' is missing required parameter '" + parameter.name() + "'");
+  return errors;
+}
+
 Parameters Parameters::declared_by(const BlockDeclaration& declaration) const {
+  const std::vector<DiagramError> errors = errors_against(declaration);
+  if (errors.size() == 1) throw errors.front();
+  if (!errors.empty()) throw DiagramError(errors);
   Parameters checked = *this;
   checked.declaration_ = &declaration;
-  if (!values_.IsMap()) return checked;
-  for (auto it = values_.begin(); it != values_.end(); ++it) {
-    const std::string key = it->first.Scalar();
-    if (key == "type") continue;
-    const ParameterDeclaration* declared = declaration.find(key);
-    if (declared == nullptr)
-      throw DiagramError(location(key), "block '" + block_name_ + "' (" + declaration.type_name() +
-                                            ") has no parameter '" + key + "'" +
-                                            did_you_mean(key, declaration.parameter_names()));
-    if (it->second.IsNull()) continue;
-    const std::string error = declared->check(it->second);
-    if (!error.empty()) fail(key, error);
-  }
   return checked;
 }
 
@@ -92,10 +112,10 @@ YAML::Node Parameters::value(const std::string& name, ParameterKind wanted) cons
 }
 
 double Parameters::to_number(const std::string& name, const YAML::Node& node) const {
-  double number = 0.0;
-  if (!node.IsScalar() || !YAML::convert<double>::decode(node, number))
-    fail(name, "expected a number");
-  return number;
+  std::string error;
+  const auto number = scalar_value(node, error);
+  if (!number) fail(name, error.empty() ? "expected a number" : error);
+  return *number;
 }
 
 double Parameters::number(const std::string& name) const {

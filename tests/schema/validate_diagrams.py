@@ -83,6 +83,13 @@ def where(error):
 
 # Diagrams that must validate: (what, YAML).
 RIGHT = [
+    ("parameter expressions", """
+parameters: {m: 2.0, k: 8, wn: sqrt($k/$m)}
+blocks:
+  g: {type: gain, k: 1/$m}
+  l: {type: low_pass, cutoff: $wn/(2*pi)}
+  i: {type: integrator, x0: [$m, 2*$m, pi]}
+"""),
     ("parameter references, also inside lists and rows", """
 parameters: {k: 2.0, row: [1, 2], x: 0.5}
 blocks:

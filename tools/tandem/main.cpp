@@ -37,6 +37,13 @@ tandem::DiagramSpec load(const DiagramOptions& options) {
   return spec;
 }
 
+/// Compiles `spec` and prints its warnings (unused diagram parameters) on stderr.
+tandem::CompiledDiagram compile_with_warnings(const tandem::DiagramSpec& spec) {
+  tandem::CompiledDiagram diagram = tandem::compile(spec);
+  for (const auto& warning : diagram.warnings) fmt::print(stderr, "{}\n", warning.text());
+  return diagram;
+}
+
 const char* rate_text(tandem::Rate rate) {
   switch (rate) {
     case tandem::Rate::kContinuous:
@@ -50,7 +57,7 @@ const char* rate_text(tandem::Rate rate) {
 }
 
 int check(const DiagramOptions& options) {
-  const tandem::CompiledDiagram diagram = tandem::compile(load(options));
+  const tandem::CompiledDiagram diagram = compile_with_warnings(load(options));
   fmt::print("{}: {} blocks, {} continuous states, {} discrete states, base step {} s, solver {}\n",
              diagram.spec.name, diagram.blocks.size(), diagram.state_size,
              diagram.discrete_state_size, diagram.step, diagram.spec.solver.method);
@@ -69,7 +76,7 @@ int check(const DiagramOptions& options) {
 }
 
 int graph(const DiagramOptions& options, const std::string& output) {
-  const std::string dot = tandem::to_dot(tandem::compile(load(options)));
+  const std::string dot = tandem::to_dot(compile_with_warnings(load(options)));
   if (output.empty()) {
     std::cout << dot;
   } else {
@@ -95,7 +102,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
   simulator_options.log_file = run_options.log;
   simulator_options.write_log = !run_options.no_log;
   simulator_options.realtime = run_options.realtime;
-  tandem::Simulator simulator(tandem::compile(spec), simulator_options);
+  tandem::Simulator simulator(compile_with_warnings(spec), simulator_options);
 
   const auto start = std::chrono::steady_clock::now();
   simulator.run();

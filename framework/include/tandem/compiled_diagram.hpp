@@ -52,6 +52,8 @@ struct CompiledDiagram {
   /// The wires of the flattened diagram: subsystems replaced by their blocks (full names such
   /// as `role.sharing`), their exposed ports by the inner ports.
   std::vector<WireSpec> wires;
+  /// Remarks that do not stop the run (diagram parameters nothing uses).
+  std::vector<DiagramWarning> warnings;
 
   /// "block.port" of each output slice, for messages (outputs in signal-buffer order).
   std::string signal_name(int offset) const;

@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tandem {
 
@@ -17,18 +19,36 @@ struct SourceLocation {
 };
 
 /// Bad input: a diagram, parameter or argument that cannot be accepted. The message is
-/// formatted as `FILE:LINE:COL: error: MESSAGE` by `what()`.
+/// formatted as `FILE:LINE:COL: error: MESSAGE` by `what()`. One DiagramError may carry
+/// several independent errors found in one pass over a diagram; what() then has one line per
+/// error, sorted by location.
 class DiagramError : public std::runtime_error {
  public:
   DiagramError(SourceLocation where, const std::string& message);
+  /// All of `errors` (at least one), sorted by file, line and column, duplicates dropped.
+  explicit DiagramError(std::vector<DiagramError> errors);
 
+  /// Where the first error is.
   const SourceLocation& where() const { return where_; }
-  /// The message without the location prefix.
+  /// The first error's message, without the location prefix.
   const std::string& message() const { return message_; }
+  /// Each error on its own (one element for a single error).
+  std::vector<DiagramError> errors() const;
 
  private:
+  static std::string joined(std::vector<DiagramError>& errors);
+
   SourceLocation where_;
   std::string message_;
+  std::vector<std::pair<SourceLocation, std::string>> others_;  ///< after the first
+};
+
+/// A located remark about a diagram that does not stop it (an unused parameter, say).
+struct DiagramWarning {
+  SourceLocation where;
+  std::string message;
+  /// `FILE:LINE:COL: warning: MESSAGE`.
+  std::string text() const { return where.str() + ": warning: " + message; }
 };
 
 /// A failure while the diagram runs: solver error, non-finite signal, I/O error of a log.

@@ -104,6 +104,11 @@ class ParameterDeclaration {
 /// `value` as a YAML number (a scalar, or nothing if it is not a finite number).
 std::optional<double> yaml_number(const YAML::Node& value);
 
+/// The number a parameter value stands for: a YAML number, or a formula such as `2*pi` or
+/// `1/(4)` (parameter_expression.hpp). Nothing, with the reason in `error` where there is one
+/// ("" for a plain word such as `fast`), if it is neither.
+std::optional<double> scalar_value(const YAML::Node& value, std::string& error);
+
 /// A number as written in messages and docs: shortest form that reads back ("2", "1.5",
 /// "1e-06", "0.1").
 std::string format_number(double value);

@@ -7,8 +7,10 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <set>
 #include <string>
 #include <typeindex>
+#include <vector>
 
 #include "tandem/error.hpp"
 #include "tandem/parameter_declaration.hpp"
@@ -33,6 +35,12 @@ class Parameters {
   /// These parameters checked against `declaration` (which must outlive them): every value
   /// given must be declared and allowed. Throws DiagramError at the first that is not.
   Parameters declared_by(const BlockDeclaration& declaration) const;
+  /// Every value given that `declaration` does not declare or allow, and every required
+  /// parameter that is missing, each as a located error (empty when all is well).
+  /// `unresolved`: parameters given but whose value could not be read (already an error), not
+  /// to be reported missing.
+  std::vector<DiagramError> errors_against(const BlockDeclaration& declaration,
+                                           const std::set<std::string>& unresolved = {}) const;
 
   const std::string& block_name() const { return block_name_; }
   /// Whether the diagram gives parameter `name`.

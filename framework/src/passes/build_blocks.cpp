@@ -10,6 +10,7 @@ namespace tandem::passes {
 namespace {
 
 CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) {
+  // `flat.scope` is shared by the blocks of one level; resolving marks parameters used.
   const BlockSpec& block_spec = flat.spec;
   const BlockRegistry::Entry* entry = registry.find(block_spec.type);
   if (entry == nullptr) {
@@ -23,6 +24,8 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   const std::string& file = block_spec.location.file;
   YAML::Node values(YAML::NodeType::Map);
   std::map<std::string, SourceLocation> locations;
+  std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
+  std::set<std::string> unresolved;
   for (auto it = block_spec.parameters.begin(); it != block_spec.parameters.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (key == "type") continue;
@@ -31,16 +34,24 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       // An unknown name is shown at its key in the file, or at the --set that gave it.
       const SourceLocation key_location = location_of(file, it->first);
       const bool from_file = key_location.line > 0 && block_spec.overridden.count(key) == 0;
-      throw DiagramError(from_file ? key_location : where,
-                         "block '" + block_spec.name + "' (" + block_spec.type +
-                             ") has no parameter '" + key + "'" +
-                             did_you_mean(key, declaration.parameter_names()));
+      errors.emplace_back(from_file ? key_location : where,
+                          "block '" + block_spec.name + "' (" + block_spec.type +
+                              ") has no parameter '" + key + "'" +
+                              did_you_mean(key, declaration.parameter_names()));
+      continue;
     }
-    values[key] = resolve_references(it->second, where, *flat.scope);
-    locations[key] = where;
+    try {
+      values[key] = flat.scope->resolve(it->second, where);
+      locations[key] = where;
+    } catch (const DiagramError& e) {
+      errors.push_back(e);
+      unresolved.insert(key);
+    }
   }
-  const Parameters parameters =
-      Parameters(block_spec.name, values, locations, block_spec.location).declared_by(declaration);
+  const Parameters given(block_spec.name, values, locations, block_spec.location);
+  for (const auto& error : given.errors_against(declaration, unresolved)) errors.push_back(error);
+  if (!errors.empty()) throw DiagramError(errors);
+  const Parameters parameters = given.declared_by(declaration);
 
   CompiledBlock compiled;
   compiled.name = block_spec.name;
@@ -65,15 +76,31 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
 
 }  // namespace
 
-void build_blocks(const FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out) {
+void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out,
+                  Diagnostics& diagnostics) {
   for (const auto& block : flat.blocks) {
     try {
       out.blocks.push_back(build_block(block, registry));
     } catch (const DiagramError& e) {
-      if (block.trail.empty()) throw;
-      throw DiagramError(e.where(), e.message() + " (" + block.trail + ")");
+      diagnostics.broken_blocks.insert(block.spec.name);
+      if (block.trail.empty()) {
+        diagnostics.add(e);
+      } else {
+        diagnostics.add(DiagramError(e.where(), e.message() + " (" + block.trail + ")"));
+      }
     }
   }
+}
+
+std::vector<DiagramWarning> unused_parameters(const FlatDiagram& flat) {
+  std::vector<DiagramWarning> warnings;
+  std::set<std::string> seen;  // a subsystem included twice warns once
+  for (const auto& scope : flat.scopes)
+    for (const DiagramParameter* parameter : scope.unused())
+      if (seen.insert(parameter->location.str() + parameter->name).second)
+        warnings.push_back({parameter->location, "diagram parameter '" + parameter->name +
+                                                     "' is not used by any block"});
+  return warnings;
 }
 
 }  // namespace tandem::passes

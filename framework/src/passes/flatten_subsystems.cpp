@@ -12,9 +12,8 @@ namespace {
 
 /// Collects the blocks and wires of `spec` under `prefix` ("" or "role.inner.") into `flat`.
 /// `scope` resolves the `$name` references of this level; `trail` names where we came from.
-void flatten(const DiagramSpec& spec, const std::string& prefix,
-             const std::vector<DiagramParameter>* scope, const std::string& trail,
-             FlatDiagram& flat) {
+void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope* scope,
+             const std::string& trail, FlatDiagram& flat, Diagnostics& diagnostics) {
   for (const auto& block : spec.blocks) {
     if (block.subsystem.empty()) {
       flat.blocks.push_back({block, scope, trail});
@@ -23,43 +22,55 @@ void flatten(const DiagramSpec& spec, const std::string& prefix,
     }
     const DiagramSpec& inner = block.subsystem.front();
     // The parameters passed in are evaluated here, in the including diagram's scope.
-    std::vector<DiagramParameter> inner_scope = inner.parameters;
+    ParameterScope inner_scope(inner.parameters);
     std::vector<std::string> names;
     for (const auto& parameter : inner.parameters) names.push_back(parameter.name);
     for (auto it = block.parameters.begin(); it != block.parameters.end(); ++it) {
       const std::string key = it->first.Scalar();
       if (key == "type" || key == "file") continue;
       const SourceLocation where = value_location(spec.file, it, block);
-      auto target = std::find_if(inner_scope.begin(), inner_scope.end(),
+      auto& inner_parameters = inner_scope.parameters();
+      auto target = std::find_if(inner_parameters.begin(), inner_parameters.end(),
                                  [&](const auto& p) { return p.name == key; });
-      if (target == inner_scope.end())
-        throw DiagramError(block.overridden.count(key) ? where : location_of(spec.file, it->first),
-                           "subsystem '" + prefix + block.name + "' (" + inner.file +
-                               ") has no parameter '" + key + "'" + did_you_mean(key, names));
-      target->value = resolve_references(it->second, where, *scope);
-      target->location = where;
+      try {
+        if (target == inner_parameters.end())
+          throw DiagramError(
+              block.overridden.count(key) ? where : location_of(spec.file, it->first),
+              "subsystem '" + prefix + block.name + "' (" + inner.file + ") has no parameter '" +
+                  key + "'" + did_you_mean(key, names));
+        target->value = scope->resolve(it->second, where);
+        target->location = where;
+      } catch (const DiagramError& e) {
+        diagnostics.add(e);
+      }
     }
     flat.scopes.push_back(std::move(inner_scope));
     flatten(inner, prefix + block.name + ".", &flat.scopes.back(),
             trail + (trail.empty() ? "" : ", ") + "in subsystem '" + prefix + block.name +
                 "' included at " + block.location.str(),
-            flat);
+            flat, diagnostics);
   }
   for (const auto& wire : spec.wires) {
-    const auto source =
-        resolve_output(spec, prefix, wire.from_block, wire.from_port, wire.location);
-    for (const auto& sink :
-         resolve_inputs(spec, prefix, wire.to_block, wire.to_port, wire.location))
-      flat.wires.push_back({source.block, source.port, sink.block, sink.port, wire.location,
-                            source.where, sink.where});
+    try {
+      const auto source =
+          resolve_output(spec, prefix, wire.from_block, wire.from_port, wire.location);
+      for (const auto& sink :
+           resolve_inputs(spec, prefix, wire.to_block, wire.to_port, wire.location))
+        flat.wires.push_back({source.block, source.port, sink.block, sink.port, wire.location,
+                              source.where, sink.where});
+    } catch (const DiagramError& e) {
+      diagnostics.add(e);
+      diagnostics.wiring_incomplete = true;
+    }
   }
 }
 
 }  // namespace
 
-FlatDiagram flatten_subsystems(const DiagramSpec& spec) {
+FlatDiagram flatten_subsystems(const DiagramSpec& spec, Diagnostics& diagnostics) {
   FlatDiagram flat;
-  flatten(spec, "", &spec.parameters, "", flat);
+  flat.scopes.emplace_back(spec.parameters);
+  flatten(spec, "", &flat.scopes.front(), "", flat, diagnostics);
   return flat;
 }
 

@@ -6,7 +6,7 @@
 namespace tandem::passes {
 
 void infer_widths(const Connections& connections, const std::vector<WireSpec>& wires,
-                  CompiledDiagram& diagram) {
+                  CompiledDiagram& diagram, Diagnostics& diagnostics) {
   auto& blocks = diagram.blocks;
   const std::size_t n = blocks.size();
   std::vector<std::vector<int>> in(n), out(n);
@@ -14,7 +14,13 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
     for (const auto& port : blocks[b].block->inputs()) in[b].push_back(port.width);
     for (const auto& port : blocks[b].block->outputs()) out[b].push_back(port.width);
   }
+  // A wire found inconsistent is reported once and then left out, so that the rest of the
+  // diagram is still checked.
+  std::vector<std::vector<bool>> mismatched(n);
+  for (std::size_t b = 0; b < n; ++b) mismatched[b].assign(in[b].size(), false);
+  std::vector<bool> refused(n, false);
   auto check_wire = [&](std::size_t b, std::size_t i) {
+    if (mismatched[b][i]) return false;
     const PortRef d = connections.driver[b][i];
     int& driven = in[b][i];
     int& driving = out[d.block][d.port];
@@ -28,10 +34,11 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
     }
     if (driving != driven) {
       const WireSpec& wire = wires[connections.wire[b][i]];
-      throw DiagramError(wire.location, "width mismatch: " + wire.from_block + "." +
-                                            wire.from_port + " has " + std::to_string(driving) +
-                                            " element(s) but " + wire.to_block + "." +
-                                            wire.to_port + " expects " + std::to_string(driven));
+      diagnostics.add(DiagramError(
+          wire.location, "width mismatch: " + wire.from_block + "." + wire.from_port + " has " +
+                             std::to_string(driving) + " element(s) but " + wire.to_block + "." +
+                             wire.to_port + " expects " + std::to_string(driven)));
+      mismatched[b][i] = true;
     }
     return false;
   };
@@ -40,6 +47,7 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
     for (std::size_t b = 0; b < n; ++b)
       for (std::size_t i = 0; i < in[b].size(); ++i) changed |= check_wire(b, i);
     for (std::size_t b = 0; b < n; ++b) {
+      if (refused[b]) continue;
       const auto before_in = in[b];
       const auto before_out = out[b];
       if (!blocks[b].block->infer_widths(in[b], out[b])) {
@@ -48,13 +56,17 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
         for (std::size_t i = 0; i < ports.size(); ++i)
           widths += (i ? ", " : "") + ports[i].name + "=" +
                     (in[b][i] == kInheritedWidth ? "?" : std::to_string(in[b][i]));
-        throw DiagramError(blocks[b].location, "block '" + blocks[b].name + "' (" + blocks[b].type +
-                                                   ") cannot take the widths of its inputs (" +
-                                                   widths + ")");
+        diagnostics.add(DiagramError(
+            blocks[b].location, "block '" + blocks[b].name + "' (" + blocks[b].type +
+                                    ") cannot take the widths of its inputs (" + widths + ")"));
+        refused[b] = true;
+        continue;
       }
       changed |= before_in != in[b] || before_out != out[b];
     }
   }
+  // An undetermined width after a mismatch follows from it.
+  if (!diagnostics.errors.empty()) return;
   for (std::size_t b = 0; b < n; ++b) {
     CompiledBlock& block = blocks[b];
     for (std::size_t o = 0; o < out[b].size(); ++o)

@@ -1,36 +1,133 @@
 #include "parameter_references.hpp"
 
+#include <algorithm>
+#include <cctype>
+
+#include "tandem/parameter_declaration.hpp"
 #include "tandem/suggest.hpp"
 
 namespace tandem::passes {
+namespace {
 
-YAML::Node resolve_references(const YAML::Node& node, const SourceLocation& where,
-                              const std::vector<DiagramParameter>& scope, int depth) {
-  if (depth > 16) throw DiagramError(where, "parameter references nest too deeply (a cycle?)");
-  if (node.IsScalar() && node.Tag() != "!" && !node.Scalar().empty() && node.Scalar()[0] == '$') {
-    const std::string name = node.Scalar().substr(1);
-    std::vector<std::string> names;
-    for (const auto& parameter : scope) {
-      if (parameter.name == name)
-        return resolve_references(parameter.value, where, scope, depth + 1);
-      names.push_back(parameter.name);
+bool identifier_char(char ch) {
+  return std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '_';
+}
+
+/// Whether `text` is exactly one reference `$name`.
+bool whole_reference(const std::string& text) {
+  return text.size() > 1 && text[0] == '$' &&
+         std::all_of(text.begin() + 1, text.end(), identifier_char);
+}
+
+std::string cycle_text(const std::vector<std::string>& chain, const std::string& name) {
+  std::string text;
+  const auto start = std::find(chain.begin(), chain.end(), name);
+  for (auto it = start; it != chain.end(); ++it) text += "$" + *it + " -> ";
+  return text + "$" + name;
+}
+
+/// Where `parameter` was written, or `fallback` if it has no location.
+SourceLocation located(const DiagramParameter& parameter, const SourceLocation& fallback) {
+  return parameter.location.line > 0 || !parameter.location.file.empty() ? parameter.location
+                                                                         : fallback;
+}
+
+}  // namespace
+
+const DiagramParameter& ParameterScope::find(const std::string& name,
+                                             const SourceLocation& where) const {
+  std::vector<std::string> names;
+  for (const auto& parameter : parameters_) {
+    if (parameter.name == name) return parameter;
+    names.push_back(parameter.name);
+  }
+  throw DiagramError(where,
+                     "unknown diagram parameter '$" + name + "'" + did_you_mean(name, names));
+}
+
+YAML::Node ParameterScope::resolve(const YAML::Node& node, const SourceLocation& where) {
+  std::vector<std::string> chain;
+  return resolve(node, where, chain);
+}
+
+YAML::Node ParameterScope::resolve(const YAML::Node& node, const SourceLocation& where,
+                                   std::vector<std::string>& chain) {
+  if (node.IsScalar()) {
+    const std::string& text = node.Scalar();
+    if (node.Tag() == "!" || text.find('$') == std::string::npos) return node;
+    if (whole_reference(text)) {
+      const std::string name = text.substr(1);
+      if (std::find(chain.begin(), chain.end(), name) != chain.end())
+        throw DiagramError(
+            where, "diagram parameters refer to each other in a cycle: " + cycle_text(chain, name));
+      const DiagramParameter& parameter = find(name, where);
+      used_.insert(name);
+      chain.push_back(name);
+      // An error inside the parameter's own value is located at that value.
+      YAML::Node value = resolve(parameter.value, located(parameter, where), chain);
+      chain.pop_back();
+      return value;
     }
-    throw DiagramError(where,
-                       "unknown diagram parameter '$" + name + "'" + did_you_mean(name, names));
+    return YAML::Node(substitute(text, where, chain));
   }
   if (node.IsSequence()) {
     YAML::Node copy(YAML::NodeType::Sequence);
-    for (const auto& element : node)
-      copy.push_back(resolve_references(element, where, scope, depth));
+    for (const auto& element : node) copy.push_back(resolve(element, where, chain));
     return copy;
   }
   if (node.IsMap()) {
     YAML::Node copy(YAML::NodeType::Map);
     for (auto it = node.begin(); it != node.end(); ++it)
-      copy[it->first.Scalar()] = resolve_references(it->second, where, scope, depth);
+      copy[it->first.Scalar()] = resolve(it->second, where, chain);
     return copy;
   }
   return node;
+}
+
+std::string ParameterScope::substitute(const std::string& text, const SourceLocation& where,
+                                       std::vector<std::string>& chain) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '$') {
+      out += text[i];
+      continue;
+    }
+    std::size_t end = i + 1;
+    while (end < text.size() && identifier_char(text[end])) ++end;
+    if (end == i + 1)
+      throw DiagramError(where, "'$' must be followed by a parameter name in '" + text + "'");
+    // In parentheses, so that `-$a` with a = -1 reads -(-1).
+    out += "(" + format_number(number(text.substr(i + 1, end - i - 1), where, chain)) + ")";
+    i = end - 1;
+  }
+  return out;
+}
+
+double ParameterScope::number(const std::string& name, const SourceLocation& where,
+                              std::vector<std::string>& chain) {
+  if (std::find(chain.begin(), chain.end(), name) != chain.end())
+    throw DiagramError(
+        where, "diagram parameters refer to each other in a cycle: " + cycle_text(chain, name));
+  const DiagramParameter& parameter = find(name, where);
+  used_.insert(name);
+  chain.push_back(name);
+  const YAML::Node value = resolve(parameter.value, located(parameter, where), chain);
+  chain.pop_back();
+  std::string error;
+  const auto number = scalar_value(value, error);
+  if (!number) {
+    const std::string written = value.IsScalar() ? "'" + value.Scalar() + "'" : "a list or map";
+    throw DiagramError(where, "diagram parameter '$" + name + "' is used in a formula but is " +
+                                  written + ", not a number" + (error.empty() ? "" : ": " + error));
+  }
+  return *number;
+}
+
+std::vector<const DiagramParameter*> ParameterScope::unused() const {
+  std::vector<const DiagramParameter*> result;
+  for (const auto& parameter : parameters_)
+    if (used_.count(parameter.name) == 0) result.push_back(&parameter);
+  return result;
 }
 
 }  // namespace tandem::passes

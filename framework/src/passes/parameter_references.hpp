@@ -1,17 +1,49 @@
 #pragma once
-/// `$name` references in parameter values, resolved against a diagram's parameters (internal).
+/// `$name` references in parameter values, resolved against the diagram parameters of one
+/// scope (the diagram, or one instance of a subsystem). Internal to the compiler.
+///
+/// A value that is exactly `$name` stands for the parameter's value as written (a number, a
+/// list, a string, a formula). A `$name` inside a longer text (`1/$m`, `[$a, 2*$a]`,
+/// `"$k*u1"`) is replaced by the parameter's number, so that a formula of parameters becomes a
+/// formula of numbers, evaluated where a number is read (parameter_expression.hpp). Diagram
+/// parameters may refer to each other; a cycle is an error.
 
 #include <yaml-cpp/yaml.h>
 
+#include <set>
+#include <string>
 #include <vector>
 
 #include "tandem/diagram_spec.hpp"
 
 namespace tandem::passes {
 
-/// `node` with every `$name` replaced by the value of parameter `name` of `scope`; an unknown
-/// name is a DiagramError at `where`.
-YAML::Node resolve_references(const YAML::Node& node, const SourceLocation& where,
-                              const std::vector<DiagramParameter>& scope, int depth = 0);
+/// The diagram parameters one level of a diagram sees, and which of them were used.
+class ParameterScope {
+ public:
+  explicit ParameterScope(std::vector<DiagramParameter> parameters)
+      : parameters_(std::move(parameters)) {}
+
+  /// `node` with every `$name` resolved; an unknown name, a cycle or a parameter that is not a
+  /// number inside a formula is a DiagramError at `where`.
+  YAML::Node resolve(const YAML::Node& node, const SourceLocation& where);
+
+  std::vector<DiagramParameter>& parameters() { return parameters_; }
+  /// The parameters no value referred to, in declaration order.
+  std::vector<const DiagramParameter*> unused() const;
+
+ private:
+  const DiagramParameter& find(const std::string& name, const SourceLocation& where) const;
+  YAML::Node resolve(const YAML::Node& node, const SourceLocation& where,
+                     std::vector<std::string>& chain);
+  /// The value of parameter `name` as a number (its formula evaluated).
+  double number(const std::string& name, const SourceLocation& where,
+                std::vector<std::string>& chain);
+  std::string substitute(const std::string& text, const SourceLocation& where,
+                         std::vector<std::string>& chain);
+
+  std::vector<DiagramParameter> parameters_;
+  std::set<std::string> used_;
+};
 
 }  // namespace tandem::passes

@@ -11,17 +11,37 @@
 ///   lay_out_signals         Connections          -> offsets into the signal and state buffers
 ///   resolve_logged_signals  DiagramSpec's log:   -> CompiledDiagram::logged
 ///
-/// Each throws DiagramError, located in the diagram, at the first bad input it finds.
+/// The first four collect the independent errors they find in a Diagnostics; compile() stops
+/// after a pass that found any. The later ones throw DiagramError at the first.
 
 #include <deque>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/diagram_spec.hpp"
 #include "tandem/registry.hpp"
+#include "parameter_references.hpp"
 
 namespace tandem::passes {
+
+/// The errors the passes found so far, and the blocks they make unusable: the passes go on
+/// past an error where the rest of the diagram can still be checked, but report nothing that
+/// follows from an earlier error (a wire to a block that could not be built, say).
+struct Diagnostics {
+  std::vector<DiagramError> errors;
+  std::set<std::string> broken_blocks;  ///< full names of blocks that could not be built
+  /// A wire named a block or subsystem port that does not exist: which input it was meant for
+  /// is a guess, so no input is reported undriven.
+  bool wiring_incomplete = false;
+
+  void add(const DiagramError& error) { errors.push_back(error); }
+  /// Throws all errors found so far, sorted by location, as one DiagramError.
+  void throw_if_any() const {
+    if (!errors.empty()) throw DiagramError(errors);
+  }
+};
 
 /// A port of a built block: (block index, port index).
 struct PortRef {
@@ -34,16 +54,17 @@ struct PortRef {
 /// messages).
 struct FlatBlock {
   BlockSpec spec;
-  const std::vector<DiagramParameter>* scope = nullptr;
+  ParameterScope* scope = nullptr;
   std::string trail;
 };
 
 /// A diagram with its subsystems replaced by their blocks and their exposed ports by the inner
-/// ports. `scopes` holds the parameters of each subsystem instance, which blocks point into.
+/// ports. `scopes` holds the diagram's parameters (first) and those of each subsystem
+/// instance, which blocks point into.
 struct FlatDiagram {
   std::vector<FlatBlock> blocks;
   std::vector<WireSpec> wires;
-  std::deque<std::vector<DiagramParameter>> scopes;
+  std::deque<ParameterScope> scopes;
 };
 
 /// For each input port of each block: the output that drives it and the index of the wire
@@ -56,20 +77,28 @@ struct Connections {
 /// Flattens `spec`: subsystems are replaced by their contents (names prefixed by the
 /// subsystem's), their parameters evaluated in the including scope, wires through their
 /// exposed ports connected to the inner ports.
-FlatDiagram flatten_subsystems(const DiagramSpec& spec);
+FlatDiagram flatten_subsystems(const DiagramSpec& spec, Diagnostics& diagnostics);
 
 /// Builds every block of `flat` with the factories of `registry`, after resolving its `$name`
 /// references and checking its parameters against its type's declaration. Appends to
-/// `out.blocks` in diagram order.
-void build_blocks(const FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out);
+/// `out.blocks` in diagram order; a block that cannot be built is an error in `diagnostics`
+/// and one of its broken blocks. Marks the diagram parameters used.
+void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out,
+                  Diagnostics& diagnostics);
+
+/// A warning for each diagram parameter that no value refers to.
+std::vector<DiagramWarning> unused_parameters(const FlatDiagram& flat);
 
 /// Connects each wire to the ports it names; every input must be driven exactly once.
-Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiagram& diagram);
+/// Wires touching a broken block are left out without a word; every other bad wire is an error.
+Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiagram& diagram,
+                          Diagnostics& diagnostics);
 
 /// Gives every port a width: declared widths flow along wires and through the blocks'
 /// infer_widths() until nothing changes. Sets CompiledBlock::input_widths/output_widths.
+/// Every mismatch is reported, each wire once.
 void infer_widths(const Connections& connections, const std::vector<WireSpec>& wires,
-                  CompiledDiagram& diagram);
+                  CompiledDiagram& diagram, Diagnostics& diagnostics);
 
 /// Gives every block a rate: its declared sample time, or the combined rate of its drivers
 /// for inherited ones. Sets CompiledBlock::rate and period_ticks.

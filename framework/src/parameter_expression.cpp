@@ -1,0 +1,31 @@
+#include "tandem/parameter_expression.hpp"
+
+#include <muParser.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace tandem {
+
+std::optional<double> evaluate_parameter_expression(const std::string& text, std::string& error) {
+  try {
+    mu::Parser parser;
+    parser.DefineConst("pi", std::numbers::pi);
+    parser.DefineConst("e", std::numbers::e);
+    parser.SetExpr(text);
+    const double value = parser.Eval();
+    if (!std::isfinite(value)) {
+      error = "'" + text + "' is not a finite number";
+      return std::nullopt;
+    }
+    return value;
+  } catch (const mu::Parser::exception_type& e) {
+    std::string message = e.GetMsg();
+    // muParser's messages end with " at position N."; keep them, they point into the text.
+    if (!message.empty() && message.back() == '.') message.pop_back();
+    error = "cannot evaluate '" + text + "': " + message;
+    return std::nullopt;
+  }
+}
+
+}  // namespace tandem
