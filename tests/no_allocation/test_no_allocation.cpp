@@ -98,6 +98,9 @@ blocks:
   hold: {type: zero_order_hold, period: 0.01}
   delay: {type: unit_delay}
   acc: {type: discrete_integrator, period: 0.005}
+  settle: {type: metric, kind: settling_time, target: 0}
+  peak: {type: metric, kind: time_of_max, from: 0.5, to: 1.5}
+  itae: {type: metric, kind: itae, element: 1}
 wires:
   - force.y -> accel.u1
   - spring.y -> accel.u2
@@ -124,6 +127,9 @@ wires:
   - prod.y -> hold.u
   - hold.y -> delay.u
   - delay.y -> acc.u
+  - x.y -> settle.u
+  - filter.y -> peak.u
+  - both.y -> itae.u
 log: {signals: [x.y, v.y, filter.y, acc.y, split.y2]}
 )";
 

@@ -184,6 +184,15 @@ SAMPLE_VALUES = {"number": 1.5, "integer": 1, "boolean": True, "string": "x", "v
                  "matrix": [[1.0]]}
 
 
+def sample_value(parameter: dict):
+    """A value of `parameter`'s type that it allows: for a string that must be one of a list
+    (`allowed` is "one of a, b, c"), the first choice."""
+    allowed = parameter.get("allowed", "")
+    if parameter["type"] == "string" and allowed.startswith("one of "):
+        return allowed[len("one of "):].split(", ")[0]
+    return SAMPLE_VALUES.get(parameter["type"], 1)
+
+
 def main() -> int:
     if len(sys.argv) != 3:
         print(__doc__, file=sys.stderr)
@@ -218,7 +227,7 @@ def main() -> int:
         block = {"type": entry["type"]}
         for parameter in entry["parameters"]:
             if parameter["required"]:
-                block[parameter["name"]] = SAMPLE_VALUES.get(parameter["type"], 1)
+                block[parameter["name"]] = sample_value(parameter)
         for error in errors_of({"blocks": {"b": block}}):
             failures.append(f"block type {entry['type']} with its required parameters: "
                             f"at {where(error)}: {error.message}")
