@@ -33,6 +33,7 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry) {
   // passes collect every independent error; the run stops after one that found any.
   passes::Diagnostics diagnostics;
   passes::FlatDiagram flat = passes::flatten_subsystems(spec, diagnostics);
+  passes::add_metric_blocks(spec, flat, diagnostics);
   out.wires = flat.wires;
   passes::build_blocks(flat, registry, out, diagnostics);
   const passes::Connections connections = passes::resolve_wires(flat.wires, out, diagnostics);

@@ -13,12 +13,12 @@
 namespace tandem {
 namespace {
 
-const std::vector<std::string> kTopLevelKeys = {"name",       "rate",    "duration", "solver",
-                                                "parameters", "blocks",  "wires",    "log",
-                                                "extends",    "plugins", "inputs",   "outputs"};
+const std::vector<std::string> kTopLevelKeys = {
+    "name", "rate",    "duration", "solver",  "parameters", "blocks", "wires",
+    "log",  "metrics", "extends",  "plugins", "inputs",     "outputs"};
 /// What a diagram that `extends:` another may say besides.
-const std::vector<std::string> kExtensionKeys = {"name",       "duration", "solver",
-                                                 "parameters", "log",      "extends"};
+const std::vector<std::string> kExtensionKeys = {"name", "duration", "solver", "parameters",
+                                                 "log",  "metrics",  "extends"};
 const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
                                               "order",  "substeps", "max_steps"};
 const std::vector<std::string> kSolverMethods = {"cvode-bdf", "arkode-erk"};
@@ -99,6 +99,9 @@ class Reader {
       if (root["log"]) spec.log = read_log(root["log"]);
     });
     collect([&] {
+      if (root["metrics"]) spec.metrics = read_metrics(root["metrics"]);
+    });
+    collect([&] {
       if (root["plugins"]) spec.plugins = read_plugins(root["plugins"]);
     });
     collect([&] {
@@ -135,6 +138,8 @@ class Reader {
     }
     if (root["solver"]) spec.solver = read_solver(root["solver"]);
     if (root["log"]) spec.log = read_log(root["log"]);
+    if (root["metrics"])
+      for (auto& metric : read_metrics(root["metrics"])) spec.metrics.push_back(std::move(metric));
     if (root["parameters"]) {
       for (const auto& parameter : read_parameters(root["parameters"])) {
         auto it = std::find_if(spec.parameters.begin(), spec.parameters.end(),
@@ -366,6 +371,76 @@ class Reader {
     return wires;
   }
 
+ public:
+  /// The metrics section on its own (a sweep file's).
+  std::vector<MetricSpec> read_metrics_public(const YAML::Node& node) const {
+    return read_metrics(node);
+  }
+
+ private:
+  /// `metrics:` NAME: {of: block.port[i], kind: KIND, options...}; each entry on its own, so
+  /// that every bad one is reported.
+  std::vector<MetricSpec> read_metrics(const YAML::Node& node) const {
+    if (!node.IsMap())
+      fail(node, "'metrics' must be a map of names to {of: block.port, kind: ...}");
+    std::vector<MetricSpec> metrics;
+    std::vector<DiagramError> errors;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      try {
+        metrics.push_back(read_metric(it));
+      } catch (const DiagramError& e) {
+        errors.push_back(e);
+      }
+    }
+    if (!errors.empty()) throw DiagramError(errors);
+    return metrics;
+  }
+
+  MetricSpec read_metric(const YAML::const_iterator& it) const {
+    MetricSpec metric;
+    metric.name = it->first.as<std::string>();
+    metric.location = location_of(file_, it->first);
+    if (!is_identifier(metric.name))
+      fail(it->first, "metric name '" + metric.name + "' is not an identifier");
+    const YAML::Node body = it->second;
+    if (!body.IsMap() || !body["of"])
+      fail(body.IsMap() ? body : it->first,
+           "metric '" + metric.name + "' needs 'of:', the signal it measures (block.port)");
+    const std::string of = scalar(body["of"], "of");
+    metric.of_location = location_of(file_, body["of"]);
+    std::string signal = of;
+    // `x.y[1]`: element 1 of output y of block x.
+    if (const auto open = of.find('['); open != std::string::npos) {
+      const auto close = of.find(']', open);
+      const std::string index =
+          of.substr(open + 1, close == std::string::npos ? 0 : close - open - 1);
+      if (close != of.size() - 1 || index.empty() ||
+          index.find_first_not_of("0123456789") != std::string::npos)
+        fail(body["of"],
+             "a measured signal is written block.port or block.port[i], got '" + of + "'");
+      metric.element = std::stoi(index);
+      signal = of.substr(0, open);
+    }
+    const auto dot = signal.rfind('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == signal.size())
+      fail(body["of"],
+           "a measured signal is written block.port or block.port[i], got '" + of + "'");
+    metric.block = signal.substr(0, dot);
+    metric.port = signal.substr(dot + 1);
+    YAML::Node options(YAML::NodeType::Map);
+    for (auto option = body.begin(); option != body.end(); ++option) {
+      const std::string key = option->first.as<std::string>();
+      if (key == "of") continue;
+      if (key == "element" || key == "report_as")
+        fail(option->first, "metric '" + metric.name + "': '" + key +
+                                "' is set by the metrics section itself (write of: block.port[i])");
+      options[option->first] = option->second;  // the key node keeps its location
+    }
+    if (!options["kind"]) fail(it->first, "metric '" + metric.name + "' needs 'kind:'");
+    metric.options = options;
+    return metric;
+  }
+
   LogSpec read_log(const YAML::Node& node) const {
     if (!node.IsMap()) fail(node, "'log' must be a map {file: out.csv, signals: [block.port]}");
     LogSpec log;
@@ -395,6 +470,14 @@ class Reader {
   std::vector<std::string> chain_;  ///< files extended on the way here, for cycle detection
   mutable std::vector<DiagramError> errors_;  ///< collected by collect()
 };
+
+}  // namespace
+
+std::vector<MetricSpec> read_metrics_section(const YAML::Node& node, const std::string& file) {
+  return Reader(file, {}).read_metrics_public(node);
+}
+
+namespace {
 
 DiagramSpec parse(const std::string& text, const std::string& file_name,
                   std::vector<std::string> chain) {

@@ -75,6 +75,18 @@ struct LogSpec {
   SourceLocation location;
 };
 
+/// One entry `NAME: {of: block.port[i], kind: KIND, ...}` of `metrics:`: a measure of one
+/// element of a signal, computed during the run by a `metric` block and reported under NAME.
+struct MetricSpec {
+  std::string name;
+  std::string block, port;  ///< the measured output (block may be inside subsystems: a.b)
+  int element = 0;          ///< which element of it
+  /// The metric block's other parameters as written (kind, from, to, target, band, level).
+  YAML::Node options;
+  SourceLocation location;     ///< the entry's name
+  SourceLocation of_location;  ///< its `of:` value
+};
+
 /// A diagram parameter of `parameters:`.
 struct DiagramParameter {
   std::string name;
@@ -94,6 +106,7 @@ struct DiagramSpec {
   std::vector<BlockSpec> blocks;
   std::vector<WireSpec> wires;
   LogSpec log;
+  std::vector<MetricSpec> metrics;
   std::vector<PluginSpec> plugins;
   std::vector<ExposedPortSpec> inputs;   ///< for a diagram used as a subsystem
   std::vector<ExposedPortSpec> outputs;  ///< for a diagram used as a subsystem

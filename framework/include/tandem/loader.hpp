@@ -18,4 +18,8 @@ DiagramSpec load_diagram_text(const std::string& text, const std::string& file_n
 /// name does not exist.
 void apply_override(DiagramSpec& spec, const std::string& assignment);
 
+/// The entries of a `metrics:` section written in `file` (a diagram's or a sweep file's).
+/// Throws DiagramError with every bad entry.
+std::vector<MetricSpec> read_metrics_section(const YAML::Node& node, const std::string& file);
+
 }  // namespace tandem

@@ -3,6 +3,7 @@
 /// this order, each reading what the earlier ones produced:
 ///
 ///   flatten_subsystems      DiagramSpec          -> FlatDiagram (blocks with full names, wires)
+///   add_metric_blocks       DiagramSpec's metrics: -> a metric block and wire per entry
 ///   build_blocks            FlatDiagram          -> CompiledDiagram::blocks (built, checked)
 ///   resolve_wires           wires, blocks        -> Connections (the driver of every input)
 ///   infer_widths            Connections          -> each block's port widths
@@ -78,6 +79,10 @@ struct Connections {
 /// subsystem's), their parameters evaluated in the including scope, wires through their
 /// exposed ports connected to the inner ports.
 FlatDiagram flatten_subsystems(const DiagramSpec& spec, Diagnostics& diagnostics);
+
+/// Adds a `metric` block (blocks/metrics) for each entry of `spec`'s `metrics:` section, named
+/// `metrics.NAME`, wired from the measured output and reporting under NAME.
+void add_metric_blocks(const DiagramSpec& spec, FlatDiagram& flat, Diagnostics& diagnostics);
 
 /// Builds every block of `flat` with the factories of `registry`, after resolving its `$name`
 /// references and checking its parameters against its type's declaration. Appends to
