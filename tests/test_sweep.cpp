@@ -1,10 +1,14 @@
 // Sweeps: the same rows whatever the job count or sharding, failures recorded, studies
-// expanded into subjects x conditions x trials in a balanced Latin square.
+// expanded into subjects x conditions x trials in a balanced Latin square; `tandem sweep`'s logs
+// per run, its check of every override before the first run, its progress lines.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -23,6 +27,29 @@ std::string grid_sweep() {
   return testing::write_scratch_file("grid.yaml", "diagram: " + kMsd + R"(
 grid: {k: [20, 50, 80], c: [0.5, 2.0]}
 )");
+}
+
+/// `tandem ARGUMENTS` run in the test's scratch folder: exit code, stdout, stderr.
+struct Cli {
+  int code = -1;
+  std::string out, err;
+};
+
+Cli tandem_command(const std::string& arguments) {
+  const fs::path dir = testing::scratch_folder();
+  const std::string command = "cd " + dir.string() + " && " + TANDEM_BINARY + " " + arguments +
+                              " >" + (dir / "out.txt").string() + " 2>" +
+                              (dir / "err.txt").string();
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::read_file(dir / "out.txt"),
+          testing::read_file(dir / "err.txt")};
+}
+
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 std::string run(const SweepSpec& sweep, int jobs, int shard, int shards, const std::string& out) {
@@ -118,6 +145,153 @@ TEST(Sweep, BadSweepFileIsLocated) {
     EXPECT_EQ(std::string(e.what()),
               path + ":2:1: error: unknown sweep setting 'gird' (did you mean 'grid'?)");
   }
+}
+
+TEST(Sweep, LogDirWritesEachRunsLogNamedByItsLabelAsTandemRunDoes) {
+  const std::string path = testing::write_scratch_file("logs.yaml", "diagram: " + kMsd + R"(
+runs:
+  - {name: soft spring, set: {k: 20}}
+  - {name: stiff, set: {k: 80, c: 2.0}}
+  - {name: stiff, set: {k: 90}}
+)");
+  const fs::path dir = testing::scratch_folder();
+  fs::remove_all(dir / "logs");
+  const Cli one = tandem_command("sweep " + path + " --out one.csv --jobs 1 --log-dir logs/one");
+  ASSERT_EQ(one.code, 0) << one.err;
+  const Cli two = tandem_command("sweep " + path + " --out two.csv --jobs 2 --log-dir logs/two");
+  ASSERT_EQ(two.code, 0) << two.err;
+  // One file per run, named by its label made a file name (and unique); the directory is made.
+  const std::vector<std::string> names = {"soft_spring.csv", "stiff.csv", "stiff_2.csv"};
+  ASSERT_EQ(files_in(dir / "logs/one"), names);
+  ASSERT_EQ(files_in(dir / "logs/two"), names);
+  const std::vector<std::string> sets = {"--set k=20", "--set k=80 --set c=2.0", "--set k=90"};
+  std::set<std::string> logs;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const Cli run = tandem_command("run " + kMsd + " " + sets[i] + " --log run.csv");
+    ASSERT_EQ(run.code, 0) << run.err;
+    const std::string expected = testing::read_file(dir / "run.csv");
+    EXPECT_EQ(expected.rfind("t,x.y,v.y\n", 0), 0u);
+    EXPECT_EQ(std::count(expected.begin(), expected.end(), '\n'), 10002);
+    // Byte for byte what `tandem run` writes, whatever the job count.
+    EXPECT_EQ(testing::read_file(dir / "logs/one" / names[i]), expected) << names[i];
+    EXPECT_EQ(testing::read_file(dir / "logs/two" / names[i]), expected) << names[i];
+    logs.insert(expected);
+  }
+  EXPECT_EQ(logs.size(), 3u);  // each run's own log
+  // Without --log-dir, no run writes the diagram's log (msd.csv).
+  fs::remove(dir / "msd.csv");
+  EXPECT_EQ(tandem_command("sweep " + path + " --out none.csv").code, 0);
+  EXPECT_FALSE(fs::exists(dir / "msd.csv"));
+}
+
+TEST(Sweep, LogNamesAreFileNamesOfTheLabelsAndUnique) {
+  SweepSpec sweep;
+  for (const char* name : {"a/b c", "a_b_c", "A_B_C", "", "x_2", "x", "x", "ok-1.5"}) {
+    SweepRun run;
+    run.index = static_cast<int>(sweep.runs.size());
+    run.name = name;
+    sweep.runs.push_back(run);
+  }
+  EXPECT_EQ(sweep_log_names(sweep), (std::vector<std::string>{"a_b_c", "a_b_c_2", "A_B_C_3", "run3",
+                                                              "x_2", "x", "x_3", "ok-1.5"}));
+}
+
+TEST(Sweep, MisspeltGridKeyExitsWithTwoBeforeAnyRunReportedOnceAtTheKey) {
+  const std::string path = testing::write_scratch_file(
+      "typo.yaml", "diagram: " + kMsd + "\ngrid: {c: [0.5, 2.0], kk: [20, 50, 80]}\n");
+  const fs::path dir = testing::scratch_folder();
+  fs::remove(dir / "typo.csv");
+  fs::remove_all(dir / "logs");
+  const Cli r = tandem_command("sweep " + path + " --out typo.csv --jobs 2 --log-dir logs");
+  EXPECT_EQ(r.code, 2);
+  // Once for the six runs, at the key in the sweep file.
+  EXPECT_EQ(r.err, path + ":2:23: error: run run0: the diagram " + kMsd +
+                       " has no parameter 'kk' (did you mean 'k'?)\n");
+  // No run started: no row, no log, no progress.
+  EXPECT_FALSE(fs::exists(dir / "typo.csv"));
+  EXPECT_FALSE(fs::exists(dir / "logs"));
+  EXPECT_EQ(r.out.find("run "), std::string::npos) << r.out;
+}
+
+TEST(Sweep, BadValueInOneRunOfAListExitsWithTwoNamingThatRun) {
+  const std::string path = testing::write_scratch_file("values.yaml", "diagram: " + kMsd + R"(
+runs:
+  - {name: good, set: {k: 60}}
+  - {name: broken, set: {k: abc}}
+  - {name: unchanged, set: {c: 2}}
+)");
+  const fs::path dir = testing::scratch_folder();
+  fs::remove(dir / "values.csv");
+  const Cli r = tandem_command("sweep " + path + " --out values.csv");
+  EXPECT_EQ(r.code, 2);
+  // At the value in the sweep file; the compiler's message follows the run's name. The other
+  // runs are fine (a run's overrides do not leak into the next one's check).
+  EXPECT_EQ(r.err.rfind(path + ":4:29: error: run broken: block 'spring', parameter 'k': ", 0), 0u)
+      << r.err;
+  EXPECT_NE(r.err.find("'abc'"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "values.csv"));
+}
+
+TEST(Sweep, CheckLocatesEveryBadOverrideAtItsEntryAndPassesGoodSweeps) {
+  EXPECT_TRUE(check_sweep(load_sweep(grid_sweep()), {}).empty());
+  const std::string path = testing::write_scratch_file("checks.yaml", "diagram: " + kMsd + R"(
+seed_parameter: sed
+runs:
+  - {name: a, set: {spring.kk: 3, damper.k: [1, 2]}}
+  - {name: b, set: {sprung.k: 3}}
+)");
+  std::vector<std::string> messages;
+  for (const auto& error : check_sweep(load_sweep(path), {})) messages.push_back(error.what());
+  ASSERT_EQ(messages.size(), 4u) << ::testing::PrintToString(messages);
+  // The seed's parameter, once although every run has a seed: at seed_parameter.
+  EXPECT_EQ(messages[0],
+            path + ":2:17: error: run a: the diagram " + kMsd + " has no parameter 'sed'");
+  // A block parameter that is not declared: at its key.
+  EXPECT_EQ(messages[1], path +
+                             ":4:21: error: run a: block 'spring' (gain) has no parameter 'kk' "
+                             "(did you mean 'k'?)");
+  // A value the compiler refuses elsewhere (at a wire of the gain made wider): at the value.
+  EXPECT_EQ(messages[2].rfind(path + ":4:45: error: run a: width mismatch", 0), 0u) << messages[2];
+  // A block that does not exist: at its key.
+  EXPECT_EQ(messages[3], path + ":5:21: error: run b: the diagram " + kMsd +
+                             " has no block 'sprung' (did you mean 'spring'?)");
+}
+
+TEST(Sweep, ProgressLinesCountTheFailedRuns) {
+  testing::write_scratch_file("blow.yaml", R"Y(duration: 0.5
+parameters: {limit: 1.0}
+blocks:
+  clock: {type: clock}
+  lim: {type: constant, value: $limit}
+  e: {type: expression, expr: "sqrt(u2 - u1)", inputs: 2}
+wires:
+  - clock.y -> e.u1
+  - lim.y -> e.u2
+log: {file: blow.csv, signals: [e.y]}
+)Y");
+  const std::string path = testing::write_scratch_file(
+      "blow_sweep.yaml", "diagram: blow.yaml\ngrid: {limit: [1.0, 0.25, 2.0]}\n");
+  const Cli r = tandem_command("sweep " + path + " --out blow.csv --jobs 1 --log-dir blow_logs");
+  EXPECT_EQ(r.code, 1) << r.err;
+  // Not a terminal: a line per run with runs done, failed so far, elapsed and remaining time.
+  std::istringstream lines(r.out);
+  std::vector<std::string> progress;
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("run ", 0) == 0) progress.push_back(line);
+  ASSERT_EQ(progress.size(), 3u) << r.out;
+  const std::regex clock(" [0-9]+:[0-9][0-9] elapsed, [0-9]+:[0-9][0-9] left  ");
+  EXPECT_TRUE(std::regex_search(progress[0], clock)) << progress[0];
+  EXPECT_EQ(progress[0].rfind("run 1/3  0 failed  ", 0), 0u) << progress[0];
+  EXPECT_NE(progress[0].find(" left  run0 ok ("), std::string::npos) << progress[0];
+  EXPECT_EQ(progress[1].rfind("run 2/3  1 failed  ", 0), 0u) << progress[1];
+  EXPECT_NE(progress[1].find(" left  run1 failed ("), std::string::npos) << progress[1];
+  EXPECT_NE(progress[1].find("non-finite signal e.y"), std::string::npos) << progress[1];
+  EXPECT_EQ(progress[2].rfind("run 3/3  1 failed  ", 0), 0u) << progress[2];
+  EXPECT_NE(progress[2].find(" left  run2 ok ("), std::string::npos) << progress[2];
+  // The failed run's log holds the steps before the failure (t = 0 .. 0.25 s).
+  const std::string log = testing::read_file(testing::scratch_folder() / "blow_logs/run1.csv");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 252);
 }
 
 }  // namespace

@@ -4,8 +4,11 @@
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -44,27 +47,202 @@ std::vector<std::string> metric_columns(const Report& report) {
   return columns;
 }
 
+/// The runs of `options`' shard, in run order.
+std::vector<const SweepRun*> shard_runs(const SweepSpec& sweep, const SweepOptions& options) {
+  std::vector<const SweepRun*> mine;
+  for (const auto& run : sweep.runs)
+    if (run.index % options.shards == options.shard - 1) mine.push_back(&run);
+  return mine;
+}
+
+/// One `--set` of a run, NAME=VALUE, and where it comes from in the sweep file.
+struct Assignment {
+  std::string text;
+  OverrideSource source;
+};
+
+/// A run's overrides and then its seed, in the order run_sweep_entry() applies them.
+std::vector<Assignment> assignments_of(const SweepSpec& sweep, const SweepRun& run) {
+  std::vector<Assignment> list;
+  for (std::size_t i = 0; i < run.overrides.size(); ++i) {
+    const auto& [name, value] = run.overrides[i];
+    list.push_back({name + "=" + value, i < run.sources.size()
+                                            ? run.sources[i]
+                                            : OverrideSource{run.location, run.location}});
+  }
+  if (!sweep.seed_parameter.empty())
+    list.push_back({sweep.seed_parameter + "=" + std::to_string(run.seed),
+                    {sweep.seed_parameter_location, sweep.seed_parameter_location}});
+  return list;
+}
+
+void apply_solver(DiagramSpec& spec, const SweepSpec& sweep) {
+  for (const auto& key : sweep.solver_keys) {
+    if (key == "method") spec.solver.method = sweep.solver.method;
+    if (key == "rtol") spec.solver.rtol = sweep.solver.rtol;
+    if (key == "atol") spec.solver.atol = sweep.solver.atol;
+    if (key == "order") spec.solver.order = sweep.solver.order;
+    if (key == "substeps") spec.solver.substeps = sweep.solver.substeps;
+    if (key == "max_steps") spec.solver.max_steps = sweep.solver.max_steps;
+  }
+}
+
+/// Gives `spec` YAML nodes of its own. A copied DiagramSpec shares its nodes with the original,
+/// and apply_override() assigns to them, which yaml-cpp carries through to every handle of the
+/// node. (Clone() drops the nodes' marks: compiler messages stay the same, but a location the
+/// compiler takes from a node of the copy points at line 1.)
+void unshare(DiagramSpec& spec) {
+  for (auto& parameter : spec.parameters) parameter.value.reset(YAML::Clone(parameter.value));
+  for (auto& block : spec.blocks) {
+    block.parameters.reset(YAML::Clone(block.parameters));
+    for (auto& inner : block.subsystem) unshare(inner);
+  }
+}
+
+/// The bad input compiling `spec` reports, if any. Other failures are left to the run.
+std::optional<DiagramError> compile_error(const DiagramSpec& spec) {
+  try {
+    compile(spec);
+  } catch (const DiagramError& e) {
+    return e;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+/// True if `message` says that the name of `assignment` does not exist (as opposed to a bad
+/// value): the compiler reports a block parameter that is not declared as "... has no parameter
+/// 'NAME'" (apply_override() reports unknown diagram parameters and blocks itself).
+bool names_nothing(const std::string& message, const std::string& assignment) {
+  const std::string name = assignment.substr(0, assignment.find('='));
+  return message.find("no parameter '" + name.substr(name.rfind('.') + 1) + "'") !=
+         std::string::npos;
+}
+
+using LocatedMessage = std::pair<SourceLocation, std::string>;
+
+/// The bad overrides of one run, located in the sweep file. `base` is the loaded diagram; it is
+/// not changed. Without errors this is one copy, the overrides and one compile; each error costs
+/// a few compiles more, to find the override that caused it and then look past it.
+std::vector<LocatedMessage> check_run(const DiagramSpec& base, const SweepSpec& sweep,
+                                      const SweepRun& run) {
+  const std::vector<Assignment> list = assignments_of(sweep, run);
+  std::vector<bool> active(list.size(), true);
+  std::vector<LocatedMessage> errors;
+  // The base with the sweep's solver and the active overrides among the first `count`; an
+  // override that apply_override() refuses is an error and is left out from then on.
+  auto build = [&](std::size_t count) {
+    DiagramSpec spec = base;
+    unshare(spec);
+    apply_solver(spec, sweep);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!active[i]) continue;
+      try {
+        apply_override(spec, list[i].text);
+      } catch (const DiagramError& e) {
+        errors.emplace_back(list[i].source.name, e.message());
+        active[i] = false;
+      }
+    }
+    return spec;
+  };
+  for (std::size_t attempt = 0; attempt <= list.size(); ++attempt) {
+    std::optional<DiagramError> error = compile_error(build(list.size()));
+    if (!error) break;
+    // The compiler locates an error in an overridden value at its --set ...
+    std::optional<std::size_t> culprit;
+    for (std::size_t i = 0; i < list.size() && !culprit; ++i)
+      if (active[i] && error->where().line == 0 && error->where().file == "--set " + list[i].text)
+        culprit = i;
+    // ... or in the diagram (where a `$name` refers to an overridden diagram parameter): then
+    // it is the override whose addition makes the compile fail.
+    if (!culprit && !compile_error(build(0))) {
+      for (std::size_t k = 0; k < list.size() && !culprit; ++k) {
+        if (!active[k]) continue;
+        if (auto first = compile_error(build(k + 1))) {
+          culprit = k;
+          error = first;
+        }
+      }
+    }
+    if (!culprit) {
+      errors.emplace_back(run.location, error->message());
+      break;
+    }
+    const OverrideSource& source = list[*culprit].source;
+    errors.emplace_back(
+        names_nothing(error->message(), list[*culprit].text) ? source.name : source.value,
+        error->message());
+    active[*culprit] = false;
+  }
+  return errors;
+}
+
+/// Lower case, for names that must differ on case-insensitive file systems too.
+std::string folded(std::string text) {
+  for (char& ch : text)
+    if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
+  return text;
+}
+
 }  // namespace
 
-SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run) {
+std::vector<std::string> sweep_log_names(const SweepSpec& sweep) {
+  std::vector<std::string> wanted;
+  std::set<std::string> wanted_folded;
+  for (const auto& run : sweep.runs) {
+    std::string name = run.name;
+    for (char& ch : name) {
+      const bool kept = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') ||
+                        (ch >= '0' && ch <= '9') || ch == '_' || ch == '.' || ch == '-';
+      if (!kept) ch = '_';
+    }
+    if (name.empty()) name = "run" + std::to_string(run.index);
+    wanted_folded.insert(folded(name));
+    wanted.push_back(std::move(name));
+  }
+  // The first run of a name keeps it; later ones get the first free NAME_2, NAME_3, ... that
+  // is no other run's name either.
+  std::set<std::string> taken;
+  std::vector<std::string> names;
+  for (const auto& name : wanted) {
+    std::string unique = name;
+    for (int n = 2; taken.count(folded(unique)) > 0; ++n) {
+      unique = name + "_" + std::to_string(n);
+      if (wanted_folded.count(folded(unique)) > 0) unique = name;  // keep counting
+    }
+    taken.insert(folded(unique));
+    names.push_back(std::move(unique));
+  }
+  return names;
+}
+
+std::vector<DiagramError> check_sweep(const SweepSpec& sweep, const SweepOptions& options) {
+  // Loaded once; compiled here first, so that a broken base diagram is reported as itself.
+  const DiagramSpec base = load_diagram_file(sweep.diagram);
+  compile(base);
+  std::vector<DiagramError> errors;
+  std::set<std::string> seen;
+  for (const SweepRun* run : shard_runs(sweep, options)) {
+    for (const auto& [where, message] : check_run(base, sweep, *run))
+      if (seen.insert(where.str() + "\n" + message).second)
+        errors.emplace_back(where, "run " + run->name + ": " + message);
+  }
+  return errors;
+}
+
+SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run,
+                            const std::string& log_file) {
   SweepResult result;
   const auto start = std::chrono::steady_clock::now();
   try {
     // Each run loads its own copy: no YAML node is shared between threads.
     DiagramSpec spec = load_diagram_file(sweep.diagram);
-    for (const auto& key : sweep.solver_keys) {
-      if (key == "method") spec.solver.method = sweep.solver.method;
-      if (key == "rtol") spec.solver.rtol = sweep.solver.rtol;
-      if (key == "atol") spec.solver.atol = sweep.solver.atol;
-      if (key == "order") spec.solver.order = sweep.solver.order;
-      if (key == "substeps") spec.solver.substeps = sweep.solver.substeps;
-      if (key == "max_steps") spec.solver.max_steps = sweep.solver.max_steps;
-    }
-    for (const auto& [name, value] : run.overrides) apply_override(spec, name + "=" + value);
-    if (!sweep.seed_parameter.empty())
-      apply_override(spec, sweep.seed_parameter + "=" + std::to_string(run.seed));
+    apply_solver(spec, sweep);
+    for (const auto& assignment : assignments_of(sweep, run)) apply_override(spec, assignment.text);
     SimulatorOptions options;
-    options.write_log = false;
+    options.write_log = !log_file.empty();
+    options.log_file = log_file;
     Simulator simulator(compile(spec), options);
     simulator.run();
     result.metrics = simulator.report();
@@ -94,16 +272,27 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
     probe.initialize();
     metrics = metric_columns(probe.report());
   }
-  std::vector<const SweepRun*> mine;
-  for (const auto& run : sweep.runs)
-    if (run.index % options.shards == options.shard - 1) mine.push_back(&run);
+  const std::vector<const SweepRun*> mine = shard_runs(sweep, options);
+  // Each run's log has a file of its own, named the same whatever the jobs or shard.
+  std::vector<std::string> logs(sweep.runs.size());
+  if (!options.log_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.log_dir, error);
+    if (error)
+      throw RuntimeFailure("cannot create the log directory '" + options.log_dir +
+                           "': " + error.message());
+    const std::vector<std::string> names = sweep_log_names(sweep);
+    for (std::size_t i = 0; i < sweep.runs.size(); ++i)
+      logs[i] = (std::filesystem::path(options.log_dir) / (names[i] + ".csv")).string();
+  }
   std::vector<SweepResult> results(mine.size());
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;
   int done = 0;
   auto worker = [&] {
     for (std::size_t i = next++; i < mine.size(); i = next++) {
-      results[i] = run_sweep_entry(sweep, *mine[i]);
+      results[i] = run_sweep_entry(sweep, *mine[i],
+                                   logs[static_cast<std::size_t>(mine[i] - sweep.runs.data())]);
       const std::lock_guard<std::mutex> lock(report_mutex);
       ++done;
       if (options.on_done)

@@ -90,7 +90,10 @@ class SweepReader {
     sweep.diagram = diagram.lexically_normal().string();
     if (!std::filesystem::exists(diagram))
       fail(root["diagram"], "cannot open the sweep's diagram '" + sweep.diagram + "'");
-    if (root["seed_parameter"]) sweep.seed_parameter = root["seed_parameter"].as<std::string>();
+    if (root["seed_parameter"]) {
+      sweep.seed_parameter = root["seed_parameter"].as<std::string>();
+      sweep.seed_parameter_location = location_of(file_, root["seed_parameter"]);
+    }
     if (root["solver"]) {
       // The diagram loader knows the solver section; reuse it on a one-section diagram.
       YAML::Node wrapper;
@@ -114,27 +117,59 @@ class SweepReader {
     throw DiagramError(location_of(file_, node), message);
   }
 
+  /// The key and value locations of a map entry.
+  OverrideSource sources_of(const YAML::const_iterator& it) const {
+    return {location_of(file_, it->first), location_of(file_, it->second)};
+  }
+
+  /// The overrides of a map `{NAME: VALUE, ...}` (YAML text) and where each comes from.
+  struct Overrides {
+    std::vector<std::pair<std::string, std::string>> values;
+    std::vector<OverrideSource> sources;
+  };
+  Overrides overrides_of(const YAML::Node& map) const {
+    Overrides set;
+    if (!map || map.IsNull()) return set;
+    if (!map.IsMap()) fail(map, "expected a map of names to values");
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      set.values.emplace_back(it->first.as<std::string>(), yaml_text(it->second));
+      set.sources.push_back(sources_of(it));
+    }
+    return set;
+  }
+
   void read_grid(const YAML::Node& grid, std::uint64_t seed, SweepSpec& sweep) const {
     if (!grid.IsMap() || grid.size() == 0) fail(grid, "'grid' maps parameter names to lists");
-    std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+    struct Axis {
+      std::string name;
+      SourceLocation where;
+      std::vector<std::string> values;
+      std::vector<SourceLocation> value_locations;
+    };
+    std::vector<Axis> axes;
     for (auto it = grid.begin(); it != grid.end(); ++it) {
       if (!it->second.IsSequence() || it->second.size() == 0)
         fail(it->second, "grid values of '" + it->first.as<std::string>() + "' must be a list");
-      std::vector<std::string> values;
+      Axis axis{it->first.as<std::string>(), location_of(file_, it->first), {}, {}};
       const YAML::Node list = it->second;  // a copy: the iterator's pair is a temporary
-      for (const auto& v : list) values.push_back(yaml_text(v));
-      axes.emplace_back(it->first.as<std::string>(), values);
+      for (const auto& v : list) {
+        axis.values.push_back(yaml_text(v));
+        axis.value_locations.push_back(location_of(file_, v));
+      }
+      axes.push_back(std::move(axis));
     }
     std::size_t total = 1;
-    for (const auto& axis : axes) total *= axis.second.size();
+    for (const auto& axis : axes) total *= axis.values.size();
     for (std::size_t i = 0; i < total; ++i) {
       SweepRun run;
       run.index = static_cast<int>(i);
+      run.location = location_of(file_, grid);
       std::size_t rest = i;
       for (auto axis = axes.rbegin(); axis != axes.rend(); ++axis) {
-        run.overrides.insert(run.overrides.begin(),
-                             {axis->first, axis->second[rest % axis->second.size()]});
-        rest /= axis->second.size();
+        const std::size_t value = rest % axis->values.size();
+        run.overrides.insert(run.overrides.begin(), {axis->name, axis->values[value]});
+        run.sources.insert(run.sources.begin(), {axis->where, axis->value_locations[value]});
+        rest /= axis->values.size();
       }
       run.seed = seed_of(mix(seed ^ mix(i)));
       run.name = "run" + std::to_string(i);
@@ -148,13 +183,16 @@ class SweepReader {
       if (!entry.IsMap()) fail(entry, "a run is a map {name: ..., set: {...}, seed: N}");
       SweepRun run;
       run.index = static_cast<int>(sweep.runs.size());
+      run.location = location_of(file_, entry);
       run.name =
           entry["name"] ? entry["name"].as<std::string>() : "run" + std::to_string(run.index);
       run.seed = entry["seed"] ? entry["seed"].as<std::uint64_t>() : run.index + 1;
       if (entry["set"]) {
         if (!entry["set"].IsMap()) fail(entry["set"], "'set' maps names to values");
-        for (auto it = entry["set"].begin(); it != entry["set"].end(); ++it)
+        for (auto it = entry["set"].begin(); it != entry["set"].end(); ++it) {
           run.overrides.emplace_back(it->first.as<std::string>(), yaml_text(it->second));
+          run.sources.push_back(sources_of(it));
+        }
       }
       sweep.runs.push_back(std::move(run));
     }
@@ -188,42 +226,42 @@ class SweepReader {
     const YAML::Node conditions = study["conditions"];
     if (!conditions || !conditions.IsMap() || conditions.size() == 0)
       fail(study, "'conditions' maps condition names to their overrides");
-    std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> list;
+    std::vector<std::pair<std::string, Overrides>> list;
     for (auto it = conditions.begin(); it != conditions.end(); ++it) {
-      std::vector<std::pair<std::string, std::string>> set;
       const YAML::Node overrides = it->second;  // a copy: the iterator's pair is a temporary
-      for (auto s = overrides.begin(); s != overrides.end(); ++s)
-        set.emplace_back(s->first.as<std::string>(), yaml_text(s->second));
-      list.emplace_back(it->first.as<std::string>(), set);
+      list.emplace_back(it->first.as<std::string>(), overrides_of(overrides));
     }
-    std::vector<std::pair<std::string, std::string>> common;
-    if (study["set"])
-      for (auto s = study["set"].begin(); s != study["set"].end(); ++s)
-        common.emplace_back(s->first.as<std::string>(), yaml_text(s->second));
+    const Overrides common = overrides_of(study["set"]);
     const auto square = balanced_latin_square(static_cast<int>(list.size()));
     sweep.label_columns = {"subject", "condition_name", "trial", "order"};
     for (int subject = 1; subject <= subjects; ++subject) {
       // Each subject's parameters come from its own stream, independent of the others.
       Draws draws(mix(seed ^ mix(static_cast<std::uint64_t>(subject))));
-      std::vector<std::pair<std::string, std::string>> person;
+      Overrides person;
       if (study["subject_parameters"])
         for (auto p = study["subject_parameters"].begin(); p != study["subject_parameters"].end();
-             ++p)
-          person.emplace_back(p->first.as<std::string>(), number_text(draw(p->second, draws)));
+             ++p) {
+          person.values.emplace_back(p->first.as<std::string>(),
+                                     number_text(draw(p->second, draws)));
+          person.sources.push_back(sources_of(p));
+        }
       const auto& order = square[(subject - 1) % square.size()];
       for (std::size_t position = 0; position < order.size(); ++position) {
         const auto& [condition, set] = list[order[position]];
         for (int trial = 1; trial <= trials; ++trial) {
           SweepRun run;
           run.index = static_cast<int>(sweep.runs.size());
+          run.location = location_of(file_, study);
           char name[64];
           std::snprintf(name, sizeof name, "s%02d_%s_t%d", subject, condition.c_str(), trial);
           run.name = name;
           run.seed =
               seed_of(mix(seed ^ mix(subject * 1000003ULL + order[position] * 1009ULL + trial)));
-          run.overrides = common;
-          run.overrides.insert(run.overrides.end(), set.begin(), set.end());
-          run.overrides.insert(run.overrides.end(), person.begin(), person.end());
+          for (const Overrides* part :
+               std::initializer_list<const Overrides*>{&common, &set, &person}) {
+            run.overrides.insert(run.overrides.end(), part->values.begin(), part->values.end());
+            run.sources.insert(run.sources.end(), part->sources.begin(), part->sources.end());
+          }
           run.labels = {{"subject", std::to_string(subject)},
                         {"condition_name", condition},
                         {"trial", std::to_string(trial)},

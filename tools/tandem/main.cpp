@@ -226,6 +226,8 @@ int main(int argc, char** argv) {
   sweep_app->add_option("--shard", sweep_options.shard,
                         "run only the K-th of N slices, K/N (for job arrays)");
   sweep_app->add_option("--merge", sweep_options.merge, "join these shard CSVs instead");
+  sweep_app->add_option("--log-dir", sweep_options.log_dir,
+                        "write each run's log (the diagram's log: signals) to DIR/<run name>.csv");
   CLI::App* schema_command = app.add_subcommand(
       "schema", "print the JSON Schema of diagram files, for editors (YAML language servers)");
   // Block authors document and validate their own blocks with the built-in ones.

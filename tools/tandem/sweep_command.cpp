@@ -44,23 +44,35 @@ int sweep_command(const SweepCommandOptions& options) {
     run_options.shard = k;
     run_options.shards = n;
   }
+  run_options.log_dir = options.log_dir;
+  // Every run's overrides, compiled before anything runs: a misspelt name or a bad value is
+  // bad input of the sweep file, not a failed run.
+  const std::vector<tandem::DiagramError> errors = tandem::check_sweep(sweep, run_options);
+  if (!errors.empty()) {
+    for (const auto& error : errors) fmt::print(stderr, "{}\n", error.what());
+    return 2;
+  }
   const bool terminal = isatty(STDOUT_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
+  int failed_so_far = 0;
+  // Runs done, failed so far, elapsed and remaining time: a bar redrawn in place on a terminal,
+  // a line per run otherwise (logs of batch jobs).
   run_options.on_done = [&](const tandem::SweepRun& run, const tandem::SweepResult& result,
                             int done, int total) {
+    failed_so_far += result.ok ? 0 : 1;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double left = elapsed / done * (total - done);
+    const std::string status = fmt::format("{}/{}  {} failed  {} elapsed, {} left", done, total,
+                                           failed_so_far, clock_text(elapsed), clock_text(left));
     if (terminal) {
       const int width = 30, filled = width * done / total;
-      fmt::print("\r[{}{}] {}/{}  {} elapsed, {} left  ", std::string(filled, '#'),
-                 std::string(width - filled, ' '), done, total, clock_text(elapsed),
-                 clock_text(left));
+      fmt::print("\r[{}{}] {}  ", std::string(filled, '#'), std::string(width - filled, ' '),
+                 status);
       if (done == total) fmt::print("\n");
     } else {
-      fmt::print("run {}/{} {} {} ({:.2f} s){}\n", done, total, run.name,
-                 result.ok ? "ok" : "failed", result.wall_time,
-                 result.ok ? "" : ": " + result.error);
+      fmt::print("run {}  {} {} ({:.2f} s){}\n", status, run.name, result.ok ? "ok" : "failed",
+                 result.wall_time, result.ok ? "" : ": " + result.error);
     }
     std::fflush(stdout);
   };
