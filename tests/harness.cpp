@@ -1,7 +1,9 @@
 #include "harness.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -60,6 +62,16 @@ std::string compile_error(const std::string& yaml) {
     return e.what();
   }
   return "";
+}
+
+CommandResult run_tandem(const std::string& arguments) {
+  const std::filesystem::path dir = scratch_folder();
+  const std::string command = "cd " + dir.string() + " && " + TANDEM_BINARY + " " + arguments +
+                              " >" + (dir / "out.txt").string() + " 2>" +
+                              (dir / "err.txt").string();
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "out.txt"),
+          read_file(dir / "err.txt")};
 }
 
 }  // namespace tandem::testing

@@ -30,6 +30,15 @@ std::string write_scratch_file(const std::string& name, const std::string& text)
 /// The whole content of a file, byte for byte ("" if it cannot be read).
 std::string read_file(const std::string& path);
 
+/// What a run of the tandem program printed and its exit code.
+struct CommandResult {
+  int code = -1;
+  std::string out, err;
+};
+
+/// Runs `tandem ARGUMENTS` (the built binary) in scratch_folder().
+CommandResult run_tandem(const std::string& arguments);
+
 /// The DiagramError message (with location) that compiling `yaml` throws, or "" if none.
 std::string compile_error(const std::string& yaml);
 

@@ -15,20 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = tandem::testing::CommandResult;
 
-Result tandem(const std::string& arguments) {
-  const fs::path dir = tandem::testing::scratch_folder();
-  const std::string command = "cd " + dir.string() + " && " + TANDEM_BINARY + " " + arguments +
-                              " >" + (dir / "out.txt").string() + " 2>" +
-                              (dir / "err.txt").string();
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, tandem::testing::read_file(dir / "out.txt"),
-          tandem::testing::read_file(dir / "err.txt")};
-}
+Result tandem(const std::string& arguments) { return tandem::testing::run_tandem(arguments); }
 
 const std::string kExample =
     std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/mass_spring_damper.yaml";

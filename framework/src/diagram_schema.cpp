@@ -60,7 +60,9 @@ Json value_definitions(Json defs) {
   // parenthesis or a `$` in it, or the constants pi and e.
   defs["expression"] =
       object({{"type", "string"},
-              {"pattern", "^(?!.*\\$(?![A-Za-z_]))(?=.*[-+*/^($])[-+*/^%()., 0-9A-Za-z_$?:<>=!&|]+$|^\\s*(pi|e)\\s*$"},
+              {"pattern",
+               "^(?!.*\\$(?![A-Za-z_]))(?=.*[-+*/^($])[-+*/^%()., "
+               "0-9A-Za-z_$?:<>=!&|]+$|^\\s*(pi|e)\\s*$"},
               {"description",
                "a formula evaluated when the diagram is compiled: numbers, $name references to "
                "diagram parameters, + - * / ^, pi, e and functions such as sqrt, sin, exp"}});
@@ -269,6 +271,30 @@ Json log_schema() {
                                             "subsystem.block (role.sharing.robot)"}})}})}})}});
 }
 
+/// `metrics:` NAME: {of: block.port[i], kind: ..., options}: the options are the `metric`
+/// block's own parameters, with their declarations' documentation.
+Json metrics_schema(const BlockRegistry& registry) {
+  Json properties = object(
+      {{"of", object({{"type", "string"},
+                      {"pattern", "^" + kName + "(\\." + kName + ")+(\\[[0-9]+\\])?$"},
+                      {"description",
+                       "the measured signal: block.port, or block.port[i] for element i (quote "
+                       "it in a {flow: map})"}})}});
+  if (const auto* metric = registry.find("metric"))
+    for (const auto& parameter : metric->declaration.parameters())
+      if (parameter.name() != "element" && parameter.name() != "report_as")
+        properties[parameter.name()] = parameter_schema(parameter);
+  return object({{"type", "object"},
+                 {"description",
+                  "measures of signals computed during the run, by name: in the --summary under "
+                  "`metrics` and as columns of sweep rows"},
+                 {"propertyNames", ref("identifier")},
+                 {"additionalProperties", object({{"type", "object"},
+                                                  {"required", array({"of", "kind"})},
+                                                  {"properties", std::move(properties)},
+                                                  {"additionalProperties", false}})}});
+}
+
 Json port_schema(const char* text) {
   return object({{"type", "string"}, {"pattern", kPort}, {"description", text}});
 }
@@ -305,6 +331,7 @@ std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
                                            {"pattern", kWire},
                                            {"description", "from.port -> to.port"}})}})},
        {"log", log_schema()},
+       {"metrics", metrics_schema(registry)},
        {"extends",
         object({{"type", "string"},
                 {"description",
@@ -336,7 +363,7 @@ std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
 
   // A variant may have only these sections; `errorMessage` is the language server's message.
   Json extension_sections = Json::object();
-  for (const char* key : {"name", "duration", "solver", "parameters", "log", "extends"})
+  for (const char* key : {"name", "duration", "solver", "parameters", "log", "metrics", "extends"})
     extension_sections[key] = true;
   // Which block schema applies depends on `plugins:`; not offered as completions twice.
   auto blocks_of = [](const char* block) {

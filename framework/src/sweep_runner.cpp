@@ -76,7 +76,17 @@ std::vector<Assignment> assignments_of(const SweepSpec& sweep, const SweepRun& r
   return list;
 }
 
-void apply_solver(DiagramSpec& spec, const SweepSpec& sweep) {
+/// The sweep file's settings on top of the diagram's: its solver keys and its `metrics:`
+/// (a name the diagram has already is an error at the sweep file's entry).
+void apply_sweep_settings(DiagramSpec& spec, const SweepSpec& sweep) {
+  for (const auto& metric : sweep.metrics) {
+    for (const auto& existing : spec.metrics)
+      if (existing.name == metric.name)
+        throw DiagramError(metric.location, "the diagram has a metric '" + metric.name +
+                                                "' already (at " + existing.location.str() +
+                                                "); give this one another name");
+    spec.metrics.push_back(metric);
+  }
   for (const auto& key : sweep.solver_keys) {
     if (key == "method") spec.solver.method = sweep.solver.method;
     if (key == "rtol") spec.solver.rtol = sweep.solver.rtol;
@@ -134,7 +144,7 @@ std::vector<LocatedMessage> check_run(const DiagramSpec& base, const SweepSpec& 
   auto build = [&](std::size_t count) {
     DiagramSpec spec = base;
     unshare(spec);
-    apply_solver(spec, sweep);
+    apply_sweep_settings(spec, sweep);
     for (std::size_t i = 0; i < count; ++i) {
       if (!active[i]) continue;
       try {
@@ -238,7 +248,7 @@ SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run,
   try {
     // Each run loads its own copy: no YAML node is shared between threads.
     DiagramSpec spec = load_diagram_file(sweep.diagram);
-    apply_solver(spec, sweep);
+    apply_sweep_settings(spec, sweep);
     for (const auto& assignment : assignments_of(sweep, run)) apply_override(spec, assignment.text);
     SimulatorOptions options;
     options.write_log = !log_file.empty();
@@ -266,6 +276,7 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
   std::vector<std::string> metrics;
   {
     DiagramSpec base = load_diagram_file(sweep.diagram);
+    apply_sweep_settings(base, sweep);
     SimulatorOptions quiet;
     quiet.write_log = false;
     Simulator probe(compile(base), quiet);

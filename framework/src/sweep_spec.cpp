@@ -75,8 +75,8 @@ class SweepReader {
 
   SweepSpec read(const YAML::Node& root) {
     if (!root.IsMap()) fail(root, "a sweep file must be a map with 'diagram:'");
-    const std::vector<std::string> keys = {"diagram", "seed_parameter", "solver", "seed",
-                                           "grid",    "runs",           "study"};
+    const std::vector<std::string> keys = {"diagram", "seed_parameter", "solver", "metrics",
+                                           "seed",    "grid",           "runs",   "study"};
     for (auto it = root.begin(); it != root.end(); ++it) {
       const std::string key = it->first.as<std::string>();
       if (std::find(keys.begin(), keys.end(), key) == keys.end())
@@ -103,6 +103,7 @@ class SweepReader {
       for (auto it = root["solver"].begin(); it != root["solver"].end(); ++it)
         sweep.solver_keys.push_back(it->first.as<std::string>());
     }
+    if (root["metrics"]) sweep.metrics = read_metrics_section(root["metrics"], file_);
     const std::uint64_t seed = root["seed"] ? root["seed"].as<std::uint64_t>() : 1;
     const int forms = (root["grid"] ? 1 : 0) + (root["runs"] ? 1 : 0) + (root["study"] ? 1 : 0);
     if (forms != 1) fail(root, "a sweep has exactly one of 'grid:', 'runs:' or 'study:'");

@@ -19,6 +19,7 @@
 #include "tandem/loader.hpp"
 #include "tandem/plugin_loader.hpp"
 #include "tandem/simulator.hpp"
+#include "tandem/suggest.hpp"
 
 namespace {
 
@@ -223,6 +224,8 @@ int main(int argc, char** argv) {
   blocks_command
       ->add_flag("--markdown", markdown, "as the Markdown block reference (docs/blocks.md)")
       ->excludes(json_flag);
+  std::vector<std::string> block_types;
+  blocks_command->add_option("type", block_types, "only these block types (all if none)");
   SweepCommandOptions sweep_options;
   CLI::App* sweep_app = app.add_subcommand(
       "sweep", "run many variants of a diagram in parallel, one CSV row per run");
@@ -260,6 +263,23 @@ int main(int argc, char** argv) {
       tandem::load_plugin({plugin, {"--plugin", 0, 0}}, tandem::BlockRegistry::instance());
     if (*blocks_command) {
       const auto& registry = tandem::BlockRegistry::instance();
+      if (!block_types.empty()) {
+        if (json || markdown)
+          throw tandem::DiagramError({"tandem blocks", 0, 0},
+                                     "--json and --markdown list every type; give no TYPE");
+        std::vector<std::string> known;
+        for (const auto& [type, entry] : registry.entries()) known.push_back(type);
+        for (const auto& type : block_types) {
+          const auto* entry = registry.find(type);
+          if (entry == nullptr)
+            throw tandem::DiagramError({"tandem blocks", 0, 0},
+                                       "unknown block type '" + type + "'" +
+                                           tandem::did_you_mean(type, known) +
+                                           " (tandem blocks lists them)");
+          std::cout << tandem::block_type_text(entry->declaration);
+        }
+        return 0;
+      }
       std::cout << (json       ? tandem::block_catalog_json(registry)
                     : markdown ? tandem::block_catalog_markdown(registry)
                                : tandem::block_catalog_text(registry));
