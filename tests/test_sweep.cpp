@@ -205,7 +205,7 @@ TEST(Sweep, MisspeltGridKeyExitsWithTwoBeforeAnyRunReportedOnceAtTheKey) {
   const Cli r = tandem_command("sweep " + path + " --out typo.csv --jobs 2 --log-dir logs");
   EXPECT_EQ(r.code, 2);
   // Once for the six runs, at the key in the sweep file.
-  EXPECT_EQ(r.err, path + ":2:23: error: run run0: the diagram " + kMsd +
+  EXPECT_EQ(r.err, path + ":2:23: error: run c=0.5_kk=20: the diagram " + kMsd +
                        " has no parameter 'kk' (did you mean 'k'?)\n");
   // No run started: no row, no log, no progress.
   EXPECT_FALSE(fs::exists(dir / "typo.csv"));
@@ -283,14 +283,14 @@ log: {file: blow.csv, signals: [e.y]}
   const std::regex clock(" [0-9]+:[0-9][0-9] elapsed, [0-9]+:[0-9][0-9] left  ");
   EXPECT_TRUE(std::regex_search(progress[0], clock)) << progress[0];
   EXPECT_EQ(progress[0].rfind("run 1/3  0 failed  ", 0), 0u) << progress[0];
-  EXPECT_NE(progress[0].find(" left  run0 ok ("), std::string::npos) << progress[0];
+  EXPECT_NE(progress[0].find(" left  limit=1.0 ok ("), std::string::npos) << progress[0];
   EXPECT_EQ(progress[1].rfind("run 2/3  1 failed  ", 0), 0u) << progress[1];
-  EXPECT_NE(progress[1].find(" left  run1 failed ("), std::string::npos) << progress[1];
+  EXPECT_NE(progress[1].find(" left  limit=0.25 failed ("), std::string::npos) << progress[1];
   EXPECT_NE(progress[1].find("non-finite signal e.y"), std::string::npos) << progress[1];
   EXPECT_EQ(progress[2].rfind("run 3/3  1 failed  ", 0), 0u) << progress[2];
-  EXPECT_NE(progress[2].find(" left  run2 ok ("), std::string::npos) << progress[2];
+  EXPECT_NE(progress[2].find(" left  limit=2.0 ok ("), std::string::npos) << progress[2];
   // The failed run's log holds the steps before the failure (t = 0 .. 0.25 s).
-  const std::string log = testing::read_file(testing::scratch_folder() / "blow_logs/run1.csv");
+  const std::string log = testing::read_file(testing::scratch_folder() / "blow_logs/limit_0.25.csv");
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 252);
 }
 

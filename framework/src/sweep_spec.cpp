@@ -173,7 +173,10 @@ class SweepReader {
         rest /= axis->values.size();
       }
       run.seed = seed_of(mix(seed ^ mix(i)));
-      run.name = "run" + std::to_string(i);
+      // Named after its values (`kp=20_ki=0`), so that a row or a --log-dir file says which
+      // point of the grid it is.
+      for (const auto& [name, value] : run.overrides)
+        run.name += (run.name.empty() ? "" : "_") + name + "=" + value;
       sweep.runs.push_back(std::move(run));
     }
   }
