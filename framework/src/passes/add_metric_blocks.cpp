@@ -4,23 +4,6 @@
 #include "passes.hpp"
 
 namespace tandem::passes {
-namespace {
-
-/// The flat output a measured `a.b.port` stands for (the same rule as logged signals).
-Endpoint measured_output(const DiagramSpec& spec, const MetricSpec& metric) {
-  const DiagramSpec* level = &spec;
-  std::string prefix, rest = metric.block;
-  for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
-    const BlockSpec& block = local_block(*level, prefix, rest.substr(0, dot), metric.of_location);
-    if (block.subsystem.empty()) break;
-    prefix += block.name + ".";
-    level = &block.subsystem.front();
-    rest = rest.substr(dot + 1);
-  }
-  return resolve_output(*level, prefix, rest, metric.port, metric.of_location);
-}
-
-}  // namespace
 
 void add_metric_blocks(const DiagramSpec& spec, FlatDiagram& flat, Diagnostics& diagnostics) {
   for (const auto& metric : spec.metrics) {
@@ -30,7 +13,8 @@ void add_metric_blocks(const DiagramSpec& spec, FlatDiagram& flat, Diagnostics& 
         if (block.spec.name == name)
           throw DiagramError(metric.location, "metric '" + metric.name + "': its block name '" +
                                                   name + "' is taken by a block of the diagram");
-      const Endpoint source = measured_output(spec, metric);
+      const Endpoint source =
+          resolve_signal_path(spec, metric.block, metric.port, metric.of_location);
       BlockSpec block;
       block.name = name;
       block.type = "metric";

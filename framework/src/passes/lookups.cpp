@@ -73,6 +73,20 @@ std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string&
   return sinks;
 }
 
+Endpoint resolve_signal_path(const DiagramSpec& spec, const std::string& block,
+                             const std::string& port, const SourceLocation& where) {
+  const DiagramSpec* level = &spec;
+  std::string prefix, rest = block;
+  for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+    const BlockSpec& outer = local_block(*level, prefix, rest.substr(0, dot), where);
+    if (outer.subsystem.empty()) break;
+    prefix += outer.name + ".";
+    level = &outer.subsystem.front();
+    rest = rest.substr(dot + 1);
+  }
+  return resolve_output(*level, prefix, rest, port, where);
+}
+
 int find_block(const CompiledDiagram& diagram, const std::string& name,
                const SourceLocation& where) {
   const int index = diagram.find_block(name);

@@ -55,19 +55,7 @@ YAML::Node ParameterScope::resolve(const YAML::Node& node, const SourceLocation&
   if (node.IsScalar()) {
     const std::string& text = node.Scalar();
     if (node.Tag() == "!" || text.find('$') == std::string::npos) return node;
-    if (whole_reference(text)) {
-      const std::string name = text.substr(1);
-      if (std::find(chain.begin(), chain.end(), name) != chain.end())
-        throw DiagramError(
-            where, "diagram parameters refer to each other in a cycle: " + cycle_text(chain, name));
-      const DiagramParameter& parameter = find(name, where);
-      used_.insert(name);
-      chain.push_back(name);
-      // An error inside the parameter's own value is located at that value.
-      YAML::Node value = resolve(parameter.value, located(parameter, where), chain);
-      chain.pop_back();
-      return value;
-    }
+    if (whole_reference(text)) return value_of(text.substr(1), where, chain);
     return YAML::Node(substitute(text, where, chain));
   }
   if (node.IsSequence()) {
@@ -103,16 +91,23 @@ std::string ParameterScope::substitute(const std::string& text, const SourceLoca
   return out;
 }
 
-double ParameterScope::number(const std::string& name, const SourceLocation& where,
-                              std::vector<std::string>& chain) {
+YAML::Node ParameterScope::value_of(const std::string& name, const SourceLocation& where,
+                                    std::vector<std::string>& chain) {
   if (std::find(chain.begin(), chain.end(), name) != chain.end())
     throw DiagramError(
         where, "diagram parameters refer to each other in a cycle: " + cycle_text(chain, name));
   const DiagramParameter& parameter = find(name, where);
   used_.insert(name);
   chain.push_back(name);
-  const YAML::Node value = resolve(parameter.value, located(parameter, where), chain);
+  // An error inside the parameter's own value is located at that value.
+  YAML::Node value = resolve(parameter.value, located(parameter, where), chain);
   chain.pop_back();
+  return value;
+}
+
+double ParameterScope::number(const std::string& name, const SourceLocation& where,
+                              std::vector<std::string>& chain) {
+  const YAML::Node value = value_of(name, where, chain);
   std::string error;
   const auto number = scalar_value(value, error);
   if (!number) {

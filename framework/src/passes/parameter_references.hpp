@@ -36,6 +36,10 @@ class ParameterScope {
   const DiagramParameter& find(const std::string& name, const SourceLocation& where) const;
   YAML::Node resolve(const YAML::Node& node, const SourceLocation& where,
                      std::vector<std::string>& chain);
+  /// The value of parameter `name` with its own references resolved; `chain` holds the
+  /// parameters being resolved, to find cycles.
+  YAML::Node value_of(const std::string& name, const SourceLocation& where,
+                      std::vector<std::string>& chain);
   /// The value of parameter `name` as a number (its formula evaluated).
   double number(const std::string& name, const SourceLocation& where,
                 std::vector<std::string>& chain);

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
+#include "parameter_references.hpp"
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/diagram_spec.hpp"
 #include "tandem/registry.hpp"
-#include "parameter_references.hpp"
 
 namespace tandem::passes {
 
@@ -140,6 +140,11 @@ Endpoint resolve_output(const DiagramSpec& spec, const std::string& prefix, cons
 std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string& prefix,
                                      const std::string& name, const std::string& port,
                                      const SourceLocation& where);
+/// The flat output a signal path `a.b.port` of `spec` names (in `log:` or `metrics:`): `a.b`
+/// may go down through subsystems and end at a block inside one, or at a subsystem, whose
+/// exposed output `port` is then meant.
+Endpoint resolve_signal_path(const DiagramSpec& spec, const std::string& block,
+                             const std::string& port, const SourceLocation& where);
 /// Index of built block `name`; DiagramError at `where` with a suggestion if there is none.
 int find_block(const CompiledDiagram& diagram, const std::string& name,
                const SourceLocation& where);
