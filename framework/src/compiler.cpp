@@ -1,5 +1,7 @@
 #include "tandem/compiler.hpp"
 
+#include <cmath>
+
 #include "passes/passes.hpp"
 
 namespace tandem {
@@ -29,6 +31,15 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry) {
   CompiledDiagram out;
   out.spec = spec;
   out.step = 1.0 / spec.rate;
+  // A bound on the run's length, so that `duration: 1e300` is refused rather than run as a
+  // tick count that overflows.
+  const double ticks = std::ceil(spec.duration * spec.rate);
+  if (!(ticks <= static_cast<double>(kMaxTicks)))
+    throw DiagramError(spec.duration_location,
+                       "the duration " + format_number(spec.duration) + " s at " +
+                           format_number(spec.rate) + " Hz is more than the " +
+                           std::to_string(kMaxTicks) +
+                           " ticks a run may have (2^40: 35 years at 1 kHz)");
   // The pipeline; each pass is a file of its own under passes/ (see passes.hpp). The first
   // passes collect every independent error; the run stops after one that found any.
   passes::Diagnostics diagnostics;

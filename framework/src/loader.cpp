@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "tandem/suggest.hpp"
+#include "yaml_document.hpp"
 #include "yaml_location.hpp"
 
 namespace tandem {
@@ -481,12 +482,7 @@ namespace {
 
 DiagramSpec parse(const std::string& text, const std::string& file_name,
                   std::vector<std::string> chain) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw DiagramError(location_of(file_name, e.mark), "malformed YAML: " + e.msg);
-  }
+  const YAML::Node root = load_yaml_document(text, file_name);
   chain.push_back(file_name);
   try {
     return Reader(file_name, std::move(chain)).read(root);

@@ -10,6 +10,7 @@
 #include "tandem/loader.hpp"
 #include "tandem/suggest.hpp"
 #include "tandem/sweep.hpp"
+#include "yaml_document.hpp"
 #include "yaml_location.hpp"
 
 namespace tandem {
@@ -68,6 +69,9 @@ std::vector<std::vector<int>> balanced_latin_square(int n) {
     for (int r = 0; r < n; ++r) rows.emplace_back(rows[r].rbegin(), rows[r].rend());
   return rows;
 }
+
+/// The most runs one sweep file may describe.
+constexpr std::size_t kMaxSweepRuns = 1000000;
 
 class SweepReader {
  public:
@@ -159,8 +163,15 @@ class SweepReader {
       }
       axes.push_back(std::move(axis));
     }
+    // The grid's size is refused before its runs are made, so that a grid of 10^10 runs is bad
+    // input, not an exhausted memory.
     std::size_t total = 1;
-    for (const auto& axis : axes) total *= axis.values.size();
+    for (const auto& axis : axes) {
+      total *= std::max<std::size_t>(axis.values.size(), 1);
+      if (total > kMaxSweepRuns)
+        fail(grid, "the grid has more than " + std::to_string(kMaxSweepRuns) +
+                       " runs (the product of its axes' lengths); split it into several sweeps");
+    }
     for (std::size_t i = 0; i < total; ++i) {
       SweepRun run;
       run.index = static_cast<int>(i);
@@ -236,6 +247,10 @@ class SweepReader {
       list.emplace_back(it->first.as<std::string>(), overrides_of(overrides));
     }
     const Overrides common = overrides_of(study["set"]);
+    if (static_cast<double>(subjects) * trials * static_cast<double>(list.size()) >
+        static_cast<double>(kMaxSweepRuns))
+      fail(study, "the study has more than " + std::to_string(kMaxSweepRuns) +
+                      " runs (subjects x conditions x trials)");
     const auto square = balanced_latin_square(static_cast<int>(list.size()));
     sweep.label_columns = {"subject", "condition_name", "trial", "order"};
     for (int subject = 1; subject <= subjects; ++subject) {
@@ -286,14 +301,7 @@ SweepSpec load_sweep(const std::string& path) {
   if (!in) throw DiagramError({path, 0, 0}, "cannot open sweep file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(buffer.str());
-  } catch (const YAML::ParserException& e) {
-    throw DiagramError(location_of(path, e.mark), "malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw DiagramError(location_of(path, e.mark), e.msg);
-  }
+  const YAML::Node root = load_yaml_document(buffer.str(), path);
   try {
     return SweepReader(path).read(root);
   } catch (const YAML::Exception& e) {

@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -90,6 +92,7 @@ int graph(const DiagramOptions& options, const std::string& output) {
 
 struct RunOptions {
   double duration = -1.0;
+  bool duration_given = false;
   std::string log;
   std::string summary;
   bool realtime = false;
@@ -98,7 +101,24 @@ struct RunOptions {
 
 int run(const DiagramOptions& options, const RunOptions& run_options) {
   tandem::DiagramSpec spec = load(options);
-  if (run_options.duration >= 0) spec.duration = run_options.duration;
+  if (run_options.duration_given) {
+    // CLI11's NonNegativeNumber lets nan through; a duration must be a finite number.
+    if (!std::isfinite(run_options.duration) || run_options.duration < 0)
+      throw tandem::DiagramError({"--duration", 0, 0},
+                                 "expected a finite, non-negative number of seconds");
+    spec.duration = run_options.duration;
+    spec.duration_location = {"--duration " + fmt::format("{}", run_options.duration), 0, 0};
+  }
+  if (!run_options.no_log) {
+    // A log that cannot be created is bad input where it was named, found before the run.
+    const bool from_command_line = !run_options.log.empty();
+    const std::string path = from_command_line ? run_options.log : spec.log.file;
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    if (!path.empty() && !folder.empty() && !std::filesystem::is_directory(folder))
+      throw tandem::DiagramError(
+          from_command_line ? tandem::SourceLocation{"--log " + path, 0, 0} : spec.log.location,
+          "the log's folder '" + folder.string() + "' does not exist");
+  }
   tandem::SimulatorOptions simulator_options;
   simulator_options.log_file = run_options.log;
   simulator_options.write_log = !run_options.no_log;
@@ -207,8 +227,8 @@ int main(int argc, char** argv) {
   };
   CLI::App* run_command = app.add_subcommand("run", "run a diagram and print its summary");
   add_diagram(run_command);
-  run_command->add_option("--duration", run_options.duration, "simulated time, s")
-      ->check(CLI::NonNegativeNumber);
+  CLI::Option* duration_option =
+      run_command->add_option("--duration", run_options.duration, "simulated time, s");
   run_command->add_option("--log", run_options.log, "CSV file for the logged signals");
   run_command->add_flag("--no-log", run_options.no_log, "do not write the log");
   run_command->add_option("--summary", run_options.summary, "write a JSON summary to FILE");
@@ -255,6 +275,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    run_options.duration_given = duration_option->count() > 0;
     if (*run_command) return run(diagram, run_options);
     if (*sweep_app) return sweep_command(sweep_options);
     if (*check_command) return check(diagram);

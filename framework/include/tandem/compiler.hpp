@@ -2,12 +2,17 @@
 /// The compiler: builds the blocks of a DiagramSpec, checks and sorts the wiring, resolves
 /// widths and sample times, and lays out the buffers.
 
+#include <cstdint>
+
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/diagram_spec.hpp"
 #include "tandem/plugin_loader.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem {
+
+/// The most base steps one run may have (2^40, about 35 years at 1 kHz).
+inline constexpr std::int64_t kMaxTicks = std::int64_t{1} << 40;
 
 /// Compiles `spec` with the blocks of `registry`, after loading into it the plugins the diagram
 /// and its subsystems name (load_plugins()). Throws DiagramError on any bad input: a plugin

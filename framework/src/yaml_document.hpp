@@ -1,0 +1,29 @@
+#pragma once
+/// A YAML document read defensively (internal to the framework): the text is checked before
+/// yaml-cpp builds its nodes, so that hostile input is refused with a located message instead
+/// of a hang, an exhausted memory or a silently resolved ambiguity.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <string>
+
+namespace tandem {
+
+/// Limits on a document tandem reads.
+struct YamlLimits {
+  std::size_t max_bytes = 4u << 20;  ///< 4 MiB: the largest shipped diagram is a few KiB
+  int max_depth = 64;                ///< nested maps and lists
+  /// Nodes of the document with every alias expanded (aliases are copied where `$name`s are
+  /// resolved, so a "billion laughs" document would otherwise expand exponentially).
+  std::size_t max_expanded_nodes = 1u << 20;
+};
+
+/// Parses `text` (from `file`, for messages) into a node after checking: its size, that it is
+/// UTF-8, the nesting depth, the size with aliases expanded, and that no map has a key twice.
+/// Every failed check, and malformed YAML, is a DiagramError located in the text (a duplicate
+/// key at its second occurrence).
+YAML::Node load_yaml_document(const std::string& text, const std::string& file,
+                              const YamlLimits& limits = {});
+
+}  // namespace tandem

@@ -1,0 +1,142 @@
+// Input that is nonsense or hostile: duplicate keys, text that is not UTF-8, nesting and alias
+// bombs, oversized documents and sweeps, out-of-range durations, logs in folders that do not
+// exist. Each is refused with one located message (exit code 2 from the command line), and
+// quickly: a hostile document must not hang tandem or exhaust its memory.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "harness.hpp"
+#include "tandem/loader.hpp"
+#include "tandem/sweep.hpp"
+
+namespace tandem {
+namespace {
+
+using testing::compile_error;
+using testing::run_tandem;
+using testing::write_scratch_file;
+
+/// The message loading `text` as a diagram throws, and checks it took under a second (a guard
+/// against hangs, not a speed figure).
+std::string load_error(const std::string& text) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string message;
+  try {
+    load_diagram_text(text, "test.yaml");
+  } catch (const DiagramError& e) {
+    message = e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  return message;
+}
+
+const std::string kBlock = "blocks:\n  c: {type: constant, value: 1}\n";
+
+TEST(HostileInput, DuplicateKeysAreErrorsAtTheSecondKey) {
+  EXPECT_EQ(load_error("duration: 1\nduration: 5\n" + kBlock),
+            "test.yaml:2:1: error: duplicate key 'duration' (first at line 1, column 1)");
+  EXPECT_EQ(load_error("blocks:\n  g: {type: gain, k: 2.0, k: 3.0}\n"),
+            "test.yaml:2:27: error: duplicate key 'k' (first at line 2, column 19)");
+  EXPECT_EQ(load_error(kBlock + kBlock),
+            "test.yaml:3:1: error: duplicate key 'blocks' (first at line 1, column 1)");
+  EXPECT_EQ(load_error("blocks:\n  c: {type: constant, value: 1}\n  c: {type: step}\n"),
+            "test.yaml:3:3: error: duplicate key 'c' (first at line 2, column 3)");
+  // The same key in two different maps is fine.
+  EXPECT_EQ(load_error("blocks:\n  a: {type: gain, k: 1}\n  b: {type: gain, k: 2}\n"), "");
+}
+
+TEST(HostileInput, TextThatIsNotUtf8IsRefusedWhereItIs) {
+  EXPECT_EQ(load_error("name: caf\xe9\n" + kBlock),
+            "test.yaml:1:10: error: the text is not UTF-8 (byte 0xe9)");
+  EXPECT_EQ(load_error("name: \xc3\xa9t\xc3\xa9\n" + kBlock), "");  // "été" is UTF-8
+  EXPECT_EQ(load_error("name: \xc0\xaf\n" + kBlock),                // an overlong '/'
+            "test.yaml:1:7: error: the text is not UTF-8 (byte 0xc0)");
+}
+
+TEST(HostileInput, DeepNestingIsRefusedBeforeTheParserRecursesIntoIt) {
+  const std::string deep = "blocks: " + std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_EQ(load_error(deep),
+            "test.yaml:1:73: error: maps and lists nest more than 64 levels deep");
+  std::string block_style = "blocks:\n";
+  for (int level = 0; level < 70; ++level)
+    block_style += std::string(static_cast<std::size_t>(2 * level + 2), ' ') + "k" +
+                   std::to_string(level) + ":\n";
+  EXPECT_NE(load_error(block_style).find("error: maps and lists nest more than 64 levels deep"),
+            std::string::npos);
+}
+
+TEST(HostileInput, AnAliasBombIsRefused) {
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 12; ++i) {
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) bomb += std::string(k ? ", " : "") + "*a" + std::to_string(i - 1);
+    bomb += "]\n";
+  }
+  const std::string error = load_error(bomb + kBlock);
+  EXPECT_EQ(error.rfind("test.yaml:6:", 0), 0u) << error;
+  EXPECT_NE(error.find("error: the document is too large with its aliases expanded (more than "
+                       "1048576 nodes): an alias bomb?"),
+            std::string::npos)
+      << error;
+  // A few aliases are fine.
+  EXPECT_EQ(load_error("parameters: {a: &v [1, 2]}\nblocks:\n  c: {type: constant, value: *v}\n"),
+            "");
+}
+
+TEST(HostileInput, AnOversizedDocumentIsRefusedAtOnce) {
+  const std::string big = kBlock + "# " + std::string(5u << 20, 'x') + "\n";
+  EXPECT_EQ(load_error(big), "test.yaml: error: the file has " + std::to_string(big.size()) +
+                                 " bytes, more than the 4194304 a diagram or sweep may have");
+}
+
+TEST(HostileInput, AGridOfTenToTheTenRunsIsRefusedBeforeItIsExpanded) {
+  write_scratch_file("one.yaml", kBlock);
+  std::string grid = "diagram: one.yaml\ngrid:\n";
+  for (int axis = 0; axis < 10; ++axis)
+    grid += "  p" + std::to_string(axis) + ": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+  const std::string path = write_scratch_file("huge.yaml", grid);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    load_sweep(path);
+    FAIL() << "a grid of 10^10 runs was accepted";
+  } catch (const DiagramError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ":3:3: error: the grid has more than 1000000 runs (the product of its axes' "
+                  "lengths); split it into several sweeps");
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+}
+
+TEST(HostileInput, DurationsMustBeFiniteAndBounded) {
+  const std::string diagram = write_scratch_file("short.yaml", kBlock);
+  const auto huge = run_tandem("run " + diagram + " --no-log --duration 1e300");
+  EXPECT_EQ(huge.code, 2);
+  EXPECT_EQ(huge.err,
+            "--duration 1e+300: error: the duration 1e+300 s at 1000 Hz is more than the "
+            "1099511627776 ticks a run may have (2^40: 35 years at 1 kHz)\n");
+  const auto not_a_number = run_tandem("run " + diagram + " --no-log --duration nan");
+  EXPECT_EQ(not_a_number.code, 2);
+  EXPECT_EQ(not_a_number.err,
+            "--duration: error: expected a finite, non-negative number of seconds\n");
+  EXPECT_EQ(compile_error("duration: 1e300\n" + kBlock),
+            "test.yaml:1:11: error: the duration 1e+300 s at 1000 Hz is more than the "
+            "1099511627776 ticks a run may have (2^40: 35 years at 1 kHz)");
+}
+
+TEST(HostileInput, ALogInAFolderThatDoesNotExistIsBadInputAtLog) {
+  const std::string diagram = write_scratch_file(
+      "nodir.yaml", kBlock + "log: {file: no_such_folder/x.csv, signals: [c.y]}\n");
+  const auto from_diagram = run_tandem("run " + diagram);
+  EXPECT_EQ(from_diagram.code, 2);
+  EXPECT_EQ(from_diagram.err,
+            diagram + ":3:6: error: the log's folder 'no_such_folder' does not exist\n");
+  const auto from_option = run_tandem("run " + diagram + " --log nope/x.csv");
+  EXPECT_EQ(from_option.code, 2);
+  EXPECT_EQ(from_option.err, "--log nope/x.csv: error: the log's folder 'nope' does not exist\n");
+}
+
+}  // namespace
+}  // namespace tandem
