@@ -42,7 +42,7 @@ TEST(HostileInput, DuplicateKeysAreErrorsAtTheSecondKey) {
   EXPECT_EQ(load_error(kBlock + kBlock),
             "test.yaml:3:1: error: duplicate key 'blocks' (first at line 1, column 1)");
   EXPECT_EQ(load_error("blocks:\n  c: {type: constant, value: 1}\n  c: {type: step}\n"),
-            "test.yaml:3:3: error: duplicate key 'c' (first at line 2, column 3)");
+            "test.yaml:3:3: error: block 'c' is defined twice (first at line 2, column 3)");
   // The same key in two different maps is fine.
   EXPECT_EQ(load_error("blocks:\n  a: {type: gain, k: 1}\n  b: {type: gain, k: 2}\n"), "");
 }
@@ -124,6 +124,15 @@ TEST(HostileInput, DurationsMustBeFiniteAndBounded) {
   EXPECT_EQ(compile_error("duration: 1e300\n" + kBlock),
             "test.yaml:1:11: error: the duration 1e+300 s at 1000 Hz is more than the "
             "1099511627776 ticks a run may have (2^40: 35 years at 1 kHz)");
+}
+
+TEST(HostileInput, HugePeriodsAndElementsAreRefusedNotOverflowed) {
+  EXPECT_EQ(compile_error("blocks:\n  g: {type: gain, k: 1, period: 1e300}\n  c: {type: constant, "
+                          "value: 1}\nwires:\n  - c.y -> g.u\n"),
+            "test.yaml:2:33: error: block 'g': period 1e+300 s is more than the 1099511627776 "
+            "ticks a run may have");
+  EXPECT_EQ(load_error(kBlock + "metrics:\n  m: {of: \"c.y[99999999999]\", kind: max}\n"),
+            "test.yaml:4:11: error: element 99999999999 of 'c.y' is too large");
 }
 
 TEST(HostileInput, ALogInAFolderThatDoesNotExistIsBadInputAtLog) {

@@ -81,6 +81,31 @@ TEST(ParameterExpressions, ErrorsAreLocatedAtTheExpression) {
   EXPECT_DOUBLE_EQ(sim->signal("f.y")(0), 6.0);
 }
 
+TEST(ParameterExpressions, ParametersUsedManyTimesAreResolvedOnce) {
+  // a40 = 2^40 a0 through 40 parameters each using the previous one twice: resolving each
+  // reference anew would take 2^40 evaluations.
+  std::string parameters = "{a0: 1";
+  for (int i = 1; i <= 40; ++i)
+    parameters += ", a" + std::to_string(i) + ": $a" + std::to_string(i - 1) + " + $a" +
+                  std::to_string(i - 1);
+  EXPECT_DOUBLE_EQ(constant_value(parameters + "}", "$a40")(0), std::ldexp(1.0, 40));
+}
+
+TEST(ParameterExpressions, ACommaIsNotADecimalPointAndAQuotedFormulaIsStillOne) {
+  EXPECT_EQ(compile_error("blocks:\n  c: {type: constant, value: \"1,5\"}\n"),
+            "test.yaml:2:30: error: block 'c', parameter 'value': '1,5' has 2 comma-separated "
+            "values where one number belongs (a decimal point is '.'; a list is written [a, b])");
+  EXPECT_DOUBLE_EQ(constant_value("{a: 3}", "\"max($a, 1)\"")(0), 3.0);
+  // Only an exact quoted "$name" stays literal text: here the formula text "$k" itself.
+  const std::string literal = compile_error(
+      "parameters: {k: 2}\nblocks:\n  c: {type: constant, value: 1}\n"
+      "  f: {type: expression, expr: \"$k\"}\nwires:\n  - c.y -> f.u1\n");
+  EXPECT_NE(literal.find("parameter 'expr': syntax error in expression at character 1: "
+                         "Unexpected token \"$k"),
+            std::string::npos)
+      << literal;
+}
+
 TEST(ParameterExpressions, SetReEvaluatesWhatDependsOnTheParameter) {
   // The example's 1/m gain follows m: a heavier mass responds more slowly.
   const std::string file =
@@ -151,6 +176,20 @@ wires:
             "'u'?); its inputs are: u");
   // Not repeated: h.u is undriven only because src could not be built, j.u only because its
   // wire names a wrong port; the wire into g (not built) is not looked at.
+
+  // Two required parameters missing at the same block: both said.
+  EXPECT_EQ(compile_error("blocks:\n  tf: {type: transfer_function}\n"),
+            "test.yaml:2:3: error: block 'tf' is missing required parameter 'num'\n"
+            "test.yaml:2:3: error: block 'tf' is missing required parameter 'den'");
+  // A typo in a wire's source hides only the input that wire was for.
+  EXPECT_EQ(compile_error(R"(blocks:
+  ctrl: {type: gain, k: 1}
+  filter: {type: gain, k: 1}
+wires:
+  - plnt.y -> ctrl.u
+)"),
+            "test.yaml:3:3: error: input 'filter.u' is not driven by any wire\n"
+            "test.yaml:5:5: error: unknown block 'plnt'");
 
   // Width mismatches across unrelated blocks, both reported.
   const std::string widths = compile_error(R"(blocks:

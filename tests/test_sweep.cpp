@@ -290,7 +290,8 @@ log: {file: blow.csv, signals: [e.y]}
   EXPECT_EQ(progress[2].rfind("run 3/3  1 failed  ", 0), 0u) << progress[2];
   EXPECT_NE(progress[2].find(" left  limit=2.0 ok ("), std::string::npos) << progress[2];
   // The failed run's log holds the steps before the failure (t = 0 .. 0.25 s).
-  const std::string log = testing::read_file(testing::scratch_folder() / "blow_logs/limit_0.25.csv");
+  const std::string log =
+      testing::read_file(testing::scratch_folder() / "blow_logs/limit_0.25.csv");
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 252);
 }
 

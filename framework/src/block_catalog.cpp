@@ -136,7 +136,7 @@ std::string block_catalog_json(const BlockRegistry& registry) {
                        {"outputs", ports(documented_outputs(d))},
                        {"parameters", std::move(parameters)}});
   }
-  return catalog.dump(2) + "\n";
+  return catalog.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string block_catalog_markdown(const BlockRegistry& registry) {

@@ -390,7 +390,7 @@ std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
        {"additionalProperties", false},
        {"allOf", std::move(rules)}});
   schema["$defs"] = block_definitions(value_definitions(Json::object()), registry, closed);
-  return schema.dump(2) + "\n";
+  return schema.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace tandem

@@ -27,15 +27,17 @@ std::string DiagramError::joined(std::vector<DiagramError>& errors) {
     return std::tie(a.where_.file, a.where_.line, a.where_.column) <
            std::tie(b.where_.file, b.where_.line, b.where_.column);
   });
-  // One error per place: the same mistake met again (in a second instance of a subsystem, say)
-  // is not repeated.
+  // The same error twice is said once; so is the same mistake inside a subsystem met again in
+  // its second instance (same place in the inner file, another instance's block name).
   flat.erase(std::unique(flat.begin(), flat.end(),
                          [](const DiagramError& a, const DiagramError& b) {
-                           if (a.where_.line > 0)
-                             return a.where_.file == b.where_.file &&
-                                    a.where_.line == b.where_.line &&
-                                    a.where_.column == b.where_.column;
-                           return std::string(a.what()) == b.what();
+                           if (std::string(a.what()) == b.what()) return true;
+                           const char* instance = " (in subsystem '";
+                           return a.where_.line > 0 && a.where_.file == b.where_.file &&
+                                  a.where_.line == b.where_.line &&
+                                  a.where_.column == b.where_.column &&
+                                  a.message_.find(instance) != std::string::npos &&
+                                  b.message_.find(instance) != std::string::npos;
                          }),
              flat.end());
   errors = std::move(flat);

@@ -1,6 +1,7 @@
 #include "tandem/loader.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -165,6 +166,9 @@ class Reader {
       read();
     } catch (const DiagramError& e) {
       errors_.push_back(e);
+    } catch (const YAML::Exception& e) {
+      // e.g. a key that is a list where a name is expected
+      errors_.emplace_back(location_of(file_, e.mark), "unexpected YAML here: " + e.msg);
     }
   }
 
@@ -419,7 +423,10 @@ class Reader {
           index.find_first_not_of("0123456789") != std::string::npos)
         fail(body["of"],
              "a measured signal is written block.port or block.port[i], got '" + of + "'");
-      metric.element = std::stoi(index);
+      const auto parsed =
+          std::from_chars(index.data(), index.data() + index.size(), metric.element);
+      if (parsed.ec != std::errc())
+        fail(body["of"], "element " + index + " of '" + signal.substr(0, open) + "' is too large");
       signal = of.substr(0, open);
     }
     const auto dot = signal.rfind('.');

@@ -14,6 +14,14 @@ std::optional<double> evaluate_parameter_expression(const std::string& text, std
     parser.DefineConst("e", std::numbers::e);
     parser.SetExpr(text);
     const double value = parser.Eval();
+    // muParser takes `1,5` as two results and returns the last: a decimal comma or a list
+    // written as a formula would silently become its last element.
+    if (parser.GetNumResults() != 1) {
+      error = "'" + text + "' has " + std::to_string(parser.GetNumResults()) +
+              " comma-separated values where one number belongs (a decimal point is '.'; a list "
+              "is written [a, b])";
+      return std::nullopt;
+    }
     if (!std::isfinite(value)) {
       error = "'" + text + "' is not a finite number";
       return std::nullopt;

@@ -16,6 +16,7 @@
 #include "tandem/loader.hpp"
 #include "tandem/simulator.hpp"
 #include "tandem/sweep.hpp"
+#include "yaml_document.hpp"
 
 namespace tandem {
 namespace {
@@ -79,7 +80,18 @@ std::vector<Assignment> assignments_of(const SweepSpec& sweep, const SweepRun& r
 /// The sweep file's settings on top of the diagram's: its solver keys and its `metrics:`
 /// (a name the diagram has already is an error at the sweep file's entry).
 void apply_sweep_settings(DiagramSpec& spec, const SweepSpec& sweep) {
-  for (const auto& metric : sweep.metrics) {
+  // The sweep's metrics read afresh from its file: YAML nodes must not be shared between the
+  // threads of a sweep (yaml-cpp's node memory is not thread-safe), and a fresh read keeps
+  // their places in the file for messages.
+  std::vector<MetricSpec> metrics;
+  if (!sweep.metrics.empty()) {
+    std::ifstream in(sweep.file);
+    std::stringstream text;
+    text << in.rdbuf();
+    metrics =
+        read_metrics_section(load_yaml_document(text.str(), sweep.file)["metrics"], sweep.file);
+  }
+  for (const auto& metric : metrics) {
     for (const auto& existing : spec.metrics)
       if (existing.name == metric.name)
         throw DiagramError(metric.location, "the diagram has a metric '" + metric.name +

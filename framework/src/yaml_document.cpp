@@ -134,6 +134,8 @@ class DocumentChecker : public YAML::EventHandler {
     YAML::anchor_t anchor = 0;
     std::size_t size = 1;  ///< nodes below and including this one, aliases expanded
     std::map<std::string, YAML::Mark> keys;
+    std::string last_key;  ///< the key whose value comes next (maps)
+    std::string name;      ///< the key this collection is the value of
   };
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
@@ -157,10 +159,13 @@ class DocumentChecker : public YAML::EventHandler {
             std::size_t size) {
     if (!stack_.empty() && stack_.back().map && stack_.back().expect_key) {
       auto [it, fresh] = stack_.back().keys.emplace(text, mark);
-      if (!fresh && text != "*alias")
-        fail(mark, "duplicate key '" + text + "' (first at line " +
-                       std::to_string(it->second.line + 1) + ", column " +
-                       std::to_string(it->second.column + 1) + ")");
+      const std::string first = " (first at line " + std::to_string(it->second.line + 1) +
+                                ", column " + std::to_string(it->second.column + 1) + ")";
+      // A block defined twice is said so; any other key twice is a duplicate key.
+      if (!fresh && text != "*alias" && stack_.size() == 2 && stack_.back().name == "blocks")
+        fail(mark, "block '" + text + "' is defined twice" + first);
+      if (!fresh && text != "*alias") fail(mark, "duplicate key '" + text + "'" + first);
+      stack_.back().last_key = text;
     }
     if (anchor != 0) sizes_[anchor] = size;
     add(mark, size);
@@ -174,6 +179,7 @@ class DocumentChecker : public YAML::EventHandler {
     Frame frame;
     frame.map = map;
     frame.anchor = anchor;
+    if (!stack_.empty() && stack_.back().map) frame.name = stack_.back().last_key;
     stack_.push_back(std::move(frame));
     total_ += 1;
   }

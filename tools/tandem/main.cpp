@@ -200,7 +200,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     }
     summary["metrics"] = std::move(metrics);
     std::ofstream out(run_options.summary);
-    out << summary.dump(2) << "\n";
+    out << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     if (!out) throw tandem::RuntimeFailure("cannot write summary '" + run_options.summary + "'");
   }
   return 0;

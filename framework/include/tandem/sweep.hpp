@@ -44,7 +44,8 @@ struct SweepSpec {
   SolverSpec solver;                     ///< solver settings given by the sweep file
   std::vector<std::string> solver_keys;  ///< which of them it gives (the rest stay the diagram's)
   std::vector<std::string> label_columns;
-  /// The sweep file's own `metrics:`, measured in every run on top of the diagram's.
+  /// The sweep file's own `metrics:`, measured in every run on top of the diagram's (as read
+  /// when the sweep was loaded, to check it; each run reads them afresh from the file).
   std::vector<MetricSpec> metrics;
   std::vector<SweepRun> runs;
 };

@@ -86,7 +86,8 @@ void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiag
       if (block.trail.empty()) {
         diagnostics.add(e);
       } else {
-        diagnostics.add(DiagramError(e.where(), e.message() + " (" + block.trail + ")"));
+        for (const auto& one : e.errors())
+          diagnostics.add(DiagramError(one.where(), one.message() + " (" + block.trail + ")"));
       }
     }
   }

@@ -51,16 +51,23 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
             flat, diagnostics);
   }
   for (const auto& wire : spec.wires) {
+    std::vector<Endpoint> sinks;
+    try {
+      sinks = resolve_inputs(spec, prefix, wire.to_block, wire.to_port, wire.location);
+    } catch (const DiagramError& e) {
+      diagnostics.add(e);
+      diagnostics.wiring_incomplete = true;
+      continue;
+    }
     try {
       const auto source =
           resolve_output(spec, prefix, wire.from_block, wire.from_port, wire.location);
-      for (const auto& sink :
-           resolve_inputs(spec, prefix, wire.to_block, wire.to_port, wire.location))
+      for (const auto& sink : sinks)
         flat.wires.push_back({source.block, source.port, sink.block, sink.port, wire.location,
                               source.where, sink.where});
     } catch (const DiagramError& e) {
       diagnostics.add(e);
-      diagnostics.wiring_incomplete = true;
+      for (const auto& sink : sinks) diagnostics.miswired_blocks.insert(sink.block);
     }
   }
 }

@@ -54,8 +54,13 @@ YAML::Node ParameterScope::resolve(const YAML::Node& node, const SourceLocation&
                                    std::vector<std::string>& chain) {
   if (node.IsScalar()) {
     const std::string& text = node.Scalar();
-    if (node.Tag() == "!" || text.find('$') == std::string::npos) return node;
-    if (whole_reference(text)) return value_of(text.substr(1), where, chain);
+    if (text.find('$') == std::string::npos) return node;
+    // A quoted "$name" is the text $name itself, the one way to write a literal reference;
+    // a quoted formula ("max($a, 1)", quoted for its comma) is still a formula.
+    if (whole_reference(text)) {
+      if (node.Tag() == "!") return node;
+      return value_of(text.substr(1), where, chain);
+    }
     return YAML::Node(substitute(text, where, chain));
   }
   if (node.IsSequence()) {
@@ -98,15 +103,21 @@ YAML::Node ParameterScope::value_of(const std::string& name, const SourceLocatio
         where, "diagram parameters refer to each other in a cycle: " + cycle_text(chain, name));
   const DiagramParameter& parameter = find(name, where);
   used_.insert(name);
+  if (const auto known = resolved_.find(name); known != resolved_.end()) return known->second;
   chain.push_back(name);
   // An error inside the parameter's own value is located at that value.
   YAML::Node value = resolve(parameter.value, located(parameter, where), chain);
   chain.pop_back();
+  resolved_.emplace(name, value);
   return value;
 }
 
 double ParameterScope::number(const std::string& name, const SourceLocation& where,
                               std::vector<std::string>& chain) {
+  if (const auto known = numbers_.find(name); known != numbers_.end()) {
+    used_.insert(name);
+    return known->second;
+  }
   const YAML::Node value = value_of(name, where, chain);
   std::string error;
   const auto number = scalar_value(value, error);
@@ -115,6 +126,7 @@ double ParameterScope::number(const std::string& name, const SourceLocation& whe
     throw DiagramError(where, "diagram parameter '$" + name + "' is used in a formula but is " +
                                   written + ", not a number" + (error.empty() ? "" : ": " + error));
   }
+  numbers_.emplace(name, *number);
   return *number;
 }
 

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -48,6 +49,10 @@ class ParameterScope {
 
   std::vector<DiagramParameter> parameters_;
   std::set<std::string> used_;
+  /// Each parameter's resolved value and number once known, so that parameters referring to
+  /// each other many times are resolved once each (not exponentially often).
+  std::map<std::string, YAML::Node> resolved_;
+  std::map<std::string, double> numbers_;
 };
 
 }  // namespace tandem::passes

@@ -33,9 +33,11 @@ namespace tandem::passes {
 struct Diagnostics {
   std::vector<DiagramError> errors;
   std::set<std::string> broken_blocks;  ///< full names of blocks that could not be built
-  /// A wire named a block or subsystem port that does not exist: which input it was meant for
-  /// is a guess, so no input is reported undriven.
+  /// A wire named a sink block or subsystem input that does not exist: which input it was
+  /// meant for is a guess, so no input is reported undriven.
   bool wiring_incomplete = false;
+  /// Blocks a bad wire was meant to drive: their undriven inputs follow from that error.
+  std::set<std::string> miswired_blocks;
 
   void add(const DiagramError& error) { errors.push_back(error); }
   /// Throws all errors found so far, sorted by location, as one DiagramError.

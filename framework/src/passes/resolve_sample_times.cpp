@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "passes.hpp"
+#include "tandem/compiler.hpp"
 
 namespace tandem::passes {
 namespace {
@@ -13,6 +14,13 @@ std::int64_t ticks_of(const CompiledBlock& block, double period, double step) {
   if (period == 0.0) return 1;
   const double ratio = period / step;
   const double rounded = std::round(ratio);
+  if (!(rounded <= static_cast<double>(kMaxTicks))) {
+    const SourceLocation& where =
+        block.period_location.line > 0 ? block.period_location : block.location;
+    throw DiagramError(where, "block '" + block.name + "': period " + format_number(period) +
+                                  " s is more than the " + std::to_string(kMaxTicks) +
+                                  " ticks a run may have");
+  }
   if (rounded < 1 || std::abs(ratio - rounded) > 1e-9 * std::max(1.0, ratio)) {
     const SourceLocation& where =
         block.period_location.line > 0 ? block.period_location : block.location;

@@ -60,7 +60,9 @@ Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiag
     }
   }
   for (std::size_t b = 0; b < diagram.blocks.size(); ++b) {
-    if (diagnostics.wiring_incomplete || miswired.count(diagram.blocks[b].name) > 0) continue;
+    if (diagnostics.wiring_incomplete || miswired.count(diagram.blocks[b].name) > 0 ||
+        diagnostics.miswired_blocks.count(diagram.blocks[b].name) > 0)
+      continue;
     const auto& inputs = diagram.blocks[b].block->inputs();
     std::vector<std::string> undriven;
     for (std::size_t i = 0; i < inputs.size(); ++i)
