@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <exception>
 
 #include "tandem/csv_logger.hpp"
 #include "tandem/error.hpp"
+#include "tandem/parameter_declaration.hpp"
 
 namespace tandem {
 
@@ -85,15 +87,34 @@ void Simulator::finish() {
     throw RuntimeFailure("the log '" + logger_->path() + "' could not be written completely");
 }
 
+[[noreturn]] void Simulator::block_failed(int b, const char* hook) const {
+  const auto& block = diagram_.blocks[b];
+  const std::string where = "block '" + block.name + "' (" + block.type + ") failed in " + hook +
+                            "() at t = " + format_number(point_.time) + " s: ";
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    throw RuntimeFailure(where + e.what());
+  } catch (...) {
+    throw RuntimeFailure(where + "it threw something that is not a std::exception");
+  }
+}
+
 void Simulator::compute_outputs(bool first) {
   point_.state = state_.data();
   point_.derivative = derivative_.data();
-  for (int b : diagram_.order) {
-    const auto& block = diagram_.blocks[b];
-    const bool hit = block.rate == Rate::kContinuous ||
-                     (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0) ||
-                     (block.rate == Rate::kConstant && first);
-    if (hit) block.block->output(contexts_[b]);
+  int current = -1;
+  try {
+    for (int b : diagram_.order) {
+      const auto& block = diagram_.blocks[b];
+      const bool hit = block.rate == Rate::kContinuous ||
+                       (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0) ||
+                       (block.rate == Rate::kConstant && first);
+      current = b;
+      if (hit) block.block->output(contexts_[b]);
+    }
+  } catch (...) {
+    block_failed(current, "output");
   }
 }
 
@@ -128,7 +149,15 @@ void Simulator::initialize() {
   point_.derivative = derivative_.data();
   std::fill(state_.begin(), state_.end(), 0.0);
   std::fill(discrete_state_.begin(), discrete_state_.end(), 0.0);
-  for (int b : diagram_.order) diagram_.blocks[b].block->initialize(contexts_[b]);
+  int current = -1;
+  try {
+    for (int b : diagram_.order) {
+      current = b;
+      diagram_.blocks[b].block->initialize(contexts_[b]);
+    }
+  } catch (...) {
+    block_failed(current, "initialize");
+  }
   compute_outputs(true);
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
@@ -141,10 +170,16 @@ void Simulator::initialize() {
 void Simulator::step() {
   if (!initialized_) initialize();
   if (options_.realtime) step_start_ns_ = monotonic_ns();
-  for (int b : diagram_.order) {
-    const auto& block = diagram_.blocks[b];
-    if (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0)
-      block.block->update(contexts_[b]);
+  int current = -1;
+  try {
+    for (int b : diagram_.order) {
+      const auto& block = diagram_.blocks[b];
+      current = b;
+      if (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0)
+        block.block->update(contexts_[b]);
+    }
+  } catch (...) {
+    block_failed(current, "update");
   }
   const double t_next = static_cast<double>(tick_ + 1) / diagram_.spec.rate;
   if (integrator_) {
@@ -153,9 +188,13 @@ void Simulator::step() {
       ++solver_resets_;
     }
     nonfinite_block_ = -1;
+    throwing_block_ = -1;
     try {
       integrator_->advance(t_next);
     } catch (const RuntimeFailure& failure) {
+      // A block's exception inside the solver's callback was held there (it must not cross
+      // SUNDIALS' C frames) and is rethrown here, where it is reported.
+      if (throwing_block_ >= 0) std::rethrow_exception(block_exception_);
       if (nonfinite_block_ >= 0)
         throw RuntimeFailure("block '" + diagram_.blocks[nonfinite_block_].name +
                              "' produced a non-finite derivative; " + failure.what());
@@ -200,15 +239,33 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
   point_.time = t;
   point_.state = x;
   point_.derivative = xdot;
-  for (int b : continuous_order_) diagram_.blocks[b].block->output(contexts_[b]);
-  for (int b : stateful_) {
-    const auto& block = diagram_.blocks[b];
-    block.block->derivatives(contexts_[b]);
-    for (int i = 0; i < block.block->continuous_state_size(); ++i)
-      if (!std::isfinite(xdot[block.state_offset + i])) {
-        nonfinite_block_ = b;
-        return false;
-      }
+  int current = -1;
+  const char* hook = "output";
+  try {
+    for (int b : continuous_order_) {
+      current = b;
+      diagram_.blocks[b].block->output(contexts_[b]);
+    }
+    hook = "derivatives";
+    for (int b : stateful_) {
+      const auto& block = diagram_.blocks[b];
+      current = b;
+      block.block->derivatives(contexts_[b]);
+      for (int i = 0; i < block.block->continuous_state_size(); ++i)
+        if (!std::isfinite(xdot[block.state_offset + i])) {
+          nonfinite_block_ = b;
+          return false;
+        }
+    }
+  } catch (...) {
+    // Held until the solver has returned (see step()); the solver sees a failed evaluation.
+    try {
+      block_failed(current, hook);
+    } catch (...) {
+      block_exception_ = std::current_exception();
+      throwing_block_ = current;
+    }
+    return false;
   }
   return true;
 }
@@ -217,7 +274,11 @@ Report Simulator::report() const {
   std::vector<std::pair<int, ReportEntry>> entries;
   for (std::size_t b = 0; b < diagram_.blocks.size(); ++b) {
     Report part;
-    diagram_.blocks[b].block->report(contexts_[b], part);
+    try {
+      diagram_.blocks[b].block->report(contexts_[b], part);
+    } catch (...) {
+      block_failed(static_cast<int>(b), "report");
+    }
     for (auto& entry : part) entries.emplace_back(static_cast<int>(b), std::move(entry));
   }
   Report report;

@@ -5,6 +5,7 @@
 /// Nothing is allocated on the heap after construction.
 
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ class Simulator final : public ContinuousSystem {
   bool evaluate_derivatives(double t, const double* x, double* xdot) override;
 
  private:
+  /// Rethrows the exception being handled as a RuntimeFailure naming block `b`, its type, the
+  /// hook (`output`, `update`, ...) and the simulated time: a block's code, a plugin's say, may
+  /// throw anything.
+  [[noreturn]] void block_failed(int b, const char* hook) const;
   void compute_outputs(bool major);
   void check_finite() const;
   bool held_inputs_changed();
@@ -102,6 +107,10 @@ class Simulator final : public ContinuousSystem {
   std::vector<int> stateful_;                     ///< blocks with continuous states
   std::vector<std::pair<int, int>> held_ranges_;  ///< (offset, width) of discrete outputs
   int nonfinite_block_ = -1;
+  /// A block whose code threw inside the solver's callback, and what it threw (rethrown once
+  /// the solver has returned).
+  int throwing_block_ = -1;
+  std::exception_ptr block_exception_;
   EvaluationPoint point_;
   std::unique_ptr<Integrator> integrator_;
   std::unique_ptr<CsvLogger> logger_;

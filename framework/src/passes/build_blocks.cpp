@@ -64,6 +64,11 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   } catch (const std::exception& e) {
     throw DiagramError(block_spec.location,
                        "block '" + block_spec.name + "' (" + block_spec.type + "): " + e.what());
+  } catch (...) {
+    // A plugin's constructor may throw anything (`throw 42`): not a reason to terminate.
+    throw DiagramError(block_spec.location, "block '" + block_spec.name + "' (" + block_spec.type +
+                                                "): its constructor threw something that is "
+                                                "not a std::exception");
   }
   if (parameters.has("period")) {
     if (compiled.block->continuous_state_size() > 0)
