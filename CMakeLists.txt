@@ -65,6 +65,11 @@ target_link_libraries(tandem PRIVATE tandem_blocks_whole CLI11::CLI11 spdlog::sp
 # Installed, bin/tandem finds the framework in ../lib (the build tree uses absolute paths).
 file(RELATIVE_PATH TANDEM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(tandem PROPERTIES INSTALL_RPATH "$ORIGIN/${TANDEM_BIN_TO_LIB}")
+# `tandem plot` runs tools/tandem_plot.py: installed as <prefix>/share/tandem/tandem_plot.py,
+# found from bin/tandem by this relative path; in the build tree, at its source path.
+file(RELATIVE_PATH TANDEM_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
+target_compile_definitions(tandem PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                          TANDEM_BIN_TO_DATA="${TANDEM_BIN_TO_DATA}")
 
 # --- install: headers, the framework library, the command and the CMake package `tandem`, so
 # that a plugin project does find_package(tandem CONFIG) and links tandem::framework
@@ -74,6 +79,7 @@ install(TARGETS tandem_framework tandem EXPORT tandemTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY framework/include/tandem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES tools/tandem_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tandem)
 install(EXPORT tandemTargets NAMESPACE tandem:: DESTINATION ${TANDEM_CMAKE_DIR})
 configure_package_config_file(cmake/tandemConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/tandemConfig.cmake INSTALL_DESTINATION ${TANDEM_CMAKE_DIR})

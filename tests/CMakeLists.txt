@@ -62,6 +62,18 @@ add_test(NAME study_statistics
                  -p "test_*.py")
 set_tests_properties(study_statistics PROPERTIES TIMEOUT 120 LABELS study)
 
+# --- `tandem plot` (tools/tandem_plot.py) on logs of the shipped diagrams, headless (Agg), and
+# its MAT reader on v5 and v7.3 files; Debian's python3-matplotlib, -numpy, -scipy, -h5py. The
+# install test installs tandem into a temporary prefix to check bin/tandem finds share/tandem.
+add_test(NAME plot_tandem_plot
+         COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/plot
+                 -p "test_*.py")
+set(TANDEM_PLOT_TEST_ENVIRONMENT MPLBACKEND=Agg TANDEM_BINARY=$<TARGET_FILE:tandem>
+    TANDEM_CMAKE=${CMAKE_COMMAND} TANDEM_BUILD_DIR=${PROJECT_BINARY_DIR})
+set_tests_properties(plot_tandem_plot PROPERTIES TIMEOUT 120 LABELS plot
+  ENVIRONMENT "${TANDEM_PLOT_TEST_ENVIRONMENT}"
+  ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
+
 # --- the editor, as an editor uses it: yaml-language-server (npm, installed into tests/editor by
 # tools/install-dependencies.sh) driven over stdio with the schema of `tandem schema`.
 find_program(TANDEM_NODE node)

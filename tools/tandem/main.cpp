@@ -1,5 +1,5 @@
-// The `tandem` command line: run, check, graph and list block diagrams; document block types
-// and print the diagram schema for editors.
+// The `tandem` command line: run, check, graph and list block diagrams; document block types,
+// print the diagram schema for editors, plot logs.
 // Exit codes: 0 success, 2 bad input (diagram or arguments), 1 failure while running.
 
 #include <fmt/format.h>
@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "plot_command.hpp"
 #include "sweep_command.hpp"
 #include "tandem/block_catalog.hpp"
 #include "tandem/compiler.hpp"
@@ -238,6 +239,12 @@ int main(int argc, char** argv) {
   sweep_app->add_option("--merge", sweep_options.merge, "join these shard CSVs instead");
   sweep_app->add_option("--log-dir", sweep_options.log_dir,
                         "write each run's log (the diagram's log: signals) to DIR/<run name>.csv");
+  // `tandem plot` passes everything after it to tools/tandem_plot.py, --help included.
+  CLI::App* plot_app = app.add_subcommand(
+      "plot", "plot a log (CSV or MAT) with matplotlib; tandem plot --help for its options");
+  plot_app->prefix_command();
+  plot_app->set_help_flag();
+  plot_app->allow_extras();
   CLI::App* schema_command = app.add_subcommand(
       "schema", "print the JSON Schema of diagram files, for editors (YAML language servers)");
   // Block authors document and validate their own blocks with the built-in ones.
@@ -255,6 +262,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (*plot_app) return plot_command(plot_app->remaining());
     if (*run_command) return run(diagram, run_options);
     if (*sweep_app) return sweep_command(sweep_options);
     if (*check_command) return check(diagram);
