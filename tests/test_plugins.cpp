@@ -278,3 +278,49 @@ TEST(PluginCli, BlocksAndSchemaIncludeAPluginGivenWithPlugin) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+/// The error of running a diagram with a `faulty` block of the test plugin (settings `faulty`),
+/// under `solver`.
+std::string faulty_run(const std::string& faulty, const std::string& solver) {
+  const std::string path = tandem::testing::write_scratch_file(
+      "faulty.yaml", "duration: 0.01\nsolver: " + solver + "\nplugins: [" +
+                         plugin("faulty").string() +
+                         "]\nblocks:\n  c: {type: constant, value: 1}\n  f: {type: " + faulty +
+                         "}\nwires:\n  - c.y -> f.u\n");
+  try {
+    auto simulator =
+        std::make_unique<tandem::Simulator>(tandem::compile(tandem::load_diagram_file(path)),
+                                            tandem::SimulatorOptions{"", false, false});
+    simulator->run();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PluginWall, AnyExceptionFromABlockNamesTheBlockTheHookAndTheTime) {
+  const std::string rk4 = "{method: arkode-erk, order: 4}";
+  EXPECT_NE(faulty_run("faulty, fail_in: constructor, not_std: true", rk4)
+                .find("error: block 'f' (faulty): its constructor threw something that is not a "
+                      "std::exception"),
+            std::string::npos);
+  EXPECT_EQ(faulty_run("faulty, fail_in: output, at: 0.005", rk4),
+            "block 'f' (faulty) failed in output() at t = 0.005 s: failing on purpose in output");
+  EXPECT_EQ(faulty_run("faulty_update, at: 0.003", rk4),
+            "block 'f' (faulty_update) failed in update() at t = 0.003 s: update refused");
+  // Inside the solver's callback, under both solvers, also for a thrown int.
+  for (const std::string& solver : {rk4, std::string("{method: cvode-bdf}")}) {
+    const std::string error =
+        faulty_run("faulty, fail_in: derivatives, at: 0.002, not_std: true", solver);
+    EXPECT_EQ(error.rfind("block 'f' (faulty) failed in derivatives() at t = 0.002", 0), 0u)
+        << solver << ": " << error;
+    EXPECT_NE(error.find(" s: it threw something that is not a std::exception"), std::string::npos)
+        << error;
+  }
+}
+
+}  // namespace
+}  // namespace tandem
