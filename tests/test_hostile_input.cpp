@@ -86,9 +86,9 @@ TEST(HostileInput, AnAliasBombIsRefused) {
 }
 
 TEST(HostileInput, AnOversizedDocumentIsRefusedAtOnce) {
-  const std::string big = kBlock + "# " + std::string(5u << 20, 'x') + "\n";
+  const std::string big = kBlock + "# " + std::string(33u << 20, 'x') + "\n";
   EXPECT_EQ(load_error(big), "test.yaml: error: the file has " + std::to_string(big.size()) +
-                                 " bytes, more than the 4194304 a diagram or sweep may have");
+                                 " bytes, more than the 33554432 a diagram or sweep may have");
 }
 
 TEST(HostileInput, AGridOfTenToTheTenRunsIsRefusedBeforeItIsExpanded) {

@@ -7,6 +7,10 @@
 namespace tandem {
 
 int CompiledDiagram::find_block(const std::string& name) const {
+  if (block_index.size() == blocks.size()) {
+    const auto it = block_index.find(name);
+    return it == block_index.end() ? -1 : it->second;
+  }
   for (std::size_t b = 0; b < blocks.size(); ++b)
     if (blocks[b].name == name) return static_cast<int>(b);
   return -1;

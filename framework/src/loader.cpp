@@ -93,6 +93,8 @@ class Reader {
     collect([&] {
       if (!root["blocks"]) fail(root, "the diagram has no 'blocks:' section");
       spec.blocks = read_blocks(root["blocks"]);
+      for (std::size_t b = 0; b < spec.blocks.size(); ++b)
+        spec.block_index.emplace(spec.blocks[b].name, b);
     });
     collect([&] {
       if (root["wires"]) spec.wires = read_wires(root["wires"]);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "tandem/block.hpp"
@@ -60,6 +61,8 @@ struct CompiledDiagram {
 
   /// Index of block `name`, or -1.
   int find_block(const std::string& name) const;
+  /// Block name -> index into `blocks` (filled by the compiler; find_block uses it).
+  std::unordered_map<std::string, int> block_index;
 };
 
 }  // namespace tandem

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -104,6 +105,9 @@ struct DiagramSpec {
   SolverSpec solver;
   std::vector<DiagramParameter> parameters;
   std::vector<BlockSpec> blocks;
+  /// Block name -> index into `blocks`, filled by the loader (lookups fall back to a scan when
+  /// it does not match `blocks`, for specs built by hand).
+  std::unordered_map<std::string, std::size_t> block_index;
   std::vector<WireSpec> wires;
   LogSpec log;
   std::vector<MetricSpec> metrics;

@@ -41,7 +41,9 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       continue;
     }
     try {
-      values[key] = flat.scope->resolve(it->second, where);
+      // A copy of its own: assigning the document's node would merge the whole document's
+      // node memory into this block's parameters (quadratic in the number of blocks).
+      values[key] = YAML::Clone(flat.scope->resolve(it->second, where));
       locations[key] = where;
     } catch (const DiagramError& e) {
       errors.push_back(e);
@@ -86,6 +88,7 @@ void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiag
   for (const auto& block : flat.blocks) {
     try {
       out.blocks.push_back(build_block(block, registry));
+      out.block_index.emplace(out.blocks.back().name, static_cast<int>(out.blocks.size()) - 1);
     } catch (const DiagramError& e) {
       diagnostics.broken_blocks.insert(block.spec.name);
       if (block.trail.empty()) {

@@ -1,6 +1,8 @@
 // Pass 4: a width for every port, from the declared ones, along the wires and through the
 // blocks' own rules.
 
+#include <deque>
+
 #include "passes.hpp"
 
 namespace tandem::passes {
@@ -10,29 +12,50 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
   auto& blocks = diagram.blocks;
   const std::size_t n = blocks.size();
   std::vector<std::vector<int>> in(n), out(n);
+  // readers[b][o]: the (block, input) pairs that output o of block b drives.
+  std::vector<std::vector<std::vector<PortRef>>> readers(n);
   for (std::size_t b = 0; b < n; ++b) {
     for (const auto& port : blocks[b].block->inputs()) in[b].push_back(port.width);
     for (const auto& port : blocks[b].block->outputs()) out[b].push_back(port.width);
+    readers[b].resize(out[b].size());
   }
+  for (std::size_t b = 0; b < n; ++b)
+    for (std::size_t i = 0; i < in[b].size(); ++i) {
+      const PortRef d = connections.driver[b][i];
+      readers[d.block][d.port].push_back({static_cast<int>(b), static_cast<int>(i)});
+    }
   // A wire found inconsistent is reported once and then left out, so that the rest of the
   // diagram is still checked.
   std::vector<std::vector<bool>> mismatched(n);
   for (std::size_t b = 0; b < n; ++b) mismatched[b].assign(in[b].size(), false);
   std::vector<bool> refused(n, false);
-  auto check_wire = [&](std::size_t b, std::size_t i) {
-    if (mismatched[b][i]) return false;
+
+  // A worklist: a block is looked at again only when a width at one of its ports became known,
+  // so that the pass is linear in the wires (a chain declared in reverse is not one hop per
+  // sweep over the whole diagram).
+  std::deque<int> work;
+  std::vector<bool> queued(n, true);
+  for (std::size_t b = 0; b < n; ++b) work.push_back(static_cast<int>(b));
+  auto enqueue = [&](int b) {
+    if (!queued[b]) {
+      queued[b] = true;
+      work.push_back(b);
+    }
+  };
+  // Makes the two ends of wire (b, i) agree; the block at the other end is queued if it learnt
+  // a width.
+  auto settle_wire = [&](int b, int i) {
+    if (mismatched[b][i]) return;
     const PortRef d = connections.driver[b][i];
     int& driven = in[b][i];
     int& driving = out[d.block][d.port];
     if (driving != kInheritedWidth && driven == kInheritedWidth) {
       driven = driving;
-      return true;
-    }
-    if (driving == kInheritedWidth && driven != kInheritedWidth) {
+      enqueue(b);
+    } else if (driving == kInheritedWidth && driven != kInheritedWidth) {
       driving = driven;
-      return true;
-    }
-    if (driving != driven) {
+      enqueue(d.block);
+    } else if (driving != driven) {
       const WireSpec& wire = wires[connections.wire[b][i]];
       diagnostics.add(DiagramError(
           wire.location, "width mismatch: " + wire.from_block + "." + wire.from_port + " has " +
@@ -40,30 +63,29 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
                              wire.to_port + " expects " + std::to_string(driven)));
       mismatched[b][i] = true;
     }
-    return false;
   };
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t b = 0; b < n; ++b)
-      for (std::size_t i = 0; i < in[b].size(); ++i) changed |= check_wire(b, i);
-    for (std::size_t b = 0; b < n; ++b) {
-      if (refused[b]) continue;
-      const auto before_in = in[b];
-      const auto before_out = out[b];
-      if (!blocks[b].block->infer_widths(in[b], out[b])) {
-        std::string widths;
-        const auto& ports = blocks[b].block->inputs();
-        for (std::size_t i = 0; i < ports.size(); ++i)
-          widths += (i ? ", " : "") + ports[i].name + "=" +
-                    (in[b][i] == kInheritedWidth ? "?" : std::to_string(in[b][i]));
-        diagnostics.add(DiagramError(
-            blocks[b].location, "block '" + blocks[b].name + "' (" + blocks[b].type +
-                                    ") cannot take the widths of its inputs (" + widths + ")"));
-        refused[b] = true;
-        continue;
-      }
-      changed |= before_in != in[b] || before_out != out[b];
+  while (!work.empty()) {
+    const int b = work.front();
+    work.pop_front();
+    queued[b] = false;
+    if (refused[b]) continue;
+    for (std::size_t i = 0; i < in[b].size(); ++i) settle_wire(b, static_cast<int>(i));
+    if (!blocks[b].block->infer_widths(in[b], out[b])) {
+      std::string widths;
+      const auto& ports = blocks[b].block->inputs();
+      for (std::size_t i = 0; i < ports.size(); ++i)
+        widths += (i ? ", " : "") + ports[i].name + "=" +
+                  (in[b][i] == kInheritedWidth ? "?" : std::to_string(in[b][i]));
+      diagnostics.add(DiagramError(blocks[b].location,
+                                   "block '" + blocks[b].name + "' (" + blocks[b].type +
+                                       ") cannot take the widths of its inputs (" + widths + ")"));
+      refused[b] = true;
+      continue;
     }
+    // What the block's rule decided flows to both sides.
+    for (std::size_t i = 0; i < in[b].size(); ++i) settle_wire(b, static_cast<int>(i));
+    for (const auto& port_readers : readers[b])
+      for (const PortRef& reader : port_readers) settle_wire(reader.block, reader.port);
   }
   // An undetermined width after a mismatch follows from it.
   if (!diagnostics.errors.empty()) return;

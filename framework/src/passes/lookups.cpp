@@ -40,6 +40,10 @@ const ExposedPortSpec& exposed(const std::vector<ExposedPortSpec>& ports,
 
 const BlockSpec& local_block(const DiagramSpec& spec, const std::string& prefix,
                              const std::string& name, const SourceLocation& where) {
+  if (spec.block_index.size() == spec.blocks.size()) {
+    const auto it = spec.block_index.find(name);
+    if (it != spec.block_index.end()) return spec.blocks[it->second];
+  }
   std::vector<std::string> names;
   for (const auto& block : spec.blocks) {
     if (block.name == name) return block;

@@ -1,6 +1,7 @@
 // Pass 5: a rate for every block: declared, or inherited from its drivers.
 
 #include <cmath>
+#include <deque>
 #include <numeric>
 
 #include "passes.hpp"
@@ -62,32 +63,49 @@ void resolve_sample_times(const Connections& connections, CompiledDiagram& diagr
                          "block '" + block.name + "' has continuous states but is not continuous");
   }
   // Inherited blocks take the combined rate of their drivers: continuous if any driver is,
-  // else the gcd of the discrete periods, else constant. Iterate to a fixed point.
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t b = 0; b < n; ++b) {
-      if (blocks[b].block->sample_time().kind != SampleTime::Kind::kInherited) continue;
-      bool any = false, continuous = false;
-      std::int64_t ticks = 0;
-      for (const PortRef& d : connections.driver[b]) {
-        if (!known[d.block]) continue;
-        any = true;
-        const CompiledBlock& driver = blocks[d.block];
-        if (driver.rate == Rate::kContinuous) continuous = true;
-        if (driver.rate == Rate::kDiscrete) ticks = std::gcd(ticks, driver.period_ticks);
-      }
-      if (!any) continue;
-      const Rate rate = continuous  ? Rate::kContinuous
-                        : ticks > 0 ? Rate::kDiscrete
-                                    : Rate::kConstant;
-      const std::int64_t period = rate == Rate::kDiscrete ? ticks : 1;
-      CompiledBlock& block = blocks[b];
-      if (!known[b] || block.rate != rate || block.period_ticks != period) {
-        block.rate = rate;
-        block.period_ticks = period;
-        known[b] = true;
-        changed = true;
-      }
+  // else the gcd of the discrete periods, else constant. A worklist: a block is looked at
+  // again only when a driver's rate changed, so that the pass is linear in the wires.
+  std::vector<std::vector<int>> readers(n);
+  for (std::size_t b = 0; b < n; ++b)
+    for (const PortRef& d : connections.driver[b]) readers[d.block].push_back(static_cast<int>(b));
+  std::deque<int> work;
+  std::vector<bool> queued(n, false);
+  for (std::size_t b = 0; b < n; ++b)
+    if (known[b])
+      for (int reader : readers[b])
+        if (!queued[reader]) {
+          queued[reader] = true;
+          work.push_back(reader);
+        }
+  while (!work.empty()) {
+    const int b = work.front();
+    work.pop_front();
+    queued[b] = false;
+    if (blocks[b].block->sample_time().kind != SampleTime::Kind::kInherited) continue;
+    bool any = false, continuous = false;
+    std::int64_t ticks = 0;
+    for (const PortRef& d : connections.driver[b]) {
+      if (!known[d.block]) continue;
+      any = true;
+      const CompiledBlock& driver = blocks[d.block];
+      if (driver.rate == Rate::kContinuous) continuous = true;
+      if (driver.rate == Rate::kDiscrete) ticks = std::gcd(ticks, driver.period_ticks);
+    }
+    if (!any) continue;
+    const Rate rate = continuous  ? Rate::kContinuous
+                      : ticks > 0 ? Rate::kDiscrete
+                                  : Rate::kConstant;
+    const std::int64_t period = rate == Rate::kDiscrete ? ticks : 1;
+    CompiledBlock& block = blocks[b];
+    if (!known[b] || block.rate != rate || block.period_ticks != period) {
+      block.rate = rate;
+      block.period_ticks = period;
+      known[b] = true;
+      for (int reader : readers[b])
+        if (!queued[reader]) {
+          queued[reader] = true;
+          work.push_back(reader);
+        }
     }
   }
   for (std::size_t b = 0; b < n; ++b)
