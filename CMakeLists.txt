@@ -21,6 +21,11 @@ find_package(CLI11 REQUIRED)
 find_package(muparser REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+# cpp-httplib, the live scope's server. Debian's is built as a library (httplib.h declares,
+# libcpp-httplib.so defines), with the feature macros of its pkg-config file.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wno-restrict)
@@ -61,10 +66,42 @@ target_link_libraries(tandem_blocks_whole INTERFACE
 file(GLOB TANDEM_CLI_SOURCES CONFIGURE_DEPENDS tools/tandem/*.cpp)
 add_executable(tandem ${TANDEM_CLI_SOURCES})
 target_link_libraries(tandem PRIVATE tandem_blocks_whole CLI11::CLI11 spdlog::spdlog fmt::fmt
-                                     nlohmann_json::nlohmann_json)
+                                     nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)
 # Installed, bin/tandem finds the framework in ../lib (the build tree uses absolute paths).
 file(RELATIVE_PATH TANDEM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(tandem PROPERTIES INSTALL_RPATH "$ORIGIN/${TANDEM_BIN_TO_LIB}")
+
+# --- the live scope's page (`tandem run --scope`): tools/scope/scope.html and scope.js, and uPlot
+# (npm, pinned by tools/scope/package-lock.json, installed into tools/scope/node_modules by
+# tools/install-dependencies.sh), copied to share/tandem/scope beside bin/, in the build tree as
+# in the install prefix; bin/tandem serves them from ../share/tandem/scope.
+set(TANDEM_SCOPE_BUILD_DIR ${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/tandem/scope)
+set(TANDEM_UPLOT_DIST ${CMAKE_CURRENT_SOURCE_DIR}/tools/scope/node_modules/uplot/dist)
+set(TANDEM_SCOPE_FILES
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/scope/scope.html=scope.html
+    ${CMAKE_CURRENT_SOURCE_DIR}/tools/scope/scope.js=scope.js)
+if(EXISTS ${TANDEM_UPLOT_DIST}/uPlot.iife.min.js)
+  list(APPEND TANDEM_SCOPE_FILES ${TANDEM_UPLOT_DIST}/uPlot.iife.min.js=uplot.iife.min.js
+                                 ${TANDEM_UPLOT_DIST}/uPlot.min.css=uplot.min.css)
+else()
+  message(WARNING "uPlot is not in tools/scope/node_modules: `tandem run --scope` will refuse to "
+                  "start; run tools/install-dependencies.sh, then cmake again")
+endif()
+set(TANDEM_SCOPE_OUTPUTS)
+foreach(entry ${TANDEM_SCOPE_FILES})
+  string(REPLACE "=" ";" pair ${entry})
+  list(GET pair 0 source)
+  list(GET pair 1 name)
+  add_custom_command(OUTPUT ${TANDEM_SCOPE_BUILD_DIR}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${source} ${TANDEM_SCOPE_BUILD_DIR}/${name}
+                     DEPENDS ${source} COMMENT "scope page: ${name}")
+  list(APPEND TANDEM_SCOPE_OUTPUTS ${TANDEM_SCOPE_BUILD_DIR}/${name})
+endforeach()
+add_custom_target(tandem_scope_page DEPENDS ${TANDEM_SCOPE_OUTPUTS})
+add_dependencies(tandem tandem_scope_page)
+file(RELATIVE_PATH TANDEM_BIN_TO_SCOPE ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/tandem/scope)
+target_compile_definitions(tandem PRIVATE TANDEM_SCOPE_RELATIVE_TO_BIN="${TANDEM_BIN_TO_SCOPE}")
 
 # --- install: headers, the framework library, the command and the CMake package `tandem`, so
 # that a plugin project does find_package(tandem CONFIG) and links tandem::framework
@@ -74,6 +111,7 @@ install(TARGETS tandem_framework tandem EXPORT tandemTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY framework/include/tandem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${TANDEM_SCOPE_OUTPUTS} DESTINATION ${CMAKE_INSTALL_DATADIR}/tandem/scope)
 install(EXPORT tandemTargets NAMESPACE tandem:: DESTINATION ${TANDEM_CMAKE_DIR})
 configure_package_config_file(cmake/tandemConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/tandemConfig.cmake INSTALL_DESTINATION ${TANDEM_CMAKE_DIR})

@@ -74,3 +74,18 @@ if(TANDEM_NODE)
 else()
   message(WARNING "node not found: the language-server test (Editor.language_server) is not run")
 endif()
+
+# --- the live scope in a browser: `tandem run diagrams/figure8_wpra.yaml --realtime --scope 0`,
+# its page opened during the run in Debian's Chromium, driven by playwright-core (npm, installed
+# into tests/browser by tools/install-dependencies.sh); the screenshot goes to the build tree
+# (docs/figures/scope.png is made the same way, see scope_test.js).
+if(TANDEM_NODE AND EXISTS /usr/bin/chromium)
+  add_test(NAME Browser.scope
+           COMMAND ${TANDEM_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/scope_test.js
+                   $<TARGET_FILE:tandem> ${PROJECT_SOURCE_DIR}/diagrams/figure8_wpra.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/scope.png ${CMAKE_CURRENT_BINARY_DIR}/browser_scratch)
+  set_tests_properties(Browser.scope PROPERTIES TIMEOUT 120 LABELS browser)
+else()
+  message(WARNING "node or /usr/bin/chromium not found: the scope's browser test (Browser.scope) "
+                  "is not run")
+endif()

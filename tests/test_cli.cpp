@@ -90,6 +90,33 @@ TEST(Cli, RealtimeRunIsPacedToTheWallClockAndReportsItsPacing) {
   EXPECT_GE(std::stod(json.substr(at + 13)), 0.199) << json;
 }
 
+TEST(Cli, ScopeServesWhileTheRunGoesAndReportsWhatItSent) {
+  // No page opens: the run ends at once, with every sample drained and none dropped.
+  const Result r = tandem("run " + kExample +
+                          " --duration 3 --no-log --scope 0 --scope-signals x.y,v.y[0] "
+                          "--scope-window 2 --summary scope.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("scope: http://127.0.0.1:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("scope: 3001 samples"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("0 dropped"), std::string::npos) << r.out;
+  const auto summary = nlohmann::json::parse(
+      tandem::testing::read_file(tandem::testing::scratch_folder() / "scope.json"));
+  EXPECT_EQ(summary["scope"]["samples"], 3001) << summary.dump();
+  EXPECT_EQ(summary["scope"]["pages"], 0) << summary.dump();
+}
+
+TEST(Cli, BadScopeArgumentsExitWithTwo) {
+  const Result unknown = tandem("run " + kExample + " --scope 0 --scope-signals x.y,nope.y");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("--scope-signals: error:"), std::string::npos) << unknown.err;
+  const Result element = tandem("run " + kExample + " --scope 0 --scope-signals x.y[1]");
+  EXPECT_EQ(element.code, 2);
+  EXPECT_NE(element.err.find("has 1 element"), std::string::npos) << element.err;
+  EXPECT_EQ(tandem("run " + kExample + " --scope-signals x.y").code, 2);  // needs --scope
+  EXPECT_EQ(tandem("run " + kExample + " --scope 0 --scope-window 0").code, 2);
+  EXPECT_EQ(tandem("run " + kExample + " --scope 70000").code, 2);
+}
+
 TEST(Cli, MissingFileExitsWithTwo) {
   const Result r = tandem("run does_not_exist.yaml");
   EXPECT_EQ(r.code, 2);

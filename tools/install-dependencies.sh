@@ -5,10 +5,13 @@ set -euo pipefail
 
 packages=(cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libspdlog-dev
           libfmt-dev libcli11-dev libmuparser-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev graphviz
+          libcpp-httplib-dev chromium
           python3 python3-matplotlib python3-jsonschema python3-yaml python3-numpy python3-scipy
           python3-pandas python3-statsmodels)
 
-# Node.js and npm run the editor test (yaml-language-server); Debian's, unless a node is there.
+# libcpp-httplib-dev serves the live scope (`tandem run --scope`); chromium runs its browser test.
+# Node.js and npm run the editor and browser tests and install uPlot, the scope's plotting
+# library; Debian's, unless a node is there.
 command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
@@ -18,13 +21,19 @@ for package in "${packages[@]}"; do
   fi
 done
 install_npm_packages() {
-  # The npm packages of the editor test, pinned by tests/editor/package-lock.json.
-  local folder
-  folder="$(dirname "$0")/../tests/editor"
-  if [ ! -d "$folder/node_modules/yaml-language-server" ]; then
-    echo "installing npm packages into tests/editor"
-    (cd "$folder" && npm ci --no-audit --no-fund --loglevel=error)
-  fi
+  # The npm packages, each folder's pinned by its package-lock.json: uPlot for the scope's page
+  # (tools/scope; CMake copies it into the build), yaml-language-server for the editor test
+  # (tests/editor) and playwright-core for the browser test (tests/browser).
+  local root folder package
+  root="$(dirname "$0")/.."
+  for entry in tools/scope:uplot tests/editor:yaml-language-server tests/browser:playwright-core; do
+    folder="$root/${entry%%:*}"
+    package="${entry#*:}"
+    if [ ! -d "$folder/node_modules/$package" ]; then
+      echo "installing npm packages into ${entry%%:*}"
+      (cd "$folder" && npm ci --no-audit --no-fund --loglevel=error)
+    fi
+  done
 }
 
 if [ ${#missing[@]} -eq 0 ]; then

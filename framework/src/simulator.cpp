@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "tandem/csv_logger.hpp"
 #include "tandem/error.hpp"
+#include "tandem/scope_buffer.hpp"
 
 namespace tandem {
 
@@ -74,6 +76,20 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
     if (path.empty()) path = spec.name + ".csv";
     logger_ = std::make_unique<CsvLogger>(path, diagram_.logged);
   }
+  if (options_.scope) {
+    std::size_t width = 1;
+    for (const auto& signal : options_.scope_signals) {
+      if (signal.offset < 0 || signal.width < 1 ||
+          signal.offset + signal.width > diagram_.signal_size)
+        throw std::invalid_argument("scope signal '" + signal.name +
+                                    "' is not in the signal buffer");
+      width += static_cast<std::size_t>(signal.width);
+    }
+    if (width != options_.scope->frame_width())
+      throw std::invalid_argument("the scope buffer's frames have " +
+                                  std::to_string(options_.scope->frame_width()) +
+                                  " values, the scope signals need " + std::to_string(width));
+  }
 }
 
 Simulator::~Simulator() {
@@ -95,6 +111,17 @@ void Simulator::compute_outputs(bool first) {
                      (block.rate == Rate::kConstant && first);
     if (hit) block.block->output(contexts_[b]);
   }
+}
+
+void Simulator::push_scope_frame() {
+  options_.scope->push_with([this](double* frame) {
+    *frame++ = point_.time;
+    for (const auto& signal : options_.scope_signals) {
+      std::memcpy(frame, signals_.data() + signal.offset,
+                  static_cast<std::size_t>(signal.width) * sizeof(double));
+      frame += signal.width;
+    }
+  });
 }
 
 void Simulator::check_finite() const {
@@ -132,6 +159,7 @@ void Simulator::initialize() {
   compute_outputs(true);
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
+  if (options_.scope) push_scope_frame();
   held_inputs_changed();
   if (integrator_) integrator_->reset(0.0);
   initialized_ = true;
@@ -167,6 +195,7 @@ void Simulator::step() {
   compute_outputs(false);
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
+  if (options_.scope) push_scope_frame();
   if (options_.realtime) {
     const std::int64_t due =
         realtime_start_ns_ + static_cast<std::int64_t>(std::llround(point_.time * 1e9));

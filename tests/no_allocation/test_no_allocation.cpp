@@ -10,6 +10,7 @@
 
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
+#include "tandem/scope_buffer.hpp"
 #include "tandem/simulator.hpp"
 
 extern "C" {
@@ -152,8 +153,8 @@ TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
     options.log_file = (std::filesystem::temp_directory_path() /
                         (std::string("tandem_noalloc_figure8_") + condition + ".csv"))
                            .string();
-    Simulator sim(compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) +
-                                            "/diagrams/figure8_" + condition + ".yaml")),
+    Simulator sim(compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_" +
+                                            condition + ".yaml")),
                   options);
     sim.initialize();
     sim.step();
@@ -163,6 +164,48 @@ TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
     g_counting = false;
     EXPECT_EQ(g_allocations.load(), 0) << condition;
   }
+}
+
+/// The Figure 8 loop (WPRA) with a scope buffer of `capacity` frames attached to its logged
+/// signals and one element of a vector; the allocations while it steps 3000 times, and the
+/// frames the buffer took and dropped.
+struct ScopedRun {
+  long allocations = 0;
+  std::uint64_t pushed = 0, dropped = 0;
+};
+ScopedRun figure8_with_scope(std::size_t capacity) {
+  CompiledDiagram diagram =
+      compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_wpra.yaml"));
+  SimulatorOptions options;
+  options.write_log = false;
+  options.scope_signals = diagram.logged;
+  options.scope_signals.push_back(find_signal(diagram, "table.pose[1]", {}));
+  std::size_t width = 1;
+  for (const auto& signal : options.scope_signals) width += static_cast<std::size_t>(signal.width);
+  ScopeBuffer buffer(width, capacity);
+  options.scope = &buffer;
+  Simulator sim(std::move(diagram), options);
+  sim.initialize();
+  sim.step();
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 3000; ++i) sim.step();
+  g_counting = false;
+  return {g_allocations.load(), buffer.pushed(), buffer.dropped()};
+}
+
+TEST(NoAllocation, Figure8WithAScopeBufferDoesNotAllocate) {
+  const ScopedRun run = figure8_with_scope(8192);
+  EXPECT_EQ(run.allocations, 0);
+  EXPECT_EQ(run.pushed, 3002u);  // t = 0, the first step and the 3000 counted
+  EXPECT_EQ(run.dropped, 0u);
+}
+
+TEST(NoAllocation, Figure8WithAFullScopeBufferDropsWithoutAllocating) {
+  const ScopedRun run = figure8_with_scope(1000);
+  EXPECT_EQ(run.allocations, 0);
+  EXPECT_EQ(run.pushed, 1000u);
+  EXPECT_EQ(run.dropped, 2002u);
 }
 
 TEST(NoAllocation, TheCounterSeesAnAllocation) {

@@ -1,14 +1,21 @@
 // Step-loop speed of the simulator, against baselines measured in the same run:
 // - a hand-written RK4 loop of the same mass-spring-damper (the floor: no framework at all);
-// - CVODE restarted at every tick versus only when a held input changes (what a restart costs).
+// - CVODE restarted at every tick versus only when a held input changes (what a restart costs);
+// - the Figure 8 loop without and with the live scope's buffer (what `--scope` costs the loop).
 // Run: build/bin/tandem_bench   (items_per_second = base steps per second)
 
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <memory>
+#include <thread>
+#include <vector>
 
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
+#include "tandem/scope_buffer.hpp"
 #include "tandem/simulator.hpp"
 
 namespace {
@@ -96,36 +103,89 @@ void BM_MsdCvodeBdfHeldInputEvery10Ticks(benchmark::State& state) {
 }
 BENCHMARK(BM_MsdCvodeBdfHeldInputEvery10Ticks)->Unit(benchmark::kMillisecond);
 
+/// Who reads the live scope's buffer in a Figure 8 benchmark.
+enum class Scope {
+  kNone,       ///< no scope: the plain loop
+  kUndrained,  ///< a buffer as `tandem run --scope` makes it (16384 frames), nobody reading
+  kFull,       ///< a buffer of 64 frames, nobody reading: after 64 steps every push is a drop
+  kDrained,    ///< the 16384 frames drained by a thread as the scope server does (every 2 ms)
+};
+
 /// The paper's Figure 8 loop (WPRA), 10 s simulated: CVODE BDF (the default for the stiff
 /// plant; restarted at every tick because the controller's held outputs change every tick)
-/// against fixed-step RK4, which this sensor stiffness (1e6 N/m) still allows.
-void run_figure8(benchmark::State& state, const std::string& solver) {
-  tandem::DiagramSpec spec = tandem::load_diagram_file(std::string(TANDEM_SOURCE_DIR) +
-                                                       "/diagrams/figure8_wpra.yaml");
+/// against fixed-step RK4, which this sensor stiffness (1e6 N/m) still allows. With a scope,
+/// each step also copies the diagram's 11 `log:` signals (25 values) and t into the buffer.
+void run_figure8(benchmark::State& state, const std::string& solver, Scope scope = Scope::kNone) {
+  tandem::DiagramSpec spec =
+      tandem::load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_wpra.yaml");
   spec.solver = tandem::load_diagram_text("blocks: {}\nsolver: " + solver, "solver").solver;
-  tandem::SimulatorOptions options;
-  options.write_log = false;
   constexpr int kFigure8Steps = 10000;
+  double dropped = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    tandem::Simulator sim(tandem::compile(spec), options);
+    tandem::CompiledDiagram diagram = tandem::compile(spec);
+    tandem::SimulatorOptions options;
+    options.write_log = false;
+    std::unique_ptr<tandem::ScopeBuffer> buffer;
+    if (scope != Scope::kNone) {
+      std::size_t width = 1;
+      for (const auto& signal : diagram.logged) width += static_cast<std::size_t>(signal.width);
+      buffer = std::make_unique<tandem::ScopeBuffer>(width, scope == Scope::kFull ? 64 : 16384);
+      options.scope = buffer.get();
+      options.scope_signals = diagram.logged;
+    }
+    tandem::Simulator sim(std::move(diagram), options);
     sim.initialize();
+    std::atomic<bool> done{false};
+    std::thread drainer;
+    if (scope == Scope::kDrained)
+      drainer = std::thread([&] {
+        std::vector<double> frames(1024 * buffer->frame_width());
+        while (!done.load(std::memory_order_acquire)) {
+          while (buffer->pop(frames.data(), 1024) == 1024) {
+          }
+          benchmark::DoNotOptimize(frames.data());
+          std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+      });
     state.ResumeTiming();
     for (int i = 0; i < kFigure8Steps; ++i) sim.step();
     benchmark::DoNotOptimize(sim.signal("table.pose")(1));
+    state.PauseTiming();
+    done.store(true, std::memory_order_release);
+    if (drainer.joinable()) drainer.join();
+    if (buffer) dropped = static_cast<double>(buffer->dropped());
+    state.ResumeTiming();
   }
   state.SetItemsProcessed(state.iterations() * kFigure8Steps);
+  if (scope != Scope::kNone) state.counters["dropped"] = dropped;
 }
+
+const std::string kFigure8Rk4 = "{method: arkode-erk, order: 4, substeps: 1}";
 
 void BM_Figure8CvodeBdf(benchmark::State& state) {
   run_figure8(state, "{method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}");
 }
 BENCHMARK(BM_Figure8CvodeBdf)->Unit(benchmark::kMillisecond);
 
-void BM_Figure8ArkodeErk4(benchmark::State& state) {
-  run_figure8(state, "{method: arkode-erk, order: 4, substeps: 1}");
-}
+void BM_Figure8ArkodeErk4(benchmark::State& state) { run_figure8(state, kFigure8Rk4); }
 BENCHMARK(BM_Figure8ArkodeErk4)->Unit(benchmark::kMillisecond);
+
+/// The live scope's cost on the loop: compare each with BM_Figure8ArkodeErk4 of the same run.
+void BM_Figure8ArkodeErk4ScopeUndrained(benchmark::State& state) {
+  run_figure8(state, kFigure8Rk4, Scope::kUndrained);
+}
+BENCHMARK(BM_Figure8ArkodeErk4ScopeUndrained)->Unit(benchmark::kMillisecond);
+
+void BM_Figure8ArkodeErk4ScopeFull(benchmark::State& state) {
+  run_figure8(state, kFigure8Rk4, Scope::kFull);
+}
+BENCHMARK(BM_Figure8ArkodeErk4ScopeFull)->Unit(benchmark::kMillisecond);
+
+void BM_Figure8ArkodeErk4ScopeDrained(benchmark::State& state) {
+  run_figure8(state, kFigure8Rk4, Scope::kDrained);
+}
+BENCHMARK(BM_Figure8ArkodeErk4ScopeDrained)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,5 +1,5 @@
 // The `tandem` command line: run, check, graph and list block diagrams; document block types
-// and print the diagram schema for editors.
+// and print the diagram schema for editors; `run --scope` plots signals live in a browser.
 // Exit codes: 0 success, 2 bad input (diagram or arguments), 1 failure while running.
 
 #include <fmt/format.h>
@@ -7,10 +7,15 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <thread>
 
+#include "scope_server.hpp"
 #include "sweep_command.hpp"
 #include "tandem/block_catalog.hpp"
 #include "tandem/compiler.hpp"
@@ -18,6 +23,7 @@
 #include "tandem/graph_writer.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/plugin_loader.hpp"
+#include "tandem/scope_buffer.hpp"
 #include "tandem/simulator.hpp"
 #include "tandem/suggest.hpp"
 
@@ -94,7 +100,34 @@ struct RunOptions {
   std::string summary;
   bool realtime = false;
   bool no_log = false;
+  int scope_port = -1;  ///< -1: no scope; 0: any free port
+  std::vector<std::string> scope_signals;
+  double scope_window = 5.0;
+  bool scope_hold = false;
 };
+
+/// Frames the scope's buffer holds: 16 s at 1 kHz, enough for the drain thread to fall behind
+/// by a long pause (a run without --realtime that outpaces it drops frames, counted).
+constexpr std::size_t kScopeBufferFrames = 16384;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_interrupt(int) { g_interrupted = 1; }
+
+/// The scope's signals: those named by --scope-signals, or the diagram's `log:` signals.
+std::vector<tandem::LoggedSignal> scope_signals(const tandem::CompiledDiagram& diagram,
+                                                const std::vector<std::string>& names) {
+  const tandem::SourceLocation where{"--scope-signals", 0, 0};
+  if (names.empty()) {
+    if (diagram.logged.empty())
+      throw tandem::DiagramError(where,
+                                 "the diagram logs no signals; name the scope's with "
+                                 "--scope-signals block.port,block.port[i]");
+    return diagram.logged;
+  }
+  std::vector<tandem::LoggedSignal> signals;
+  for (const auto& name : names) signals.push_back(tandem::find_signal(diagram, name, where));
+  return signals;
+}
 
 int run(const DiagramOptions& options, const RunOptions& run_options) {
   tandem::DiagramSpec spec = load(options);
@@ -103,12 +136,35 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
   simulator_options.log_file = run_options.log;
   simulator_options.write_log = !run_options.no_log;
   simulator_options.realtime = run_options.realtime;
-  tandem::Simulator simulator(compile_with_warnings(spec), simulator_options);
+  tandem::CompiledDiagram compiled = compile_with_warnings(spec);
+
+  // The scope: the loop pushes into the buffer, the server drains it (both outlive the run).
+  std::unique_ptr<tandem::ScopeBuffer> scope_buffer;
+  std::unique_ptr<tandem_cli::ScopeServer> scope;
+  if (run_options.scope_port >= 0) {
+    tandem_cli::ScopeSettings settings;
+    settings.diagram = compiled.spec.name;
+    settings.signals = scope_signals(compiled, run_options.scope_signals);
+    settings.rate = compiled.spec.rate;
+    settings.window = run_options.scope_window;
+    settings.port = run_options.scope_port;
+    settings.asset_folder = tandem_cli::scope_asset_folder();
+    std::size_t width = 1;
+    for (const auto& signal : settings.signals) width += static_cast<std::size_t>(signal.width);
+    scope_buffer = std::make_unique<tandem::ScopeBuffer>(width, kScopeBufferFrames);
+    simulator_options.scope = scope_buffer.get();
+    simulator_options.scope_signals = settings.signals;
+    scope = std::make_unique<tandem_cli::ScopeServer>(*scope_buffer, settings);
+    fmt::print("scope: {}\n", scope->url());
+    std::fflush(stdout);  // a program that started tandem reads the URL while it runs
+  }
+  tandem::Simulator simulator(std::move(compiled), simulator_options);
 
   const auto start = std::chrono::steady_clock::now();
   simulator.run();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (scope) scope->finish();
   const double simulated = simulator.time();
   const double factor = wall > 0 ? simulated / wall : 0.0;
   const auto& diagram = simulator.diagram();
@@ -128,6 +184,12 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
         "latest wake-up {:.0f} us after its deadline\n",
         pacing.steps, pacing.overruns, 1e6 * pacing.max_lateness, 1e6 * pacing.max_compute,
         1e6 * pacing.max_wake_jitter);
+  }
+  if (scope) {
+    const auto statistics = scope->statistics();
+    fmt::print("scope: {} samples, {} sent to {} page(s) in {} batches, {} dropped (buffer full)\n",
+               statistics.frames, statistics.points, statistics.pages, statistics.batches,
+               statistics.dropped);
   }
   if (simulator.stopped_early())
     fmt::print("stopped by a block at t = {} s (before the duration of {} s)\n", simulated,
@@ -179,9 +241,24 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
       }
     }
     summary["metrics"] = std::move(metrics);
+    if (scope) {
+      const auto statistics = scope->statistics();
+      summary["scope"] = {{"samples", statistics.frames},
+                          {"sent", statistics.points},
+                          {"batches", statistics.batches},
+                          {"pages", statistics.pages},
+                          {"dropped", statistics.dropped}};
+    }
     std::ofstream out(run_options.summary);
     out << summary.dump(2) << "\n";
     if (!out) throw tandem::RuntimeFailure("cannot write summary '" + run_options.summary + "'");
+  }
+  if (scope && run_options.scope_hold) {
+    fmt::print("scope: {} stays open until Ctrl-C\n", scope->url());
+    std::fflush(stdout);
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    while (!g_interrupted) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   return 0;
 }
@@ -213,6 +290,28 @@ int main(int argc, char** argv) {
   run_command->add_flag("--no-log", run_options.no_log, "do not write the log");
   run_command->add_option("--summary", run_options.summary, "write a JSON summary to FILE");
   run_command->add_flag("--realtime", run_options.realtime, "pace major steps to the wall clock");
+  CLI::Option* scope_option =
+      run_command
+          ->add_option("--scope", run_options.scope_port,
+                       "plot signals live on http://127.0.0.1:PORT/ (0: any free port)")
+          ->expected(0, 1)
+          ->default_str("8765")
+          ->check(CLI::Range(0, 65535));
+  run_command
+      ->add_option("--scope-signals", run_options.scope_signals,
+                   "what the scope plots: block.port or block.port[i], comma-separated "
+                   "(default: the diagram's log: signals)")
+      ->delimiter(',')
+      ->needs(scope_option);
+  run_command
+      ->add_option("--scope-window", run_options.scope_window,
+                   "simulated seconds of history the scope shows")
+      ->check(CLI::PositiveNumber)
+      ->needs(scope_option);
+  run_command
+      ->add_flag("--scope-hold", run_options.scope_hold,
+                 "keep serving the scope after the run, until Ctrl-C")
+      ->needs(scope_option);
   CLI::App* check_command =
       app.add_subcommand("check", "check a diagram and print its execution order");
   add_diagram(check_command);

@@ -32,9 +32,10 @@ struct CompiledBlock {
   SourceLocation period_location;  ///< where `period:` was given (line 0 if it was not)
 };
 
-/// A signal named in the diagram's `log:` section, resolved to its slice of the signal buffer.
+/// A signal named in the diagram's `log:` section (or found by find_signal()), resolved to its
+/// slice of the signal buffer.
 struct LoggedSignal {
-  std::string name;  ///< block.port
+  std::string name;  ///< block.port, or block.port[i] for one element
   int offset = 0;
   int width = 1;
 };

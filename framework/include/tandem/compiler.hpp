@@ -16,4 +16,11 @@ namespace tandem {
 CompiledDiagram compile(const DiagramSpec& spec,
                         BlockRegistry& registry = BlockRegistry::instance());
 
+/// The slice of the signal buffer that `name` denotes in a compiled diagram: an output
+/// `block.port` as `log:` names it (through subsystems: `a.b.port`, or a subsystem's exposed
+/// output), or element i of it, `block.port[i]` (width 1). Throws DiagramError at `where` if
+/// there is no such output or element.
+LoggedSignal find_signal(const CompiledDiagram& diagram, const std::string& name,
+                         const SourceLocation& where);
+
 }  // namespace tandem

@@ -17,12 +17,19 @@
 namespace tandem {
 
 class CsvLogger;
+class ScopeBuffer;
 
 /// Options of one run that are not part of the diagram.
 struct SimulatorOptions {
   std::string log_file;   ///< overrides the diagram's log file when not empty
   bool write_log = true;  ///< false: ignore the diagram's `log:` section
   bool realtime = false;  ///< pace major steps to the wall clock
+  /// A live view of the run (the scope), not owned; it must outlive the run. When set, t = 0
+  /// and every major step push one frame into it: t, then the values of `scope_signals` in
+  /// order (so its frame width is 1 + their total width). A full buffer drops the frame and
+  /// counts it; the step never waits for the reader.
+  ScopeBuffer* scope = nullptr;
+  std::vector<LoggedSignal> scope_signals;  ///< what a scope frame holds (find_signal())
 };
 
 /// How well a run with SimulatorOptions::realtime kept to the wall clock (all in s). A step is
@@ -86,6 +93,7 @@ class Simulator final : public ContinuousSystem {
 
  private:
   void compute_outputs(bool major);
+  void push_scope_frame();
   void check_finite() const;
   bool held_inputs_changed();
 
