@@ -291,9 +291,10 @@ std::string faulty_run(const std::string& faulty, const std::string& solver) {
                          "]\nblocks:\n  c: {type: constant, value: 1}\n  f: {type: " + faulty +
                          "}\nwires:\n  - c.y -> f.u\n");
   try {
-    auto simulator =
-        std::make_unique<tandem::Simulator>(tandem::compile(tandem::load_diagram_file(path)),
-                                            tandem::SimulatorOptions{"", false, false});
+    tandem::SimulatorOptions options;
+    options.write_log = false;
+    auto simulator = std::make_unique<tandem::Simulator>(
+        tandem::compile(tandem::load_diagram_file(path)), options);
     simulator->run();
   } catch (const std::exception& e) {
     return e.what();

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 
 #include "tandem/csv_logger.hpp"
 #include "tandem/error.hpp"
 #include "tandem/parameter_declaration.hpp"
+#include "tandem/scope_buffer.hpp"
 
 namespace tandem {
 
@@ -76,6 +78,20 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
     if (path.empty()) path = spec.name + ".csv";
     logger_ = std::make_unique<CsvLogger>(path, diagram_.logged);
   }
+  if (options_.scope) {
+    std::size_t width = 1;
+    for (const auto& signal : options_.scope_signals) {
+      if (signal.offset < 0 || signal.width < 1 ||
+          signal.offset + signal.width > diagram_.signal_size)
+        throw std::invalid_argument("scope signal '" + signal.name +
+                                    "' is not in the signal buffer");
+      width += static_cast<std::size_t>(signal.width);
+    }
+    if (width != options_.scope->frame_width())
+      throw std::invalid_argument("the scope buffer's frames have " +
+                                  std::to_string(options_.scope->frame_width()) +
+                                  " values, the scope signals need " + std::to_string(width));
+  }
 }
 
 Simulator::~Simulator() {
@@ -116,6 +132,17 @@ void Simulator::compute_outputs(bool first) {
   } catch (...) {
     block_failed(current, "output");
   }
+}
+
+void Simulator::push_scope_frame() {
+  options_.scope->push_with([this](double* frame) {
+    *frame++ = point_.time;
+    for (const auto& signal : options_.scope_signals) {
+      std::memcpy(frame, signals_.data() + signal.offset,
+                  static_cast<std::size_t>(signal.width) * sizeof(double));
+      frame += signal.width;
+    }
+  });
 }
 
 void Simulator::check_finite() const {
@@ -161,6 +188,7 @@ void Simulator::initialize() {
   compute_outputs(true);
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
+  if (options_.scope) push_scope_frame();
   held_inputs_changed();
   if (integrator_) integrator_->reset(0.0);
   initialized_ = true;
@@ -206,6 +234,7 @@ void Simulator::step() {
   compute_outputs(false);
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
+  if (options_.scope) push_scope_frame();
   if (options_.realtime) {
     const std::int64_t due =
         realtime_start_ns_ + static_cast<std::int64_t>(std::llround(point_.time * 1e9));
