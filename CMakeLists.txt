@@ -21,6 +21,28 @@ find_package(CLI11 REQUIRED)
 find_package(muparser REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# libmatio writes MAT-file logs; 1.5.17 or newer appends to MAT 7.3 (HDF5) variables. Debian's
+# libmatio-dev has matio.pc; without pkg-config the library and header are searched for.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(MATIO QUIET IMPORTED_TARGET matio>=1.5.17)
+endif()
+add_library(tandem_matio INTERFACE)
+if(TARGET PkgConfig::MATIO)
+  target_link_libraries(tandem_matio INTERFACE PkgConfig::MATIO)
+  # Built with HDF5 (it writes MAT 7.3): the framework calls HDF5 once too (mat_logger.cpp).
+  if(MATIO_LIBRARIES MATCHES "hdf5")
+    target_compile_definitions(tandem_matio INTERFACE TANDEM_MATIO_HDF5=1)
+  endif()
+else()
+  find_library(TANDEM_MATIO_LIBRARY matio)
+  find_path(TANDEM_MATIO_INCLUDE_DIR matio.h)
+  if(NOT TANDEM_MATIO_LIBRARY OR NOT TANDEM_MATIO_INCLUDE_DIR)
+    message(FATAL_ERROR "libmatio (1.5.17 or newer) not found: install libmatio-dev")
+  endif()
+  target_link_libraries(tandem_matio INTERFACE ${TANDEM_MATIO_LIBRARY})
+  target_include_directories(tandem_matio INTERFACE ${TANDEM_MATIO_INCLUDE_DIR})
+endif()
 
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
 add_compile_options(-Wall -Wextra -Wno-restrict)
@@ -39,7 +61,7 @@ target_include_directories(tandem_framework PUBLIC
 target_compile_features(tandem_framework PUBLIC cxx_std_20)
 target_link_libraries(tandem_framework
   PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json muparser::muparser SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE nlohmann_json::nlohmann_json muparser::muparser tandem_matio SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared ${CMAKE_DL_LIBS})
 # Calls inside the library need not go through the PLT: nothing is meant to interpose them.
 target_compile_options(tandem_framework PRIVATE -fno-semantic-interposition)

@@ -4,7 +4,7 @@ include(GoogleTest)
 file(GLOB TANDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(tandem_tests ${TANDEM_TEST_SOURCES} harness.cpp)
 target_link_libraries(tandem_tests PRIVATE tandem_blocks_whole GTest::gtest_main
-                                           nlohmann_json::nlohmann_json)
+                                           nlohmann_json::nlohmann_json tandem_matio)
 target_compile_definitions(tandem_tests PRIVATE
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(tandem_tests tandem)
@@ -14,7 +14,8 @@ gtest_discover_tests(tandem_tests DISCOVERY_TIMEOUT 60)
 # and not built under the sanitizers, which replace malloc themselves.
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_executable(tandem_no_allocation_tests no_allocation/test_no_allocation.cpp)
-  target_link_libraries(tandem_no_allocation_tests PRIVATE tandem_blocks_whole GTest::gtest_main)
+  target_link_libraries(tandem_no_allocation_tests PRIVATE tandem_blocks_whole GTest::gtest_main
+                                                           tandem_matio)
   target_compile_definitions(tandem_no_allocation_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(tandem_no_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()
@@ -61,6 +62,14 @@ add_test(NAME study_statistics
          COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/study
                  -p "test_*.py")
 set_tests_properties(study_statistics PROPERTIES TIMEOUT 120 LABELS study)
+
+# --- MAT-file logs as Python reads them: a short Figure 8 run logged to .mat and .csv, the MAT
+# file loaded with h5py (7.3) or scipy.io.loadmat (5) and compared value for value (Debian's
+# python3-h5py, -numpy, -scipy). `ctest -L mat` runs it.
+add_test(NAME MatLog.python_reads_what_the_csv_holds
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mat/test_mat_log.py
+                 $<TARGET_FILE:tandem> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mat_scratch)
+set_tests_properties(MatLog.python_reads_what_the_csv_holds PROPERTIES TIMEOUT 120 LABELS mat)
 
 # --- the editor, as an editor uses it: yaml-language-server (npm, installed into tests/editor by
 # tools/install-dependencies.sh) driven over stdio with the schema of `tandem schema`.

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "tandem/csv_logger.hpp"
 #include "tandem/error.hpp"
+#include "tandem/log_writer.hpp"
 
 namespace tandem {
 
@@ -72,7 +72,7 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
   if (options_.write_log && !diagram_.logged.empty()) {
     std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
     if (path.empty()) path = spec.name + ".csv";
-    logger_ = std::make_unique<CsvLogger>(path, diagram_.logged);
+    logger_ = open_log_writer(path, diagram_, total_ticks_ + 1);
   }
 }
 

@@ -286,6 +286,9 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
   const std::vector<const SweepRun*> mine = shard_runs(sweep, options);
   // Each run's log has a file of its own, named the same whatever the jobs or shard.
   std::vector<std::string> logs(sweep.runs.size());
+  if (options.log_format != "csv" && options.log_format != "mat")
+    throw DiagramError({"--log-format " + options.log_format, 0, 0},
+                       "the log format is csv or mat");
   if (!options.log_dir.empty()) {
     std::error_code error;
     std::filesystem::create_directories(options.log_dir, error);
@@ -294,7 +297,8 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
                            "': " + error.message());
     const std::vector<std::string> names = sweep_log_names(sweep);
     for (std::size_t i = 0; i < sweep.runs.size(); ++i)
-      logs[i] = (std::filesystem::path(options.log_dir) / (names[i] + ".csv")).string();
+      logs[i] =
+          (std::filesystem::path(options.log_dir) / (names[i] + "." + options.log_format)).string();
   }
   std::vector<SweepResult> results(mine.size());
   std::atomic<std::size_t> next{0};

@@ -7,9 +7,11 @@
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
+#include "tandem/mat_logger.hpp"
 #include "tandem/simulator.hpp"
 
 extern "C" {
@@ -54,13 +56,26 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 namespace tandem {
 namespace {
 
+// A MAT log appends a full chunk of rows with libmatio, which allocates (HDF5 does): the loops
+// below step fewer rows than a chunk, so that what they count is the step loop itself.
+static_assert(kMatLogChunkRows > 3002, "a MAT chunk would be written while counting");
+
+/// True if `path` was written as the log its extension asks for: a MAT 7.3 file or CSV.
+bool log_is(const std::string& path, const std::string& extension) {
+  std::ifstream in(path, std::ios::binary);
+  std::string start(19, '\0');
+  in.read(start.data(), static_cast<std::streamsize>(start.size()));
+  return extension == ".mat" ? start == "MATLAB 7.3 MAT-file" : start.rfind("t,", 0) == 0;
+}
+
 /// Steps `yaml` for 2 s (after its first step, which may warm up lazily built solver data)
-/// and returns the number of allocations seen.
-long allocations_while_stepping(const std::string& yaml) {
+/// with its log in a file ending in `extension` (.csv or .mat) and returns the number of
+/// allocations seen.
+long allocations_while_stepping(const std::string& yaml, const std::string& extension = ".csv") {
   SimulatorOptions options;
   options.log_file = (std::filesystem::temp_directory_path() /
                       (std::string("tandem_noalloc_") +
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".csv"))
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name() + extension))
                          .string();
   Simulator sim(compile(load_diagram_text(yaml, "noalloc.yaml")), options);
   sim.initialize();
@@ -69,6 +84,8 @@ long allocations_while_stepping(const std::string& yaml) {
   g_counting = true;
   for (int i = 0; i < 2000; ++i) sim.step();
   g_counting = false;
+  sim.finish();
+  EXPECT_TRUE(log_is(options.log_file, extension));
   return g_allocations.load();
 }
 
@@ -145,15 +162,31 @@ TEST(NoAllocation, ArkodeErkStepLoopDoesNotAllocate) {
             0);
 }
 
+TEST(NoAllocation, CvodeBdfStepLoopWithMatLogDoesNotAllocate) {
+  EXPECT_EQ(
+      allocations_while_stepping(
+          std::string(kEveryKindOfBlock) + "solver: {method: cvode-bdf, rtol: 1.0e-8}\n", ".mat"),
+      0);
+}
+
+TEST(NoAllocation, ArkodeErkStepLoopWithMatLogDoesNotAllocate) {
+  EXPECT_EQ(allocations_while_stepping(std::string(kEveryKindOfBlock) +
+                                           "solver: {method: arkode-erk, order: 4, substeps: 2}\n",
+                                       ".mat"),
+            0);
+}
+
 TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
-  // The paper's controller with plants and simulated human, every role block included.
-  for (const char* condition : {"cra", "wpra", "dpra"}) {
+  // The paper's controller with plants and simulated human, every role block included; its
+  // log to CSV, and to MAT for WPRA.
+  for (const std::string condition : {"cra", "wpra", "dpra", "wpra.mat"}) {
+    const std::string extension = condition == "wpra.mat" ? ".mat" : ".csv";
     SimulatorOptions options;
     options.log_file = (std::filesystem::temp_directory_path() /
-                        (std::string("tandem_noalloc_figure8_") + condition + ".csv"))
+                        ("tandem_noalloc_figure8_" + condition.substr(0, 4) + extension))
                            .string();
-    Simulator sim(compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) +
-                                            "/diagrams/figure8_" + condition + ".yaml")),
+    Simulator sim(compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_" +
+                                            condition.substr(0, 4) + ".yaml")),
                   options);
     sim.initialize();
     sim.step();
@@ -162,6 +195,8 @@ TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
     for (int i = 0; i < 3000; ++i) sim.step();
     g_counting = false;
     EXPECT_EQ(g_allocations.load(), 0) << condition;
+    sim.finish();
+    EXPECT_TRUE(log_is(options.log_file, extension)) << condition;
   }
 }
 

@@ -209,7 +209,9 @@ int main(int argc, char** argv) {
   add_diagram(run_command);
   run_command->add_option("--duration", run_options.duration, "simulated time, s")
       ->check(CLI::NonNegativeNumber);
-  run_command->add_option("--log", run_options.log, "CSV file for the logged signals");
+  run_command->add_option("--log", run_options.log,
+                          "file for the logged signals: CSV, or a MATLAB MAT file if it ends "
+                          "in .mat");
   run_command->add_flag("--no-log", run_options.no_log, "do not write the log");
   run_command->add_option("--summary", run_options.summary, "write a JSON summary to FILE");
   run_command->add_flag("--realtime", run_options.realtime, "pace major steps to the wall clock");
@@ -236,8 +238,14 @@ int main(int argc, char** argv) {
   sweep_app->add_option("--shard", sweep_options.shard,
                         "run only the K-th of N slices, K/N (for job arrays)");
   sweep_app->add_option("--merge", sweep_options.merge, "join these shard CSVs instead");
-  sweep_app->add_option("--log-dir", sweep_options.log_dir,
-                        "write each run's log (the diagram's log: signals) to DIR/<run name>.csv");
+  CLI::Option* log_dir_option = sweep_app->add_option(
+      "--log-dir", sweep_options.log_dir,
+      "write each run's log (the diagram's log: signals) to DIR/<run name>.csv (or .mat)");
+  sweep_app
+      ->add_option("--log-format", sweep_options.log_format,
+                   "format of the --log-dir logs: csv (default) or mat (MATLAB MAT file)")
+      ->check(CLI::IsMember({"csv", "mat"}))
+      ->needs(log_dir_option);
   CLI::App* schema_command = app.add_subcommand(
       "schema", "print the JSON Schema of diagram files, for editors (YAML language servers)");
   // Block authors document and validate their own blocks with the built-in ones.

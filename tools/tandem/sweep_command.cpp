@@ -45,6 +45,7 @@ int sweep_command(const SweepCommandOptions& options) {
     run_options.shards = n;
   }
   run_options.log_dir = options.log_dir;
+  run_options.log_format = options.log_format;
   // Every run's overrides, compiled before anything runs: a misspelt name or a bad value is
   // bad input of the sweep file, not a failed run.
   const std::vector<tandem::DiagramError> errors = tandem::check_sweep(sweep, run_options);

@@ -12,6 +12,7 @@ struct SweepCommandOptions {
   std::string shard;               ///< "K/N", or "" for the whole sweep
   std::vector<std::string> merge;  ///< shard CSVs to merge instead of running
   std::string log_dir;             ///< each run's log to LOG_DIR/<run name>.csv, or "" for none
+  std::string log_format = "csv";  ///< "csv" or "mat": the logs' format (and extension)
 };
 
 /// Runs the sweep (or the merge); prints progress to stdout. Every run's overrides are checked

@@ -8,24 +8,26 @@
 #include <vector>
 
 #include "tandem/compiled_diagram.hpp"
+#include "tandem/log_writer.hpp"
 
 namespace tandem {
 
 /// A CSV file of logged signals.
-class CsvLogger {
+class CsvLogger final : public LogWriter {
  public:
   /// Opens `path` and writes the header. Throws RuntimeFailure if it cannot be opened.
   CsvLogger(const std::string& path, const std::vector<LoggedSignal>& signals);
-  ~CsvLogger();
+  ~CsvLogger() override;
   CsvLogger(const CsvLogger&) = delete;
   CsvLogger& operator=(const CsvLogger&) = delete;
 
   /// Appends one row at time t (s) from the signal buffer.
-  void write(double t, const double* signals);
+  void write(double t, const double* signals) override;
   /// Flushes and closes; safe to call twice. Returns false if the file could not be completed
   /// (disk full, I/O error).
-  bool close();
-  const std::string& path() const { return path_; }
+  bool close() override;
+  /// The file written.
+  const std::string& path() const override { return path_; }
 
  private:
   std::string path_;

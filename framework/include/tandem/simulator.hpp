@@ -2,7 +2,8 @@
 /// The simulator: runs a compiled diagram at its base rate. Each major step computes the
 /// outputs of the blocks whose rate hits, logs, runs discrete updates, then integrates the
 /// continuous states over the step with the chosen solver while discrete outputs are held.
-/// Nothing is allocated on the heap after construction.
+/// Nothing is allocated on the heap after construction, except by libmatio when a MAT log
+/// writes a full chunk of rows (once every kMatLogChunkRows steps).
 
 #include <cstdint>
 #include <memory>
@@ -16,11 +17,13 @@
 
 namespace tandem {
 
-class CsvLogger;
+class LogWriter;
 
 /// Options of one run that are not part of the diagram.
 struct SimulatorOptions {
-  std::string log_file;   ///< overrides the diagram's log file when not empty
+  /// Overrides the diagram's log file when not empty. A name ending in `.mat` is a MATLAB MAT
+  /// file (MatLogger), any other CSV (CsvLogger).
+  std::string log_file;
   bool write_log = true;  ///< false: ignore the diagram's `log:` section
   bool realtime = false;  ///< pace major steps to the wall clock
 };
@@ -36,7 +39,7 @@ struct PacingStatistics {
 };
 
 /// Runs one compiled diagram. Construction allocates everything; initialize() and step()
-/// do not allocate.
+/// do not allocate (but see MatLogger for a MAT log).
 class Simulator final : public ContinuousSystem {
  public:
   explicit Simulator(CompiledDiagram diagram, SimulatorOptions options = {});
@@ -104,7 +107,7 @@ class Simulator final : public ContinuousSystem {
   int nonfinite_block_ = -1;
   EvaluationPoint point_;
   std::unique_ptr<Integrator> integrator_;
-  std::unique_ptr<CsvLogger> logger_;
+  std::unique_ptr<LogWriter> logger_;
   std::int64_t tick_ = 0;
   std::int64_t total_ticks_ = 0;
   std::int64_t solver_resets_ = 0;

@@ -62,13 +62,13 @@ struct SweepResult {
 };
 
 /// Runs one run of the sweep (loads, overrides, compiles, simulates). The signals of the
-/// diagram's `log:` section go to `log_file`, as `tandem run --log` writes them; no log when it
-/// is empty. Failures are returned, not thrown.
+/// diagram's `log:` section go to `log_file`, as `tandem run --log` writes them (a MAT file if
+/// it ends in `.mat`, else CSV); no log when it is empty. Failures are returned, not thrown.
 SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run,
                             const std::string& log_file = "");
 
-/// The name of each run's log (indexed like `sweep.runs`, without `.csv`): SweepRun::name with
-/// every character outside [A-Za-z0-9_.-] replaced by '_', made unique (ignoring case) by
+/// The name of each run's log (indexed like `sweep.runs`, without `.csv` or `.mat`): SweepRun::name
+/// with every character outside [A-Za-z0-9_.-] replaced by '_', made unique (ignoring case) by
 /// suffixes _2, _3, ... on the later runs. The same whatever the shard.
 std::vector<std::string> sweep_log_names(const SweepSpec& sweep);
 
@@ -78,6 +78,8 @@ struct SweepOptions {
   int shard = 1;        ///< K of --shard K/N (1-based)
   int shards = 1;       ///< N
   std::string log_dir;  ///< each run's log goes to LOG_DIR/<name>.csv (created); "" = no logs
+  /// The logs' format: "csv" (LOG_DIR/<name>.csv) or "mat" (LOG_DIR/<name>.mat, MATLAB).
+  std::string log_format = "csv";
   /// Called after each run (from the thread that finished it, serialised by the runner).
   std::function<void(const SweepRun&, const SweepResult&, int done, int total)> on_done;
 };
