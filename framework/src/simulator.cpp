@@ -8,8 +8,8 @@
 #include <exception>
 #include <stdexcept>
 
-#include "tandem/csv_logger.hpp"
 #include "tandem/error.hpp"
+#include "tandem/log_writer.hpp"
 #include "tandem/parameter_declaration.hpp"
 #include "tandem/scope_buffer.hpp"
 
@@ -76,7 +76,7 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
   if (options_.write_log && !diagram_.logged.empty()) {
     std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
     if (path.empty()) path = spec.name + ".csv";
-    logger_ = std::make_unique<CsvLogger>(path, diagram_.logged);
+    logger_ = open_log_writer(path, diagram_, total_ticks_ + 1);
   }
   if (options_.scope) {
     std::size_t width = 1;
