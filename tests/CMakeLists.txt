@@ -111,3 +111,9 @@ else()
   message(WARNING "node or /usr/bin/chromium not found: the scope's browser test (Browser.scope) "
                   "is not run")
 endif()
+
+# --- faults: signals during a run, a full disk, two writers of one log (tests/faults).
+add_test(NAME Faults.signals_full_disk_and_locks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/test_faults.sh $<TARGET_FILE:tandem>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/faults_scratch)
+set_tests_properties(Faults.signals_full_disk_and_locks PROPERTIES TIMEOUT 120 LABELS faults)

@@ -322,6 +322,7 @@ TEST(MatLog, Version5KeepsTheRowsAndWritesThemAtClose) {
 
 TEST(MatLog, Version5MemoryIsBounded) {
   const std::string path = (testing::scratch_folder() / "bounded.mat").string();
+  fs::remove(path);  // a file of an earlier run of this test
   const std::vector<LoggedSignal> signals = {{"a.y", 0, 2}};  // 3 values a row, with t
   MatLoggerOptions options;
   options.version5 = true;

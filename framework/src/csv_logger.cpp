@@ -1,5 +1,6 @@
 #include "tandem/csv_logger.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 
@@ -8,14 +9,13 @@
 namespace tandem {
 
 namespace {
-constexpr std::size_t kMaxNumberChars = 32;  // shortest round-trip double needs at most 24
-}
+constexpr std::size_t kMaxNumberChars = 32;       // shortest round-trip double needs at most 24
+constexpr std::size_t kPendingBytes = 64 * 1024;  // rows kept before one write(2)
+}  // namespace
 
 CsvLogger::CsvLogger(const std::string& path, const std::vector<LoggedSignal>& signals)
     : path_(path), signals_(signals) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (file_ == nullptr)
-    throw RuntimeFailure("cannot open log file '" + path + "': " + std::strerror(errno));
+  file_ = std::make_unique<DurableFile>(path);
   std::string header = "t";
   std::size_t columns = 1;
   for (const auto& signal : signals_) {
@@ -26,8 +26,9 @@ CsvLogger::CsvLogger(const std::string& path, const std::vector<LoggedSignal>& s
     columns += static_cast<std::size_t>(signal.width);
   }
   header += "\n";
-  std::fwrite(header.data(), 1, header.size(), file_);
+  file_->write(header.data(), header.size());
   row_.resize(columns * (kMaxNumberChars + 1) + 1);
+  pending_.resize(std::max(kPendingBytes, row_.size()));
 }
 
 CsvLogger::~CsvLogger() { close(); }
@@ -43,17 +44,28 @@ void CsvLogger::write(double t, const double* signals) {
     }
   }
   *p++ = '\n';
-  if (std::fwrite(row_.data(), 1, static_cast<std::size_t>(p - row_.data()), file_) !=
-      static_cast<std::size_t>(p - row_.data()))
-    throw RuntimeFailure("cannot write log file '" + path_ + "'");
+  const auto size = static_cast<std::size_t>(p - row_.data());
+  // Only whole rows leave the buffer, so the file never ends inside a number.
+  if (pending_size_ + size > pending_.size()) {
+    file_->write(pending_.data(), pending_size_);
+    pending_size_ = 0;
+  }
+  std::memcpy(pending_.data() + pending_size_, row_.data(), size);
+  pending_size_ += size;
 }
 
 bool CsvLogger::close() {
-  if (file_ == nullptr) return true;
-  const bool flushed = std::fflush(file_) == 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  return flushed && closed;
+  if (!file_) return true;
+  bool ok = true;
+  try {
+    file_->write(pending_.data(), pending_size_);
+    pending_size_ = 0;
+    file_->commit();
+  } catch (const RuntimeFailure&) {
+    ok = false;
+  }
+  file_.reset();
+  return ok;
 }
 
 }  // namespace tandem

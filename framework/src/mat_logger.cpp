@@ -205,7 +205,7 @@ MatLogger::MatLogger(const std::string& path, const std::vector<LoggedSignal>& s
     width_ += signal.width;
   }
   // libmatio (HDF5) says little about why a file cannot be created; fopen does.
-  if (std::FILE* probe = std::fopen(path.c_str(), "wb")) {
+  if (std::FILE* probe = std::fopen(partial_path().c_str(), "wb")) {
     std::fclose(probe);
   } else {
     throw RuntimeFailure("cannot open log file '" + path + "': " + std::strerror(errno));
@@ -214,10 +214,10 @@ MatLogger::MatLogger(const std::string& path, const std::vector<LoggedSignal>& s
   const std::lock_guard<std::mutex> lock(matio_mutex());
   capture_matio_messages();
   matio_messages().clear();
-  if (!options_.version5) mat_ = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT73);
+  if (!options_.version5) mat_ = Mat_CreateVer(partial_path().c_str(), nullptr, MAT_FT_MAT73);
   if (mat_ == nullptr) {
     const std::string why = take_messages();
-    mat_ = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
+    mat_ = Mat_CreateVer(partial_path().c_str(), nullptr, MAT_FT_MAT5);
     if (mat_ == nullptr) {
       const std::string more = take_messages();
       throw RuntimeFailure("cannot create the MAT log '" + path + "'" +
@@ -282,7 +282,7 @@ MatLogger::MatLogger(const std::string& path, const std::vector<LoggedSignal>& s
     matvars_.clear();
     Mat_Close(mat_);
     mat_ = nullptr;
-    std::remove(path.c_str());  // not a log: no half-written file left behind
+    std::remove(partial_path().c_str());  // not a log: no half-written file left behind
     throw;
   }
 }
@@ -418,6 +418,8 @@ bool MatLogger::close() {
   matvars_.clear();
   if (Mat_Close(mat_) != MATIO_E_NO_ERROR) ok = false;
   mat_ = nullptr;
+  // Like every file tandem writes, the log takes its name only when complete (durable_file.hpp).
+  if (std::rename(partial_path().c_str(), path_.c_str()) != 0) ok = false;
   matio_messages().clear();
   failed_ = !ok;
   return ok;

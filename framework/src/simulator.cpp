@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "tandem/error.hpp"
+#include "tandem/interruption.hpp"
 #include "tandem/log_writer.hpp"
 #include "tandem/parameter_declaration.hpp"
 #include "tandem/scope_buffer.hpp"
@@ -254,7 +255,14 @@ void Simulator::step() {
 
 void Simulator::run() {
   if (!initialized_) initialize();
-  while (tick_ < total_ticks_ && !point_.stop_requested) step();
+  // A SIGINT or SIGTERM (interruption.hpp) ends the run at the end of the current step.
+  while (tick_ < total_ticks_ && !point_.stop_requested) {
+    if (interruption_signal() != 0) {
+      interrupted_ = true;
+      break;
+    }
+    step();
+  }
   finish();
 }
 

@@ -24,7 +24,9 @@
 #include "tandem/block_catalog.hpp"
 #include "tandem/compiler.hpp"
 #include "tandem/diagram_schema.hpp"
+#include "tandem/durable_file.hpp"
 #include "tandem/graph_writer.hpp"
+#include "tandem/interruption.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/plugin_loader.hpp"
 #include "tandem/scope_buffer.hpp"
@@ -91,9 +93,7 @@ int graph(const DiagramOptions& options, const std::string& output) {
   if (output.empty()) {
     std::cout << dot;
   } else {
-    std::ofstream out(output);
-    out << dot;
-    if (!out) throw tandem::RuntimeFailure("cannot write '" + output + "'");
+    tandem::write_file_durably(output, dot);
   }
   return 0;
 }
@@ -114,9 +114,6 @@ struct RunOptions {
 /// Frames the scope's buffer holds: 16 s at 1 kHz, enough for the drain thread to fall behind
 /// by a long pause (a run without --realtime that outpaces it drops frames, counted).
 constexpr std::size_t kScopeBufferFrames = 16384;
-
-volatile std::sig_atomic_t g_interrupted = 0;
-void on_interrupt(int) { g_interrupted = 1; }
 
 /// The scope's signals: those named by --scope-signals, or the diagram's `log:` signals.
 std::vector<tandem::LoggedSignal> scope_signals(const tandem::CompiledDiagram& diagram,
@@ -271,16 +268,30 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
                           {"pages", statistics.pages},
                           {"dropped", statistics.dropped}};
     }
-    std::ofstream out(run_options.summary);
-    out << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    if (!out) throw tandem::RuntimeFailure("cannot write summary '" + run_options.summary + "'");
+    if (simulator.interrupted())
+      summary["interrupted"] = tandem::interruption_signal() == SIGTERM ? "SIGTERM" : "SIGINT";
+    tandem::write_file_durably(
+        run_options.summary,
+        summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  }
+  if (simulator.interrupted()) {
+    const int signal = tandem::interruption_signal();
+    std::string kept;
+    if (!diagram.logged.empty() && !run_options.no_log) {
+      const std::string path = !run_options.log.empty() ? run_options.log : diagram.spec.log.file;
+      kept = fmt::format("; the log {} keeps its {} whole rows",
+                         path.empty() ? diagram.spec.name + ".csv" : path, simulator.tick() + 1);
+    }
+    fmt::print(stderr, "tandem: interrupted by {} at t = {} s{}{}\n",
+               signal == SIGTERM ? "SIGTERM" : "SIGINT", simulated, kept,
+               run_options.summary.empty() ? "" : "; summary " + run_options.summary);
+    return tandem::interruption_exit_code(signal);
   }
   if (scope && run_options.scope_hold) {
     fmt::print("scope: {} stays open until Ctrl-C\n", scope->url());
     std::fflush(stdout);
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
-    while (!g_interrupted) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    while (tandem::interruption_signal() == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   return 0;
 }
@@ -288,6 +299,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tandem::install_interruption_handlers();
   CLI::App app{"tandem: block diagrams from YAML, compiled and run at a fixed base rate"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tandem 0.1.0");

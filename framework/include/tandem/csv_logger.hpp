@@ -1,13 +1,16 @@
 #pragma once
 /// Writes logged signals to CSV as the run goes: header `t`, then `block.port` (width 1) or
 /// `block.port[i]`. Numbers are printed in their shortest round-trip form, so the same run
-/// gives the same bytes. Rows are formatted into a preallocated buffer (no allocation per row).
+/// gives the same bytes. Rows are formatted into a preallocated buffer (no allocation per row)
+/// and reach the file only whole, through a DurableFile: an interrupted or killed run leaves
+/// no torn row, and the file takes its name only when closed.
 
-#include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "tandem/compiled_diagram.hpp"
+#include "tandem/durable_file.hpp"
 #include "tandem/log_writer.hpp"
 
 namespace tandem {
@@ -33,7 +36,9 @@ class CsvLogger final : public LogWriter {
   std::string path_;
   std::vector<LoggedSignal> signals_;
   std::vector<char> row_;
-  std::FILE* file_ = nullptr;
+  std::vector<char> pending_;  ///< whole rows not yet written (preallocated)
+  std::size_t pending_size_ = 0;
+  std::unique_ptr<DurableFile> file_;
 };
 
 }  // namespace tandem

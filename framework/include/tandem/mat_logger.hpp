@@ -72,6 +72,8 @@ class MatLogger final : public LogWriter {
   bool close() override;
   /// The file written.
   const std::string& path() const override { return path_; }
+  /// Where the file is written until it is closed (then renamed to path()).
+  std::string partial_path() const { return path_ + ".partial"; }
   /// 73 or 5: the MAT file version being written.
   int version() const { return version_; }
   /// The variables of the signals, as mat_variable_names() gives them.

@@ -84,6 +84,8 @@ class Simulator final : public ContinuousSystem {
   const PacingStatistics& pacing() const { return pacing_; }
   /// True if a block asked to end the run before its duration.
   bool stopped_early() const { return point_.stop_requested; }
+  /// Whether run() ended early because the process was asked to stop (interruption.hpp).
+  bool interrupted() const { return interrupted_; }
   /// The results blocks report (Block::report), collected now. A name reported by two blocks
   /// is prefixed with each block's name.
   Report report() const;
@@ -118,6 +120,7 @@ class Simulator final : public ContinuousSystem {
   std::vector<int> stateful_;                     ///< blocks with continuous states
   std::vector<std::pair<int, int>> held_ranges_;  ///< (offset, width) of discrete outputs
   int nonfinite_block_ = -1;
+  bool interrupted_ = false;
   /// A block whose code threw inside the solver's callback, and what it threw (rethrown once
   /// the solver has returned).
   int throwing_block_ = -1;
