@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tandem/error.hpp"
@@ -33,18 +34,18 @@ std::string read_whole(const fs::path& path) {
   return text.str();
 }
 
-/// A JSON string literal (the names are block.port[i]; quotes and backslashes escaped anyway).
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += fmt::format("\\u{:04x}", static_cast<int>(c));
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
+/// One Server-Sent Event `event: NAME` whose data is `data` as JSON.
+std::string sse_event(const char* name, const nlohmann::json& data) {
+  return std::string("event: ") + name +
+         "\ndata: " + data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n\n";
+}
+
+/// `value` to 7 significant digits: what a chart can show, and a short number in the event.
+double chart_precision(double value) {
+  if (!std::isfinite(value) || value == 0.0) return value;
+  const double scale =
+      std::pow(10.0, 6 - static_cast<int>(std::floor(std::log10(std::abs(value)))));
+  return std::round(value * scale) / scale;
 }
 
 }  // namespace
@@ -165,15 +166,15 @@ ScopeServer::ScopeServer(tandem::ScopeBuffer& buffer, ScopeSettings settings)
 ScopeServer::~ScopeServer() { stop(); }
 
 std::string ScopeServer::config_event() const {
-  std::string signals;
+  nlohmann::json signals = nlohmann::json::array();
   for (const auto& signal : settings_.signals)
-    signals += fmt::format("{}{{\"name\":{},\"width\":{}}}", signals.empty() ? "" : ",",
-                           json_string(signal.name), signal.width);
-  return fmt::format(
-      "event: config\ndata: {{\"diagram\":{},\"signals\":[{}],\"window\":{},\"rate\":{},"
-      "\"decimation\":{},\"updates_per_second\":{}}}\n\n",
-      json_string(settings_.diagram), signals, settings_.window, settings_.rate, decimation_,
-      settings_.updates_per_second);
+    signals.push_back({{"name", signal.name}, {"width", signal.width}});
+  return sse_event("config", {{"diagram", settings_.diagram},
+                              {"signals", std::move(signals)},
+                              {"window", settings_.window},
+                              {"rate", settings_.rate},
+                              {"decimation", decimation_},
+                              {"updates_per_second", settings_.updates_per_second}});
 }
 
 void ScopeServer::drain_loop() {
@@ -237,24 +238,23 @@ void ScopeServer::publish(bool last) {
   const std::uint64_t dropped = buffer_.dropped();
   std::vector<Batch> out;
   if (frames > 0) {
-    std::string text = "event: batch\ndata: {\"t\":[";
-    auto append = std::back_inserter(text);
-    for (std::size_t f = 0; f < frames; ++f)
-      fmt::format_to(append, "{}{}", f ? "," : "", pending_[f * frame_width_]);
-    text += "],\"v\":[";
+    nlohmann::json times = nlohmann::json::array();
+    for (std::size_t f = 0; f < frames; ++f) times.push_back(pending_[f * frame_width_]);
+    nlohmann::json values = nlohmann::json::array();
     for (std::size_t column = 1; column < frame_width_; ++column) {
-      text += column > 1 ? ",[" : "[";
+      nlohmann::json series = nlohmann::json::array();
       for (std::size_t f = 0; f < frames; ++f)
-        fmt::format_to(append, "{}{:.7g}", f ? "," : "", pending_[f * frame_width_ + column]);
-      text += "]";
+        series.push_back(chart_precision(pending_[f * frame_width_ + column]));
+      values.push_back(std::move(series));
     }
-    fmt::format_to(append, "],\"dropped\":{}}}\n\n", dropped);
-    out.push_back({0, pending_[(frames - 1) * frame_width_], std::move(text)});
+    out.push_back(
+        {0, pending_[(frames - 1) * frame_width_],
+         sse_event("batch",
+                   {{"t", std::move(times)}, {"v", std::move(values)}, {"dropped", dropped}})});
   }
   if (last)
-    out.push_back({0, last_frame_[0],
-                   fmt::format("event: end\ndata: {{\"t\":{},\"dropped\":{}}}\n\n", last_frame_[0],
-                               dropped)});
+    out.push_back(
+        {0, last_frame_[0], sse_event("end", {{"t", last_frame_[0]}, {"dropped", dropped}})});
   pending_.clear();
   std::lock_guard lock(mutex_);
   for (auto& batch : out) {
