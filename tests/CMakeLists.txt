@@ -117,3 +117,9 @@ add_test(NAME Faults.signals_full_disk_and_locks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/test_faults.sh $<TARGET_FILE:tandem>
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/faults_scratch)
 set_tests_properties(Faults.signals_full_disk_and_locks PROPERTIES TIMEOUT 120 LABELS faults)
+# --- sweeps: SIGKILL and --resume, SIGINT/SIGTERM, /dev/full, --merge checks, --isolate.
+add_test(NAME Faults.sweep_kill_resume_merge_isolate
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/faults/test_sweep_faults.sh $<TARGET_FILE:tandem>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_faults_scratch
+                 $<TARGET_FILE:tandem_test_plugin_faulty>)
+set_tests_properties(Faults.sweep_kill_resume_merge_isolate PROPERTIES TIMEOUT 300 LABELS faults)

@@ -86,6 +86,61 @@ TEST(Sweep, SameRowsWhateverTheJobCountOrSharding) {
   EXPECT_NE(one.find("run,name,seed,status,error,simulated_time,k,c\n"), std::string::npos) << one;
 }
 
+TEST(Sweep, ResumeKeepsTheWholeRowsOfAPartialFileAndRunsOnlyTheOthers) {
+  const SweepSpec sweep = load_sweep(grid_sweep());
+  const std::string reference = testing::read_file(run(sweep, 2, 1, 1, "reference.csv"));
+  // What a sweep killed after three rows (out of order, the last one cut short) leaves.
+  std::istringstream lines(reference);
+  std::vector<std::string> row;
+  for (std::string line; std::getline(lines, line);) row.push_back(line + "\n");
+  const std::string out = (testing::scratch_folder() / "resumed.csv").string();
+  {
+    std::ofstream partial(out + ".partial", std::ios::binary);
+    partial << row[0] << row[3] << row[1] << row[5].substr(0, 7);
+  }
+  SweepOptions options;
+  options.jobs = 2;
+  options.resume = true;
+  int runs = 0;
+  options.on_done = [&](const SweepRun&, const SweepResult&, int, int) { ++runs; };
+  SweepOutcome outcome;
+  EXPECT_EQ(run_sweep(sweep, options, out, &outcome), 0);
+  EXPECT_EQ(outcome.kept, 2);
+  EXPECT_EQ(runs, 4);
+  EXPECT_EQ(testing::read_file(out), reference);
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+TEST(Sweep, MergeNamesTheMissingRunsAndTheRowsCutShort) {
+  const SweepSpec sweep = load_sweep(grid_sweep());
+  const std::string a = run(sweep, 1, 1, 3, "m1.csv");
+  const std::string b = run(sweep, 1, 2, 3, "m2.csv");
+  const std::string c = run(sweep, 1, 3, 3, "m3.csv");
+  EXPECT_EQ(testing::read_file(a).rfind("# tandem sweep ", 0), 0u);
+  const std::string merged = (testing::scratch_folder() / "m.csv").string();
+  fs::remove(merged);
+  try {
+    merge_sweep_csv({a, c}, merged);
+    ADD_FAILURE() << "merged without shard 2";
+  } catch (const DiagramError& e) {
+    EXPECT_NE(std::string(e.what()).find("run 1 is missing (shard 2/3)"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("run 4 is missing (shard 2/3)"), std::string::npos);
+  }
+  const std::string text = testing::read_file(b);
+  const std::string cut = testing::write_scratch_file("cut.csv", text.substr(0, text.size() - 5));
+  try {
+    merge_sweep_csv({a, cut, c}, merged);
+    ADD_FAILURE() << "merged a cut shard";
+  } catch (const DiagramError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.csv:4:1: error: a row cut short"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(merged));
+  merge_sweep_csv({c, b, a}, merged);
+  EXPECT_EQ(testing::read_file(merged), testing::read_file(run(sweep, 1, 1, 1, "whole.csv")));
+}
+
 TEST(Sweep, AFailedRunIsRecordedAndTheSweepGoesOn) {
   const std::string path = testing::write_scratch_file("runs.yaml", "diagram: " + kMsd + R"(
 runs:

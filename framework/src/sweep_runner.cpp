@@ -1,11 +1,19 @@
 // Running a sweep: runs on worker threads, rows written in run order, shards, merging.
 
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -13,6 +21,8 @@
 #include <thread>
 
 #include "tandem/compiler.hpp"
+#include "tandem/durable_file.hpp"
+#include "tandem/interruption.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/simulator.hpp"
 #include "tandem/sweep.hpp"
@@ -269,7 +279,14 @@ SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run,
     simulator.run();
     result.metrics = simulator.report();
     result.simulated_time = simulator.time();
-    result.ok = true;
+    if (simulator.interrupted()) {
+      result.interrupted = true;
+      result.error = "interrupted by " +
+                     std::string(interruption_signal() == SIGTERM ? "SIGTERM" : "SIGINT") +
+                     " at t = " + number_text(simulator.time()) + " s";
+    } else {
+      result.ok = true;
+    }
   } catch (const std::exception& e) {
     result.error = e.what();
   } catch (...) {
@@ -280,12 +297,278 @@ SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run,
   return result;
 }
 
-int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::string& out) {
+namespace {
+
+std::uint64_t fnv1a(const std::string& bytes) {
+  std::uint64_t hash = 0xcbf29ce484222325ull;
+  for (unsigned char ch : bytes) hash = (hash ^ ch) * 0x100000001b3ull;
+  return hash;
+}
+
+/// One CSV record of a text: its bytes [begin, end) with the line break, its first line (1-based)
+/// and its fields (unquoted).
+struct CsvRecord {
+  std::size_t begin = 0, end = 0;
+  int line = 1;
+  std::vector<std::string> fields;
+};
+
+/// The whole records of `text` (quoted fields may hold line breaks). A last record without its
+/// line break (cut short) is left out; `whole` is where the last whole record ends.
+std::vector<CsvRecord> csv_records(const std::string& text, std::size_t& whole) {
+  std::vector<CsvRecord> records;
+  CsvRecord record;
+  std::string field;
+  bool quoted = false;
+  int line = 1;
+  whole = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (ch == '"') {
+        quoted = false;
+      } else {
+        if (ch == '\n') ++line;
+        field += ch;
+      }
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      record.fields.push_back(std::move(field));
+      field.clear();
+    } else if (ch == '\n') {
+      record.fields.push_back(std::move(field));
+      field.clear();
+      record.end = i + 1;
+      records.push_back(std::move(record));
+      record = CsvRecord{};
+      record.begin = i + 1;
+      record.line = ++line;
+      whole = i + 1;
+    } else {
+      field += ch;
+    }
+  }
+  return records;
+}
+
+/// The columns of a sweep's CSV: its overrides (from the sweep file) and metrics (from the base
+/// diagram), the same for every shard.
+struct Columns {
+  std::vector<std::string> overrides;
+  std::vector<std::string> metrics;
+};
+
+std::string header_text(const SweepSpec& sweep, const Columns& columns) {
+  std::string csv = "run,name";
+  for (const auto& label : sweep.label_columns) csv += "," + label;
+  csv += ",seed,status,error,simulated_time";
+  for (const auto& name : columns.overrides) csv += "," + csv_field(name);
+  for (const auto& name : columns.metrics) csv += "," + csv_field(name);
+  return csv + "\n";
+}
+
+std::string row_text(const SweepSpec& sweep, const Columns& columns, const SweepRun& run,
+                     const SweepResult& result) {
+  std::string csv = std::to_string(run.index) + "," + csv_field(run.name);
+  for (const auto& label : sweep.label_columns) {
+    const auto it = run.labels.find(label);
+    csv += "," + csv_field(it == run.labels.end() ? "" : it->second);
+  }
+  csv += "," + std::to_string(run.seed) + "," +
+         (result.ok            ? "ok"
+          : result.interrupted ? "interrupted"
+                               : "failed") +
+         "," + csv_field(result.error) + "," +
+         (result.ok ? number_text(result.simulated_time) : "");
+  for (const auto& name : columns.overrides) {
+    const auto it = std::find_if(run.overrides.begin(), run.overrides.end(),
+                                 [&](const auto& o) { return o.first == name; });
+    csv += "," + csv_field(it == run.overrides.end() ? "" : it->second);
+  }
+  std::vector<double> values;
+  for (const auto& entry : result.metrics)
+    values.insert(values.end(), entry.values.begin(), entry.values.end());
+  for (std::size_t m = 0; m < columns.metrics.size(); ++m)
+    csv += "," + (result.ok && m < values.size() ? number_text(values[m]) : std::string());
+  return csv + "\n";
+}
+
+// --- isolated runs: a child process per run, its result back through a pipe ---
+
+void put_text(std::string& out, const std::string& text) {
+  out += std::to_string(text.size()) + ":" + text;
+}
+
+bool get_text(const std::string& in, std::size_t& at, std::string& text) {
+  const auto colon = in.find(':', at);
+  if (colon == std::string::npos) return false;
+  std::size_t size = 0;
+  const auto [end, error] = std::from_chars(in.data() + at, in.data() + colon, size);
+  if (error != std::errc() || end != in.data() + colon || colon + 1 + size > in.size())
+    return false;
+  text = in.substr(colon + 1, size);
+  at = colon + 1 + size;
+  return true;
+}
+
+bool get_number(const std::string& in, std::size_t& at, double& value) {
+  std::string text;
+  if (!get_text(in, at, text)) return false;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return error == std::errc() && end == text.data() + text.size();
+}
+
+std::string serialized(const SweepResult& result) {
+  std::string out;
+  put_text(out, result.ok ? "ok" : result.interrupted ? "interrupted" : "failed");
+  put_text(out, result.error);
+  put_text(out, number_text(result.simulated_time));
+  put_text(out, std::to_string(result.metrics.size()));
+  for (const auto& entry : result.metrics) {
+    put_text(out, entry.name);
+    put_text(out, std::to_string(entry.values.size()));
+    for (double value : entry.values) put_text(out, number_text(value));
+  }
+  return out;
+}
+
+bool deserialize(const std::string& in, SweepResult& result) {
+  std::size_t at = 0;
+  std::string status;
+  double count = 0;
+  if (!get_text(in, at, status) || !get_text(in, at, result.error) ||
+      !get_number(in, at, result.simulated_time) || !get_number(in, at, count))
+    return false;
+  result.ok = status == "ok";
+  result.interrupted = status == "interrupted";
+  for (int i = 0; i < static_cast<int>(count); ++i) {
+    ReportEntry entry;
+    double values = 0;
+    if (!get_text(in, at, entry.name) || !get_number(in, at, values)) return false;
+    entry.values.resize(static_cast<std::size_t>(values));
+    for (double& value : entry.values)
+      if (!get_number(in, at, value)) return false;
+    result.metrics.push_back(std::move(entry));
+  }
+  return at == in.size();
+}
+
+std::string signal_name(int signal) {
+  switch (signal) {
+    case SIGSEGV:
+      return "SIGSEGV";
+    case SIGABRT:
+      return "SIGABRT";
+    case SIGBUS:
+      return "SIGBUS";
+    case SIGFPE:
+      return "SIGFPE";
+    case SIGILL:
+      return "SIGILL";
+    case SIGKILL:
+      return "SIGKILL";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGINT:
+      return "SIGINT";
+    default:
+      return "signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
+  }
+}
+
+/// run_sweep_entry() in a child process. A signal that interrupts the sweep is passed on to it.
+SweepResult run_isolated(const SweepSpec& sweep, const SweepRun& run, const std::string& log) {
+  SweepResult result;
+  const auto start = std::chrono::steady_clock::now();
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0) {
+    result.error = std::string("cannot start the run's process: ") + std::strerror(errno);
+    return result;
+  }
+  const pid_t child = ::fork();
+  if (child < 0) {
+    result.error = std::string("cannot start the run's process: ") + std::strerror(errno);
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    return result;
+  }
+  if (child == 0) {
+    ::close(pipe_fds[0]);
+    const std::string bytes = serialized(run_sweep_entry(sweep, run, log));
+    const char* data = bytes.data();
+    std::size_t size = bytes.size();
+    while (size > 0) {
+      const ssize_t written = ::write(pipe_fds[1], data, size);
+      if (written < 0 && errno == EINTR) continue;
+      if (written <= 0) ::_exit(3);
+      data += written;
+      size -= static_cast<std::size_t>(written);
+    }
+    ::_exit(0);
+  }
+  ::close(pipe_fds[1]);
+  std::string bytes;
+  bool passed_on = false;
+  for (;;) {
+    if (!passed_on && interruption_signal() != 0) {
+      ::kill(child, interruption_signal());
+      passed_on = true;
+    }
+    pollfd wait_for{pipe_fds[0], POLLIN, 0};
+    if (::poll(&wait_for, 1, 100) <= 0) continue;
+    char buffer[65536];
+    const ssize_t got = ::read(pipe_fds[0], buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(got));
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && deserialize(bytes, result)) {
+    result.wall_time = wall;
+    return result;
+  }
+  result = SweepResult{};
+  result.wall_time = wall;
+  if (WIFSIGNALED(status) && passed_on && WTERMSIG(status) == interruption_signal()) {
+    result.interrupted = true;
+    result.error = "interrupted by " + signal_name(WTERMSIG(status));
+  } else if (WIFSIGNALED(status)) {
+    result.error = "the run's process was killed by " + signal_name(WTERMSIG(status));
+  } else {
+    result.error = "the run's process exited with code " + std::to_string(WEXITSTATUS(status)) +
+                   " without its result";
+  }
+  return result;
+}
+
+}  // namespace
+
+std::string sweep_shard_line(const SweepSpec& sweep, int shard, int shards) {
+  std::ifstream in(sweep.file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(text.str())));
+  return "# tandem sweep " + std::string(hash) + " runs=" + std::to_string(sweep.runs.size()) +
+         " shard=" + std::to_string(shard) + "/" + std::to_string(shards);
+}
+
+int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::string& out,
+              SweepOutcome* outcome_out) {
   // Compile once here first: it reports a broken base diagram before any thread starts, and
   // loads the diagram's plugins into the registry while nothing else reads it.
   // The metric columns come from the base diagram's report, so that every shard writes the
   // same header even when all of its runs fail.
-  std::vector<std::string> metrics;
+  Columns columns;
   {
     DiagramSpec base = load_diagram_file(sweep.diagram);
     apply_sweep_settings(base, sweep);
@@ -293,8 +576,13 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
     quiet.write_log = false;
     Simulator probe(compile(base), quiet);
     probe.initialize();
-    metrics = metric_columns(probe.report());
+    columns.metrics = metric_columns(probe.report());
   }
+  for (const auto& run : sweep.runs)
+    for (const auto& [name, value] : run.overrides)
+      if (std::find(columns.overrides.begin(), columns.overrides.end(), name) ==
+          columns.overrides.end())
+        columns.overrides.push_back(name);
   const std::vector<const SweepRun*> mine = shard_runs(sweep, options);
   // Each run's log has a file of its own, named the same whatever the jobs or shard.
   std::vector<std::string> logs(sweep.runs.size());
@@ -312,100 +600,257 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
       logs[i] =
           (std::filesystem::path(options.log_dir) / (names[i] + "." + options.log_format)).string();
   }
-  std::vector<SweepResult> results(mine.size());
+
+  // A shard's CSV starts with the line that tells --merge which sweep and shard it is.
+  const std::string header =
+      (options.shards > 1 ? sweep_shard_line(sweep, options.shard, options.shards) + "\n" : "") +
+      header_text(sweep, columns);
+  std::size_t whole = 0;
+  const std::size_t fields = csv_records(header, whole).back().fields.size();
+  const std::size_t status_field = 3 + sweep.label_columns.size();
+  std::map<int, std::size_t> position;  // run index -> position in `mine`
+  for (std::size_t i = 0; i < mine.size(); ++i) position[mine[i]->index] = i;
+
+  SweepOutcome outcome;
+  std::vector<std::optional<std::string>> rows(mine.size());  // finished rows (ok or failed)
+  std::vector<bool> failed(mine.size(), false);
+  DurableFile file(out,
+                   options.resume ? DurableFile::Existing::keep : DurableFile::Existing::discard);
+  std::string previous, previous_name = file.partial_path();
+  bool from_partial = true;
+  if (options.resume && !file.in_place()) {
+    previous = file.contents();
+    if (previous.empty() && std::filesystem::is_regular_file(out)) {
+      std::ifstream in(out, std::ios::binary);
+      std::stringstream text;
+      text << in.rdbuf();
+      previous = text.str();
+      previous_name = out;
+      from_partial = false;
+    }
+    if (!previous.empty() && previous.size() < header.size() &&
+        header.compare(0, previous.size(), previous) == 0)
+      previous.clear();  // killed while writing the header: nothing kept
+    if (!previous.empty()) {
+      if (previous.compare(0, header.size(), header) != 0) {
+        file.keep_partial();
+        throw DiagramError({previous_name, 1, 1},
+                           "--resume: these rows are not of this sweep (their header differs "
+                           "from this sweep's); remove the file or give another --out");
+      }
+      const std::vector<CsvRecord> records = csv_records(previous, whole);
+      for (const auto& record : records) {
+        if (record.begin < header.size()) continue;
+        if (record.fields.size() != fields) {
+          file.keep_partial();
+          throw DiagramError({previous_name, record.line, 1},
+                             "--resume: a row with " + std::to_string(record.fields.size()) +
+                                 " fields, the header has " + std::to_string(fields));
+        }
+        long index = -1;
+        std::from_chars(record.fields[0].data(), record.fields[0].data() + record.fields[0].size(),
+                        index);
+        const auto it = position.find(static_cast<int>(index));
+        if (it == position.end() || mine[it->second]->name != record.fields[1]) {
+          file.keep_partial();
+          throw DiagramError({previous_name, record.line, 1},
+                             "--resume: run " + record.fields[0] + " '" + record.fields[1] +
+                                 "' is not a run of this sweep or shard");
+        }
+        const std::string& status = record.fields[status_field];
+        if ((status != "ok" && status != "failed") || rows[it->second]) continue;
+        rows[it->second] = previous.substr(record.begin, record.end - record.begin);
+        failed[it->second] = status == "failed";
+        ++outcome.kept;
+      }
+    }
+  }
+  if (previous.empty() || !from_partial) {
+    file.truncate(0);
+    file.write(header.data(), header.size());
+    if (!from_partial)
+      for (const auto& row : rows)
+        if (row) file.write(row->data(), row->size());
+  } else {
+    file.truncate(whole);  // a row cut short by a crash goes
+  }
+  file.sync();
+
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    if (!rows[i]) todo.push_back(i);
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;
+  std::exception_ptr write_failure;
+  std::atomic<bool> stop{false};
   int done = 0;
   auto worker = [&] {
-    for (std::size_t i = next++; i < mine.size(); i = next++) {
-      results[i] = run_sweep_entry(sweep, *mine[i],
-                                   logs[static_cast<std::size_t>(mine[i] - sweep.runs.data())]);
+    for (std::size_t t = next++; t < todo.size(); t = next++) {
+      if (stop || interruption_signal() != 0) break;
+      const std::size_t i = todo[t];
+      const std::string& log = logs[static_cast<std::size_t>(mine[i] - sweep.runs.data())];
+      const SweepResult result = options.isolate ? run_isolated(sweep, *mine[i], log)
+                                                 : run_sweep_entry(sweep, *mine[i], log);
+      std::string row = row_text(sweep, columns, *mine[i], result);
       const std::lock_guard<std::mutex> lock(report_mutex);
+      ++outcome.ran;
+      if (!file.in_place() && !stop) {
+        // Whole and synced: a crash from now on keeps this row.
+        try {
+          file.write(row.data(), row.size());
+          file.sync();
+        } catch (...) {
+          write_failure = std::current_exception();
+          stop = true;
+        }
+      }
+      if (result.interrupted) {
+        ++outcome.interrupted;
+      } else {
+        rows[i] = std::move(row);
+        failed[i] = !result.ok;
+      }
       ++done;
-      if (options.on_done)
-        options.on_done(*mine[i], results[i], done, static_cast<int>(mine.size()));
+      if (options.on_done) options.on_done(*mine[i], result, done, static_cast<int>(todo.size()));
     }
   };
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(mine.size())));
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
   std::vector<std::thread> threads;
   for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
   for (auto& thread : threads) thread.join();
-
-  // Columns: the same for every shard, from the sweep file (overrides) and the base diagram
-  // (metrics).
-  std::vector<std::string> overrides;
-  for (const auto& run : sweep.runs)
-    for (const auto& [name, value] : run.overrides)
-      if (std::find(overrides.begin(), overrides.end(), name) == overrides.end())
-        overrides.push_back(name);
-  std::ofstream csv(out, std::ios::binary);
-  if (!csv) throw RuntimeFailure("cannot write '" + out + "'");
-  csv << "run,name";
-  for (const auto& label : sweep.label_columns) csv << "," << label;
-  csv << ",seed,status,error,simulated_time";
-  for (const auto& name : overrides) csv << "," << csv_field(name);
-  for (const auto& name : metrics) csv << "," << csv_field(name);
-  csv << "\n";
-  int failed = 0;
-  for (std::size_t i = 0; i < mine.size(); ++i) {
-    const SweepRun& run = *mine[i];
-    const SweepResult& result = results[i];
-    failed += result.ok ? 0 : 1;
-    csv << run.index << "," << csv_field(run.name);
-    for (const auto& label : sweep.label_columns) {
-      const auto it = run.labels.find(label);
-      csv << "," << csv_field(it == run.labels.end() ? "" : it->second);
-    }
-    csv << "," << run.seed << "," << (result.ok ? "ok" : "failed") << "," << csv_field(result.error)
-        << "," << (result.ok ? number_text(result.simulated_time) : "");
-    for (const auto& name : overrides) {
-      const auto it = std::find_if(run.overrides.begin(), run.overrides.end(),
-                                   [&](const auto& o) { return o.first == name; });
-      csv << "," << csv_field(it == run.overrides.end() ? "" : it->second);
-    }
-    std::vector<double> values;
-    for (const auto& entry : result.metrics)
-      values.insert(values.end(), entry.values.begin(), entry.values.end());
-    for (std::size_t m = 0; m < metrics.size(); ++m)
-      csv << "," << (result.ok && m < values.size() ? number_text(values[m]) : "");
-    csv << "\n";
+  if (write_failure) {
+    file.keep_partial();
+    std::rethrow_exception(write_failure);
   }
-  if (!csv) throw RuntimeFailure("cannot write '" + out + "'");
-  return failed;
+
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    outcome.complete += rows[i] ? 1 : 0;
+    outcome.failed += rows[i] && failed[i] ? 1 : 0;
+  }
+  outcome.signal = interruption_signal();
+  if (outcome.complete < static_cast<int>(mine.size())) {
+    // Interrupted: the finished rows stay in OUT.partial for --resume.
+    outcome.interrupted = static_cast<int>(mine.size()) - outcome.complete;
+    file.keep_partial();
+  } else {
+    std::string content = file.in_place() ? "" : header;
+    for (const auto& row : rows) content += *row;
+    file.commit_replacing(content);
+  }
+  if (outcome_out != nullptr) *outcome_out = outcome;
+  return outcome.failed;
 }
 
 void merge_sweep_csv(const std::vector<std::string>& inputs, const std::string& out) {
-  std::string header;
-  std::vector<std::pair<long, std::string>> rows;
+  std::vector<DiagramError> errors;
+  std::string identity, header, first_input;
+  int total = -1, shards = 0;
+  std::map<long, std::pair<std::string, std::string>> rows;  // run -> row, "FILE:LINE"
+  std::size_t fields = 0;
   for (const auto& input : inputs) {
     std::ifstream in(input, std::ios::binary);
-    if (!in) throw DiagramError({input, 0, 0}, "cannot open the shard CSV");
-    std::string first;
-    std::getline(in, first);
-    if (header.empty()) header = first;
-    if (first != header)
-      throw RuntimeFailure("'" + input + "' has other columns than '" + inputs.front() + "'");
-    int number = 1;
-    for (std::string line; std::getline(in, line);) {
-      ++number;
-      if (line.empty()) continue;
-      long run = 0;
-      const auto comma = line.find(',');
-      const auto [end, error] = std::from_chars(line.data(), line.data() + comma, run);
-      if (error != std::errc() || end != line.data() + comma)
-        throw DiagramError({input, number, 1}, "not a row of a sweep CSV (no run number)");
-      rows.emplace_back(run, line);
+    if (!in) {
+      errors.emplace_back(SourceLocation{input, 0, 0}, "cannot open the shard CSV");
+      continue;
+    }
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    std::size_t whole = 0;
+    const std::vector<CsvRecord> records = csv_records(text, whole);
+    if (whole < text.size()) {
+      int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + whole, '\n'));
+      errors.emplace_back(SourceLocation{input, line, 1}, "a row cut short (no end of line)");
+    }
+    char hash[17] = {};
+    int runs = 0, k = 0, n = 0;
+    const std::string first = records.empty() ? "" : records[0].fields[0];
+    if (records.size() < 2 ||
+        std::sscanf(first.c_str(), "# tandem sweep %16s runs=%d shard=%d/%d", hash, &runs, &k,
+                    &n) != 4 ||
+        n < 1 || k < 1 || k > n || runs < 0) {
+      errors.emplace_back(SourceLocation{input, 1, 1},
+                          "not a shard of a sweep: its first line is not '# tandem sweep "
+                          "FINGERPRINT runs=N shard=K/M' (as tandem sweep --shard K/M writes)");
+      continue;
+    }
+    const std::string its_identity =
+        std::string(hash) + " runs=" + std::to_string(runs) + " of " + std::to_string(n);
+    const std::string its_header = text.substr(records[1].begin, records[1].end - records[1].begin);
+    if (identity.empty()) {
+      identity = its_identity;
+      header = its_header;
+      first_input = input;
+      total = runs;
+      shards = n;
+      fields = records[1].fields.size();
+    } else if (its_identity != identity) {
+      errors.emplace_back(SourceLocation{input, 1, 1},
+                          "a shard of another sweep than '" + first_input + "' (sweep " +
+                              its_identity + ", not " + identity + ")");
+      continue;
+    } else if (its_header != header) {
+      errors.emplace_back(SourceLocation{input, 2, 1},
+                          "other columns than '" + first_input + "' (another sweep)");
+      continue;
+    }
+    // run,name,LABELS...,seed,status,...
+    const auto& names = records[1].fields;
+    const std::size_t status_field =
+        static_cast<std::size_t>(std::find(names.begin(), names.end(), "seed") - names.begin()) + 1;
+    if (status_field >= fields) {
+      errors.emplace_back(SourceLocation{input, 2, 1}, "not the header of a sweep CSV");
+      continue;
+    }
+    for (std::size_t r = 2; r < records.size(); ++r) {
+      const CsvRecord& record = records[r];
+      const SourceLocation where{input, record.line, 1};
+      if (record.fields.size() < fields) {
+        errors.emplace_back(where, "a row cut short (" + std::to_string(record.fields.size()) +
+                                       " fields, the header has " + std::to_string(fields) + ")");
+        continue;
+      }
+      if (record.fields.size() > fields) {
+        errors.emplace_back(where, "a row with " + std::to_string(record.fields.size()) +
+                                       " fields, the header has " + std::to_string(fields));
+        continue;
+      }
+      long run = -1;
+      const std::string& number = record.fields[0];
+      const auto [end, error] = std::from_chars(number.data(), number.data() + number.size(), run);
+      if (error != std::errc() || end != number.data() + number.size() || run < 0 || run >= total) {
+        errors.emplace_back(where, "not a row of this sweep (run '" + number + "')");
+        continue;
+      }
+      if (run % n != k - 1) {
+        errors.emplace_back(where, "run " + number + " is not of shard " + std::to_string(k) + "/" +
+                                       std::to_string(n));
+        continue;
+      }
+      if (record.fields[status_field] != "ok" && record.fields[status_field] != "failed") {
+        errors.emplace_back(where, "run " + number + " did not finish (status '" +
+                                       record.fields[status_field] +
+                                       "'); run its shard again with --resume");
+        continue;
+      }
+      const std::string place = input + ":" + std::to_string(record.line);
+      const auto [it, fresh] = rows.emplace(
+          run, std::make_pair(text.substr(record.begin, record.end - record.begin), place));
+      if (!fresh)
+        errors.emplace_back(
+            where, "run " + number + " appears twice (first at " + it->second.second + ")");
     }
   }
-  std::stable_sort(rows.begin(), rows.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (std::size_t i = 1; i < rows.size(); ++i)
-    if (rows[i].first == rows[i - 1].first)
-      throw RuntimeFailure("run " + std::to_string(rows[i].first) + " appears in two shards");
-  std::ofstream csv(out, std::ios::binary);
-  csv << header << "\n";
-  for (const auto& row : rows) csv << row.second << "\n";
-  if (!csv) throw RuntimeFailure("cannot write '" + out + "'");
+  for (long run = 0; run < total; ++run)
+    if (rows.count(run) == 0)
+      errors.emplace_back(SourceLocation{"tandem sweep --merge", 0, 0},
+                          "run " + std::to_string(run) + " is missing (shard " +
+                              std::to_string(run % shards + 1) + "/" + std::to_string(shards) +
+                              ")");
+  if (!errors.empty()) throw DiagramError(std::move(errors));
+  std::string content = header;
+  for (const auto& [run, row] : rows) content += row.first;
+  write_file_durably(out, content);
 }
 
 }  // namespace tandem

@@ -1,7 +1,8 @@
 // A test plugin whose blocks fail on purpose, each in one hook, to check that tandem reports
 // the block, its type, the hook and the time instead of terminating: `faulty` with
 // `fail_in: constructor | output | update | derivatives` and `at` (s), throwing a
-// std::runtime_error, or with `not_std: true` an int.
+// std::runtime_error, or with `not_std: true` an int; `fail_in: segfault` crashes in output()
+// from `at` on instead (a null pointer read), for `tandem sweep --isolate`.
 
 #include <stdexcept>
 
@@ -17,8 +18,8 @@ class Faulty final : public tandem::Block {
     d.input("u", 1, "input").no_feedthrough();
     d.output("y", 1, "the state");
     d.parameter("fail_in", &Faulty::fail_in_)
-        .one_of({"constructor", "output", "update", "derivatives"})
-        .doc("the hook that throws");
+        .one_of({"constructor", "output", "update", "derivatives", "segfault"})
+        .doc("the hook that throws (segfault: output() dereferences a null pointer)");
     d.parameter("at", &Faulty::at_).default_value(0.0).unit("s").doc("from when it throws");
     d.parameter("not_std", &Faulty::not_std_).default_value(false).doc("throw an int");
   }
@@ -32,6 +33,11 @@ class Faulty final : public tandem::Block {
 
   void output(const tandem::Context& c) const override {
     if (fail_in_ == "output" && c.time() >= at_) fail();
+    if (fail_in_ == "segfault" && c.time() >= at_) {
+      volatile int* null = nullptr;
+      c.output(0)(0) = *null;  // a crash, for tandem sweep --isolate
+      return;
+    }
     c.output(0)(0) = c.continuous_state()(0);
   }
   void derivatives(const tandem::Context& c) const override {

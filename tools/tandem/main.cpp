@@ -368,8 +368,18 @@ int main(int argc, char** argv) {
   sweep_app->add_option("--out", sweep_options.out, "CSV of the runs")->required();
   sweep_app->add_option("--jobs,-j", sweep_options.jobs, "parallel runs (default: all cores)")
       ->check(CLI::PositiveNumber);
-  sweep_app->add_option("--shard", sweep_options.shard,
-                        "run only the K-th of N slices, K/N (for job arrays)");
+  sweep_app->add_option(
+      "--shard", sweep_options.shard,
+      "run only the K-th of N slices, K/N, or slurm (K from SLURM_ARRAY_TASK_ID)");
+  sweep_app->add_option("--shards", sweep_options.shards,
+                        "N of --shard slurm: the sweep's shard count (the array's size)");
+  sweep_app->add_option("--shard-base", sweep_options.shard_base,
+                        "--shard slurm: the task id of shard 1 (default 0: --array=0-N-1)");
+  sweep_app->add_flag("--resume", sweep_options.resume,
+                      "keep the finished rows of an interrupted sweep with this --out (in "
+                      "OUT.partial) and run only the others");
+  sweep_app->add_flag("--isolate", sweep_options.isolate,
+                      "each run in a process of its own: a run that crashes fails its row");
   sweep_app->add_option("--merge", sweep_options.merge, "join these shard CSVs instead");
   CLI::Option* log_dir_option = sweep_app->add_option(
       "--log-dir", sweep_options.log_dir,

@@ -4,10 +4,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "tandem/error.hpp"
+#include "tandem/interruption.hpp"
 #include "tandem/sweep.hpp"
 
 namespace {
@@ -34,7 +37,29 @@ int sweep_command(const SweepCommandOptions& options) {
   tandem::SweepOptions run_options;
   run_options.jobs =
       options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
-  if (!options.shard.empty()) {
+  if (options.shard == "slurm") {
+    // K from the job array's task id (SLURM_ARRAY_TASK_ID = K - 1 + --shard-base), N from
+    // --shards: a task resubmitted alone (sbatch --array=5) still knows the sweep's N.
+    const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+    char* end = nullptr;
+    const long task = id == nullptr ? -1 : std::strtol(id, &end, 10);
+    if (id == nullptr || *id == 0 || *end != 0)
+      throw tandem::DiagramError({"--shard slurm", 0, 0},
+                                 "SLURM_ARRAY_TASK_ID is not set (not a task of a job array: "
+                                 "sbatch --array=0-N-1)");
+    if (options.shards < 1)
+      throw tandem::DiagramError({"--shard slurm", 0, 0},
+                                 "give the sweep's shard count with --shards N");
+    const long k = task - options.shard_base + 1;
+    if (k < 1 || k > options.shards)
+      throw tandem::DiagramError(
+          {"--shard slurm", 0, 0},
+          fmt::format("SLURM_ARRAY_TASK_ID={} is not a shard of --shards {} (task ids {}..{})",
+                      task, options.shards, options.shard_base,
+                      options.shards - 1 + options.shard_base));
+    run_options.shard = static_cast<int>(k);
+    run_options.shards = options.shards;
+  } else if (!options.shard.empty()) {
     int k = 0, n = 0;
     char extra = 0;
     if (std::sscanf(options.shard.c_str(), "%d/%d%c", &k, &n, &extra) != 2 || n < 1 || k < 1 ||
@@ -46,6 +71,8 @@ int sweep_command(const SweepCommandOptions& options) {
   }
   run_options.log_dir = options.log_dir;
   run_options.log_format = options.log_format;
+  run_options.resume = options.resume;
+  run_options.isolate = options.isolate;
   // Every run's overrides, compiled before anything runs: a misspelt name or a bad value is
   // bad input of the sweep file, not a failed run.
   const std::vector<tandem::DiagramError> errors = tandem::check_sweep(sweep, run_options);
@@ -77,13 +104,24 @@ int sweep_command(const SweepCommandOptions& options) {
     }
     std::fflush(stdout);
   };
-  const int failed = tandem::run_sweep(sweep, run_options, options.out);
+  tandem::SweepOutcome outcome;
+  const int failed = tandem::run_sweep(sweep, run_options, options.out, &outcome);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  int runs = 0;
-  for (const auto& run : sweep.runs)
-    runs += run.index % run_options.shards == run_options.shard - 1;
-  fmt::print("{}: {} runs, {} failed, {:.1f} s on {} jobs; rows in {}\n", options.sweep_file, runs,
-             failed, wall, run_options.jobs, options.out);
+  const std::string kept =
+      outcome.kept > 0 ? fmt::format(" ({} kept from the interrupted sweep)", outcome.kept) : "";
+  if (outcome.interrupted > 0) {
+    if (terminal) fmt::print("\n");
+    const int signal = outcome.signal != 0 ? outcome.signal : SIGINT;
+    fmt::print(stderr,
+               "tandem: sweep interrupted by {}: {} finished rows kept in {}.partial{}, {} runs "
+               "left; run the same command with --resume to run only those\n",
+               signal == SIGTERM ? "SIGTERM" : "SIGINT", outcome.complete, options.out, kept,
+               outcome.interrupted);
+    return tandem::interruption_exit_code(signal);
+  }
+  fmt::print("{}: {} runs{}, {} failed, {:.1f} s on {} jobs; rows in {}\n", options.sweep_file,
+             outcome.complete, kept, failed, wall, run_options.jobs, options.out);
+  if (outcome.signal != 0) return tandem::interruption_exit_code(outcome.signal);
   return failed == 0 ? 0 : 1;
 }

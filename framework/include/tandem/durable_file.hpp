@@ -17,6 +17,11 @@ class DurableFile {
   /// Creates and locks `path`.partial. Throws RuntimeFailure naming the file if it cannot be
   /// created, or if another process holds the lock (another run writing the same file).
   explicit DurableFile(std::string path);
+  /// How the constructor treats what an earlier writer left in `path`.partial.
+  enum class Existing { discard, keep };
+  /// As above; with Existing::keep, the partial file's bytes stay and writes append to them
+  /// (a resumed sweep: contents() reads them, truncate() cuts a torn tail).
+  DurableFile(std::string path, Existing existing);
   /// Without commit(), removes the partial file: nothing of an abandoned write is left.
   ~DurableFile();
   DurableFile(const DurableFile&) = delete;
@@ -30,6 +35,22 @@ class DurableFile {
   void commit();
   /// Commits, or returns false instead of throwing.
   bool try_commit() noexcept;
+  /// Flushes what was written so far to the disk (fsync). Throws RuntimeFailure.
+  void sync();
+  /// The bytes of the partial file as they are now ("" for a target written in place).
+  std::string contents() const;
+  /// Cuts the partial file to `size` bytes; writes go on from there.
+  void truncate(std::size_t size);
+  /// Commits `content` instead of what was written: it goes to `PATH.partial.final`, synced
+  /// and renamed over the target, and only then is the partial file removed, so that a crash
+  /// leaves either the partial file as it was or the complete target. For a target written in
+  /// place, `content` is written after what was written already.
+  void commit_replacing(const std::string& content);
+  /// Closes without committing and leaves the partial file on disk (with what was written), for
+  /// an interrupted sweep to resume from. Safe after commit() (does nothing).
+  void keep_partial() noexcept;
+  /// True if the target is a device or a pipe, written in place (no partial file).
+  bool in_place() const { return in_place_; }
 
   const std::string& path() const { return path_; }
   const std::string& partial_path() const { return partial_; }

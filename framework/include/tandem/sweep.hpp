@@ -56,6 +56,7 @@ SweepSpec load_sweep(const std::string& path);
 /// The outcome of one run.
 struct SweepResult {
   bool ok = false;
+  bool interrupted = false;  ///< stopped by SIGINT/SIGTERM (interruption.hpp): row `interrupted`
   std::string error;
   Report metrics;
   double simulated_time = 0.0;  ///< s
@@ -81,6 +82,13 @@ struct SweepOptions {
   std::string log_dir;  ///< each run's log goes to LOG_DIR/<name>.csv (created); "" = no logs
   /// The logs' format: "csv" (LOG_DIR/<name>.csv) or "mat" (LOG_DIR/<name>.mat, MATLAB).
   std::string log_format = "csv";
+  /// Keep the rows of runs that an earlier, interrupted sweep with the same `out` finished (in
+  /// OUT.partial, or in a complete OUT) and run only the others. Their header must be this
+  /// sweep's (else DiagramError).
+  bool resume = false;
+  /// Each run in a child process of its own (fork), its row sent back through a pipe: a run
+  /// that crashes (a plugin's segfault) fails with "killed by SIGSEGV" and the sweep goes on.
+  bool isolate = false;
   /// Called after each run (from the thread that finished it, serialised by the runner).
   std::function<void(const SweepRun&, const SweepResult&, int done, int total)> on_done;
 };
@@ -93,11 +101,35 @@ struct SweepOptions {
 /// first of them. Empty if every run compiles.
 std::vector<DiagramError> check_sweep(const SweepSpec& sweep, const SweepOptions& options);
 
-/// Runs the runs of `options`' shard on `jobs` threads and writes the CSV to `out`.
-/// Returns the number of failed runs.
-int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::string& out);
+/// What run_sweep() did.
+struct SweepOutcome {
+  int failed = 0;       ///< rows with status `failed` (kept ones included)
+  int kept = 0;         ///< rows taken over from an earlier sweep (--resume)
+  int ran = 0;          ///< runs run now (finished or interrupted)
+  int interrupted = 0;  ///< runs stopped by a signal, and runs not started because of it
+  int complete = 0;     ///< finished rows (ok or failed) of this shard in the file
+  int signal = 0;       ///< the signal that interrupted the sweep, or 0
+};
 
-/// Joins shard CSVs (same header) into one, rows in run order. Throws RuntimeFailure.
+/// The first line of a shard's CSV (only with --shard, so that an unsharded sweep and a merge
+/// write plain CSV): `# tandem sweep FINGERPRINT runs=N shard=K/M`, FINGERPRINT the FNV-1a hash
+/// of the sweep file's bytes (16 hex digits), N the sweep's run count.
+std::string sweep_shard_line(const SweepSpec& sweep, int shard, int shards);
+
+/// Runs the runs of `options`' shard on `jobs` threads and writes the CSV to `out`: each
+/// finished run's row is appended whole and synced to OUT.partial (a DurableFile: a second
+/// sweep writing the same `out` is refused) as it completes; at the end the rows are written in
+/// run order and renamed to `out`. Interrupted by SIGINT/SIGTERM, no new run starts, the runs
+/// under way stop at their step (rows `interrupted`) and OUT.partial stays, for --resume.
+/// Returns the number of failed runs.
+int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::string& out,
+              SweepOutcome* outcome = nullptr);
+
+/// Joins shard CSVs into one, rows in run order, written durably. Checks that the shards are
+/// of one sweep (same `# tandem sweep` line but the shard, same header), that every run of
+/// the sweep is there exactly once and that every row is whole; else DiagramError naming each
+/// missing run (`run 17 is missing (shard 5/18)`) or bad row (`shard.csv:12: a row cut short`).
+/// Throws RuntimeFailure when `out` cannot be written.
 void merge_sweep_csv(const std::vector<std::string>& inputs, const std::string& out);
 
 }  // namespace tandem
