@@ -123,3 +123,11 @@ add_test(NAME Faults.sweep_kill_resume_merge_isolate
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_faults_scratch
                  $<TARGET_FILE:tandem_test_plugin_faulty>)
 set_tests_properties(Faults.sweep_kill_resume_merge_isolate PROPERTIES TIMEOUT 300 LABELS faults)
+
+# --- a sweep as a Slurm job array on a one-node Slurm the test starts and stops (Debian's
+# slurm-wlm and munge, as root): a cancelled task, its resubmission, the merge. `ctest -L slurm`.
+add_test(NAME Slurm.job_array_cancelled_task_resubmitted_and_merged
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm_array.sh $<TARGET_FILE:tandem>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slurm_scratch)
+set_tests_properties(Slurm.job_array_cancelled_task_resubmitted_and_merged PROPERTIES
+  TIMEOUT 180 LABELS slurm RUN_SERIAL TRUE)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libspdlog-dev
           libfmt-dev libcli11-dev libmuparser-dev nlohmann-json3-dev libmatio-dev libgtest-dev
-          libbenchmark-dev graphviz libcpp-httplib-dev chromium
+          libbenchmark-dev graphviz libcpp-httplib-dev chromium slurm-wlm munge
           python3 python3-matplotlib python3-jsonschema python3-yaml python3-numpy python3-scipy
           python3-pandas python3-statsmodels python3-h5py)
 
