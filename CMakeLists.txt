@@ -22,8 +22,9 @@ find_package(muparser REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wno-restrict)
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329);
+# clang has no such warning (and warns about the option).
+add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # --- framework: the runtime (block API, registry, loader, compiler, simulator, solvers, logs).
 # A shared library, so that the program and the plugins it loads share one copy of it: one

@@ -283,9 +283,10 @@ Report Simulator::report() const {
   }
   Report report;
   for (const auto& [b, entry] : entries) {
-    const auto same = std::count_if(entries.begin(), entries.end(), [&](const auto& other) {
-      return other.second.name == entry.name;
-    });
+    // `name` captured by an init-capture: clang before 16 cannot capture a structured binding.
+    const auto same = std::count_if(
+        entries.begin(), entries.end(),
+        [&name = entry.name](const auto& other) { return other.second.name == name; });
     ReportEntry named = entry;
     if (same > 1) named.name = diagram_.blocks[b].name + "." + entry.name;
     report.push_back(std::move(named));
