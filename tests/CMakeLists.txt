@@ -87,3 +87,14 @@ if(TANDEM_NODE)
 else()
   message(WARNING "node not found: the language-server test (Editor.language_server) is not run")
 endif()
+
+# --- fuzzing: `tools/fuzz 60` (builds the fuzz preset in build-fuzz/ with clang++-14 and
+# libFuzzer, then fuzzes the loader and compiler for 60 s) as a ctest test, only when
+# TANDEM_RUN_FUZZ_TEST is ON: it is a second full build, so plain `ctest` does not run it.
+# tools/run-tests runs tools/fuzz itself.
+option(TANDEM_RUN_FUZZ_TEST "Register tools/fuzz 60 as the ctest test fuzz_diagram (label fuzz)"
+       OFF)
+if(TANDEM_RUN_FUZZ_TEST)
+  add_test(NAME fuzz_diagram COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fuzz 60)
+  set_tests_properties(fuzz_diagram PROPERTIES TIMEOUT 900 LABELS fuzz)
+endif()

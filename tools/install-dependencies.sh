@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-dev libspdlog-dev
           libfmt-dev libcli11-dev libmuparser-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev graphviz
           python3 python3-matplotlib python3-jsonschema python3-yaml python3-numpy python3-scipy
-          python3-pandas python3-statsmodels python3-h5py)
+          python3-pandas python3-statsmodels python3-h5py
+          clang-14 libclang-rt-14-dev)  # the last two: tools/fuzz (libFuzzer)
 
 # Node.js and npm run the editor test (yaml-language-server); Debian's, unless a node is there.
 command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
