@@ -103,7 +103,15 @@ class DocumentChecker : public YAML::EventHandler {
   DocumentChecker(std::string file, const YamlLimits& limits)
       : file_(std::move(file)), limits_(limits) {}
 
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    // yaml-cpp 0.7 does not consume a ',' outside a flow collection (`, a`, or `[a],` after a
+    // document): it returns an empty document there, again and again, without moving on, so
+    // the loop over documents never ended (found by fuzzing). A document that starts where
+    // the previous one did is that loop.
+    if (documents_++ > 0 && mark.pos == last_start_)
+      fail(mark, "malformed YAML: ',' outside a flow collection ([a, b] or {a: 1, b: 2})");
+    last_start_ = mark.pos;
+  }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     leaf(mark, anchor, "~", 1);
@@ -197,6 +205,8 @@ class DocumentChecker : public YAML::EventHandler {
   std::vector<Frame> stack_;
   std::map<YAML::anchor_t, std::size_t> sizes_;
   std::size_t total_ = 0;
+  int documents_ = 0;   ///< documents started
+  int last_start_ = 0;  ///< where the last one started (byte offset)
 };
 
 }  // namespace
