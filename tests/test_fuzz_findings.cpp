@@ -53,5 +53,27 @@ TEST(FuzzFindings, ACommaOutsideAFlowCollectionIsMalformedNotALoop) {
                                      "collection ([a, b] or {a: 1, b: 2})"});
 }
 
+// A mutated figure8.yaml whose `extends:` value is a plain scalar folded over the lines of the
+// wires below it, 1017 bytes long: std::filesystem::exists() threw filesystem_error ("File name
+// too long"), which no handler caught (std::terminate).
+TEST(FuzzFindings, AnExtendedFileNameTooLongIsAnErrorNotAnException) {
+  const std::vector<std::string> errors =
+      errors_of(finding("crash-24b1f9c3cac33447605958bdfde31468bb3faa24"));
+  const std::string prefix = "fuzz.yaml:89:10: error: cannot open the extended diagram 'figure8.yt";
+  const std::string suffix = "': File name too long";
+  const auto it = std::find_if(errors.begin(), errors.end(), [&](const std::string& error) {
+    return error.rfind(prefix, 0) == 0 && error.size() > suffix.size() &&
+           error.compare(error.size() - suffix.size(), suffix.size(), suffix) == 0;
+  });
+  EXPECT_NE(it, errors.end()) << ::testing::PrintToString(errors);
+  // A subsystem's file too.
+  const std::string subsystem =
+      "blocks:\n  s: {type: subsystem, file: " + std::string(300, 'a') + "}\n";
+  EXPECT_EQ(
+      errors_of(subsystem),
+      std::vector<std::string>{"fuzz.yaml:2:30: error: cannot open the subsystem's diagram '" +
+                               std::string(300, 'a') + "': File name too long"});
+}
+
 }  // namespace
 }  // namespace tandem

@@ -129,8 +129,12 @@ class Reader {
         for (const auto& link : chain_) cycle += link + " -> ";
         fail(root["extends"], "diagrams extend each other in a cycle: " + cycle + base_file);
       }
-    if (!std::filesystem::exists(base_path))
-      fail(root["extends"], "cannot open the extended diagram '" + base_file + "'");
+    // The overload that does not throw: a path the system cannot look up (a name longer than
+    // NAME_MAX, say) threw std::filesystem::filesystem_error past every handler (fuzzing).
+    std::error_code error;
+    if (!std::filesystem::exists(base_path, error))
+      fail(root["extends"], "cannot open the extended diagram '" + base_file + "'" +
+                                (error ? ": " + error.message() : ""));
     DiagramSpec spec = load_chain(base_file, chain_);
     if (root["name"]) spec.name = scalar(root["name"], "name");
     if (root["duration"]) {
@@ -340,8 +344,10 @@ class Reader {
         for (const auto& link : chain_) cycle += link + " -> ";
         fail(body["file"], "subsystems include each other in a cycle: " + cycle + inner);
       }
-    if (!std::filesystem::exists(path))
-      fail(body["file"], "cannot open the subsystem's diagram '" + inner + "'");
+    std::error_code error;  // not the throwing overload: see read_extension()
+    if (!std::filesystem::exists(path, error))
+      fail(body["file"], "cannot open the subsystem's diagram '" + inner + "'" +
+                             (error ? ": " + error.message() : ""));
     return load_chain(inner, chain_);
   }
 

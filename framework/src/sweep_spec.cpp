@@ -92,8 +92,12 @@ class SweepReader {
     const std::filesystem::path diagram =
         std::filesystem::path(file_).parent_path() / root["diagram"].as<std::string>();
     sweep.diagram = diagram.lexically_normal().string();
-    if (!std::filesystem::exists(diagram))
-      fail(root["diagram"], "cannot open the sweep's diagram '" + sweep.diagram + "'");
+    // Not the throwing overload: a name too long for the system threw filesystem_error (the
+    // same bug fuzzing found in the diagram loader's `extends:`).
+    std::error_code error;
+    if (!std::filesystem::exists(diagram, error))
+      fail(root["diagram"], "cannot open the sweep's diagram '" + sweep.diagram + "'" +
+                                (error ? ": " + error.message() : ""));
     if (root["seed_parameter"]) {
       sweep.seed_parameter = root["seed_parameter"].as<std::string>();
       sweep.seed_parameter_location = location_of(file_, root["seed_parameter"]);
