@@ -75,5 +75,14 @@ TEST(FuzzFindings, AnExtendedFileNameTooLongIsAnErrorNotAnException) {
                                std::string(300, 'a') + "': File name too long"});
 }
 
+// Found while writing the fuzzer's harness, not by it: a diagram that extends /dev/zero was
+// read until memory ran out. Reading stops past the size a diagram may have.
+TEST(FuzzFindings, AnEndlessExtendedFileIsReadNoFurtherThanTheSizeLimit) {
+  EXPECT_EQ(errors_of("extends: /dev/zero\n"),
+            std::vector<std::string>{
+                "/dev/zero: error: the file has more than the 4194304 bytes a diagram or sweep "
+                "may have"});
+}
+
 }  // namespace
 }  // namespace tandem

@@ -1,12 +1,12 @@
 #include "tandem/loader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include "tandem/suggest.hpp"
 #include "yaml_document.hpp"
@@ -506,11 +506,21 @@ DiagramSpec parse(const std::string& text, const std::string& file_name,
 }
 
 DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path, chain);
+  // Read no further than the size a diagram may have: `extends: /dev/zero` was read until
+  // memory ran out. Pipes are still read.
+  const std::size_t limit = YamlLimits{}.max_bytes;
+  std::string text;
+  std::array<char, 1 << 16> chunk;
+  do {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  } while (in && text.size() <= limit);
+  if (text.size() > limit)
+    throw DiagramError({path, 0, 0}, "the file has more than the " + std::to_string(limit) +
+                                         " bytes a diagram or sweep may have");
+  return parse(text, path, chain);
 }
 
 }  // namespace
