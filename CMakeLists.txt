@@ -12,6 +12,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(TANDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TANDEM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TANDEM_BUILD_FUZZERS "Build the libFuzzer targets (clang only; see the fuzz preset)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -46,8 +47,9 @@ else()
   target_include_directories(tandem_matio INTERFACE ${TANDEM_MATIO_INCLUDE_DIR})
 endif()
 
-# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329).
-add_compile_options(-Wall -Wextra -Wno-restrict)
+# -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329);
+# clang has no such warning (and warns about the option).
+add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 # --- framework: the runtime (block API, registry, loader, compiler, simulator, solvers, logs).
 # A shared library, so that the program and the plugins it loads share one copy of it: one
@@ -150,6 +152,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tandemConfig.cmake
 if(TANDEM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TANDEM_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TANDEM_BUILD_FUZZERS needs clang (libFuzzer); use the fuzz preset")
+  endif()
+  add_subdirectory(tests/fuzz)
 endif()
 if(TANDEM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -1,12 +1,12 @@
 #include "tandem/loader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 
 #include "tandem/suggest.hpp"
 #include "yaml_document.hpp"
@@ -131,8 +131,12 @@ class Reader {
         for (const auto& link : chain_) cycle += link + " -> ";
         fail(root["extends"], "diagrams extend each other in a cycle: " + cycle + base_file);
       }
-    if (!std::filesystem::exists(base_path))
-      fail(root["extends"], "cannot open the extended diagram '" + base_file + "'");
+    // The overload that does not throw: a path the system cannot look up (a name longer than
+    // NAME_MAX, say) threw std::filesystem::filesystem_error past every handler (fuzzing).
+    std::error_code error;
+    if (!std::filesystem::exists(base_path, error))
+      fail(root["extends"], "cannot open the extended diagram '" + base_file + "'" +
+                                (error ? ": " + error.message() : ""));
     DiagramSpec spec = load_chain(base_file, chain_);
     if (root["name"]) spec.name = scalar(root["name"], "name");
     if (root["duration"]) {
@@ -342,8 +346,10 @@ class Reader {
         for (const auto& link : chain_) cycle += link + " -> ";
         fail(body["file"], "subsystems include each other in a cycle: " + cycle + inner);
       }
-    if (!std::filesystem::exists(path))
-      fail(body["file"], "cannot open the subsystem's diagram '" + inner + "'");
+    std::error_code error;  // not the throwing overload: see read_extension()
+    if (!std::filesystem::exists(path, error))
+      fail(body["file"], "cannot open the subsystem's diagram '" + inner + "'" +
+                             (error ? ": " + error.message() : ""));
     return load_chain(inner, chain_);
   }
 
@@ -502,11 +508,21 @@ DiagramSpec parse(const std::string& text, const std::string& file_name,
 }
 
 DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path, chain);
+  // Read no further than the size a diagram may have: `extends: /dev/zero` was read until
+  // memory ran out. Pipes are still read.
+  const std::size_t limit = YamlLimits{}.max_bytes;
+  std::string text;
+  std::array<char, 1 << 16> chunk;
+  do {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  } while (in && text.size() <= limit);
+  if (text.size() > limit)
+    throw DiagramError({path, 0, 0}, "the file has more than the " + std::to_string(limit) +
+                                         " bytes a diagram or sweep may have");
+  return parse(text, path, chain);
 }
 
 }  // namespace
