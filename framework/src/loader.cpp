@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 
 #include "tandem/suggest.hpp"
@@ -206,6 +207,12 @@ class Reader {
   int integer(const YAML::Node& node, const std::string& what) const {
     const double value = number(node, what);
     if (value != std::floor(value)) fail(node, "'" + what + "' must be an integer");
+    // A double outside int's range does not convert (undefined behaviour; `order: 444...4` in
+    // fuzzing): refused like any other bad setting.
+    if (std::abs(value) > std::numeric_limits<int>::max())
+      fail(node, "'" + what + "' must be an integer between -" +
+                     std::to_string(std::numeric_limits<int>::max()) + " and " +
+                     std::to_string(std::numeric_limits<int>::max()));
     return static_cast<int>(value);
   }
 
