@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "difference_jacobian.hpp"
+
 namespace tandem {
 
 namespace {
@@ -17,37 +19,15 @@ int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user) {
   return system->evaluate_derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)) ? 0 : -1;
 }
 
-// A finite-difference dense Jacobian like CVODE's own (same increments), but working in the
-// vectors CVODE hands over: its built-in one allocates a vector header on every call, and the
-// step loop must not allocate.
 int cvode_jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user,
                    N_Vector ewt, N_Vector perturbed, N_Vector f_perturbed) {
   auto* self = static_cast<CvodeIntegrator*>(user);
-  void* memory = self->memory();
-  CVodeGetErrWeights(memory, ewt);
+  CVodeGetErrWeights(self->memory(), ewt);
   realtype h = 0.0;
-  CVodeGetCurrentStep(memory, &h);
-  const sunindextype n = N_VGetLength(y);
-  const realtype round = std::numeric_limits<realtype>::epsilon();
-  const realtype srur = std::sqrt(round);
-  const realtype fnorm = N_VWrmsNorm(fy, ewt);
-  const realtype min_inc =
-      fnorm != 0.0 ? 1000.0 * std::abs(h) * round * static_cast<realtype>(n) * fnorm : 1.0;
-  N_VScale(1.0, y, perturbed);
-  double* yp = N_VGetArrayPointer(perturbed);
-  const double* w = N_VGetArrayPointer(ewt);
-  const double* f0 = N_VGetArrayPointer(fy);
-  const double* f1 = N_VGetArrayPointer(f_perturbed);
-  for (sunindextype j = 0; j < n; ++j) {
-    const realtype y_j = yp[j];
-    const realtype inc = std::max(srur * std::abs(y_j), min_inc / w[j]);
-    yp[j] = y_j + inc;
-    if (!self->system().evaluate_derivatives(t, yp, N_VGetArrayPointer(f_perturbed))) return -1;
-    yp[j] = y_j;
-    double* column = SUNDenseMatrix_Column(jacobian, j);
-    for (sunindextype i = 0; i < n; ++i) column[i] = (f1[i] - f0[i]) / inc;
-  }
-  return 0;
+  CVodeGetCurrentStep(self->memory(), &h);
+  return difference_jacobian(self->system(), t, y, fy, jacobian, ewt, h, perturbed, f_perturbed)
+             ? 0
+             : -1;
 }
 
 void quiet(int, const char*, const char*, char* message, void* user) {

@@ -233,24 +233,36 @@ Json solver_schema() {
        {"description", "how continuous states are integrated between ticks"},
        {"additionalProperties", false},
        {"properties",
-        object(
-            {{"method",
-              object({{"enum", array({"cvode-bdf", "arkode-erk"})},
-                      {"enumDescriptions",
-                       array({"CVODE's variable-order BDF (rtol, atol, max_steps): for stiff "
-                              "plants",
-                              "explicit Runge-Kutta at a fixed step (order, substeps): a "
-                              "fixed cost per tick, the real-time choice"})},
-                      {"default", defaults.method},
-                      {"description", "the integrator"}})},
-             {"rtol", positive("cvode-bdf: relative tolerance", defaults.rtol)},
-             {"atol", positive("cvode-bdf: absolute tolerance", defaults.atol)},
-             {"order", object({{"enum", array({2, 3, 4, 5, 6, 8})},
-                               {"default", defaults.order},
-                               {"description", "arkode-erk: order of the method"}})},
-             {"substeps", at_least_one("arkode-erk: fixed steps per base step", defaults.substeps)},
-             {"max_steps", at_least_one("cvode-bdf: internal steps allowed per base step",
-                                        defaults.max_steps)}})}});
+        object({{"method",
+                 object({{"enum", array({"ode1", "ode2", "ode3", "ode4", "ode5", "arkode-erk",
+                                         "arkode-esdirk", "cvode-bdf"})},
+                         {"enumDescriptions",
+                          array({"forward Euler at a fixed step (substeps)",
+                                 "Heun's method at a fixed step (substeps)",
+                                 "Bogacki-Shampine, order 3, at a fixed step (substeps)",
+                                 "classical Runge-Kutta, order 4, at a fixed step (substeps): a "
+                                 "fixed cost per tick, the real-time choice for non-stiff plants",
+                                 "Dormand-Prince, order 5, at a fixed step (substeps)",
+                                 "ARKODE's explicit Runge-Kutta tables at a fixed step (order, "
+                                 "substeps)",
+                                 "ARKODE's implicit ESDIRK at a fixed step (order, substeps): a "
+                                 "bounded cost per tick for stiff plants",
+                                 "CVODE's variable-order BDF (rtol, atol, max_steps): the accurate "
+                                 "reference for stiff plants"})},
+                         {"default", defaults.method},
+                         {"description", "the integrator"}})},
+                {"rtol", positive("cvode-bdf: relative tolerance", defaults.rtol)},
+                {"atol", positive("cvode-bdf: absolute tolerance", defaults.atol)},
+                {"order", object({{"enum", array({2, 3, 4, 5, 6, 8})},
+                                  {"default", defaults.order},
+                                  {"description",
+                                   "arkode-erk (2, 3, 4, 5, 6, 8) and arkode-esdirk "
+                                   "(2, 3, 4, 5): order of the method"}})},
+                {"substeps", at_least_one("fixed-step methods (ode1..ode5, arkode-erk, "
+                                          "arkode-esdirk): steps per base step",
+                                          defaults.substeps)},
+                {"max_steps", at_least_one("cvode-bdf: internal steps allowed per base step",
+                                           defaults.max_steps)}})}});
 }
 
 Json log_schema() {

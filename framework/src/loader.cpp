@@ -24,7 +24,8 @@ const std::vector<std::string> kExtensionKeys = {"name", "duration", "solver", "
                                                  "log",  "metrics",  "extends"};
 const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
                                               "order",  "substeps", "max_steps"};
-const std::vector<std::string> kSolverMethods = {"cvode-bdf", "arkode-erk"};
+const std::vector<std::string> kSolverMethods = {
+    "cvode-bdf", "arkode-erk", "arkode-esdirk", "ode1", "ode2", "ode3", "ode4", "ode5"};
 
 bool is_identifier(const std::string& s) {
   if (s.empty()) return false;
@@ -232,15 +233,20 @@ class Reader {
       if (std::find(kSolverMethods.begin(), kSolverMethods.end(), solver.method) ==
           kSolverMethods.end())
         fail(node["method"], "unknown solver method '" + solver.method +
-                                 "', expected cvode-bdf or arkode-erk" +
+                                 "', expected one of ode1, ode2, ode3, ode4, ode5, arkode-erk, "
+                                 "arkode-esdirk, cvode-bdf" +
                                  did_you_mean(solver.method, kSolverMethods));
     }
     if (node["rtol"]) solver.rtol = positive(node["rtol"], "rtol");
     if (node["atol"]) solver.atol = positive(node["atol"], "atol");
     if (node["order"]) {
       solver.order = integer(node["order"], "order");
-      if (solver.order < 2 || solver.order > 8 || solver.order == 7)
+      if (solver.method == "arkode-esdirk") {
+        if (solver.order < 2 || solver.order > 5)
+          fail(node["order"], "arkode-esdirk order must be 2, 3, 4 or 5");
+      } else if (solver.order < 2 || solver.order > 8 || solver.order == 7) {
         fail(node["order"], "arkode-erk order must be 2, 3, 4, 5, 6 or 8");
+      }
     }
     if (node["substeps"]) {
       solver.substeps = integer(node["substeps"], "substeps");

@@ -164,8 +164,13 @@ std::vector<std::string> mat_variable_names(const std::vector<LoggedSignal>& sig
 }
 
 std::string solver_description(const SolverSpec& solver) {
-  if (solver.method == "arkode-erk") {
-    std::string text = "arkode-erk order " + std::to_string(solver.order);
+  if (solver.method.rfind("ode", 0) == 0) {
+    std::string text = solver.method;
+    if (solver.substeps != 1) text += " substeps " + std::to_string(solver.substeps);
+    return text;
+  }
+  if (solver.method == "arkode-erk" || solver.method == "arkode-esdirk") {
+    std::string text = solver.method + " order " + std::to_string(solver.order);
     if (solver.substeps != 1) text += " substeps " + std::to_string(solver.substeps);
     return text;
   }

@@ -13,6 +13,7 @@
 #include "tandem/log_writer.hpp"
 #include "tandem/parameter_declaration.hpp"
 #include "tandem/scope_buffer.hpp"
+#include "tick_schedule.hpp"
 
 namespace tandem {
 
@@ -59,10 +60,9 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
         Span{discrete_state_.data() + block.discrete_offset, block.block->discrete_state_size()},
         period);
   }
+  schedule_ = std::make_unique<TickSchedule>(diagram_, contexts_);
   for (int b : diagram_.order) {
     const auto& block = diagram_.blocks[b];
-    if (block.rate == Rate::kContinuous) continuous_order_.push_back(b);
-    if (block.block->continuous_state_size() > 0) stateful_.push_back(b);
     if (block.rate != Rate::kContinuous)
       for (std::size_t o = 0; o < block.output_offsets.size(); ++o)
         held_ranges_.emplace_back(block.output_offsets[o], block.output_widths[o]);
@@ -74,6 +74,7 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
   if (diagram_.state_size > 0)
     integrator_ =
         Integrator::create(spec.solver, *this, state_.data(), diagram_.state_size, diagram_.step);
+  compare_held_inputs_ = integrator_ && integrator_->needs_restart_at_input_changes();
   if (options_.write_log && !diagram_.logged.empty()) {
     std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
     if (path.empty()) path = spec.name + ".csv";
@@ -117,21 +118,17 @@ void Simulator::finish() {
   }
 }
 
-void Simulator::compute_outputs(bool first) {
+void Simulator::compute_outputs(const std::vector<ScheduledCall>& calls) {
   point_.state = state_.data();
   point_.derivative = derivative_.data();
-  int current = -1;
+  const ScheduledCall* current = nullptr;
   try {
-    for (int b : diagram_.order) {
-      const auto& block = diagram_.blocks[b];
-      const bool hit = block.rate == Rate::kContinuous ||
-                       (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0) ||
-                       (block.rate == Rate::kConstant && first);
-      current = b;
-      if (hit) block.block->output(contexts_[b]);
+    for (const ScheduledCall& call : calls) {
+      current = &call;
+      if (call.hits(tick_)) call.block->output(*call.context);
     }
   } catch (...) {
-    block_failed(current, "output");
+    block_failed(current->index, "output");
   }
 }
 
@@ -147,7 +144,19 @@ void Simulator::push_scope_frame() {
 }
 
 void Simulator::check_finite() const {
-  for (std::size_t i = 0; i < signals_.size(); ++i) {
+  // A double is not finite when its exponent bits are all ones; the OR over bit tests
+  // vectorises, unlike a loop that stops at the first std::isfinite failure.
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  const double* values = signals_.data();
+  const std::size_t n = signals_.size();
+  bool bad = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, values + i, sizeof bits);
+    bad |= (bits & kExponent) == kExponent;
+  }
+  if (!bad) return;
+  for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(signals_[i]))
       throw RuntimeFailure("non-finite signal " + diagram_.signal_name(static_cast<int>(i)) +
                            " = " + std::to_string(signals_[i]) +
@@ -186,11 +195,11 @@ void Simulator::initialize() {
   } catch (...) {
     block_failed(current, "initialize");
   }
-  compute_outputs(true);
+  compute_outputs(schedule_->initial_outputs());
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
   if (options_.scope) push_scope_frame();
-  held_inputs_changed();
+  if (compare_held_inputs_) held_inputs_changed();
   if (integrator_) integrator_->reset(0.0);
   initialized_ = true;
   realtime_start_ns_ = monotonic_ns();
@@ -199,20 +208,18 @@ void Simulator::initialize() {
 void Simulator::step() {
   if (!initialized_) initialize();
   if (options_.realtime) step_start_ns_ = monotonic_ns();
-  int current = -1;
+  const ScheduledCall* current = nullptr;
   try {
-    for (int b : diagram_.order) {
-      const auto& block = diagram_.blocks[b];
-      current = b;
-      if (block.rate == Rate::kDiscrete && tick_ % block.period_ticks == 0)
-        block.block->update(contexts_[b]);
+    for (const ScheduledCall& call : schedule_->updates(tick_)) {
+      current = &call;
+      if (call.hits(tick_)) call.block->update(*call.context);
     }
   } catch (...) {
-    block_failed(current, "update");
+    block_failed(current->index, "update");
   }
   const double t_next = static_cast<double>(tick_ + 1) / diagram_.spec.rate;
   if (integrator_) {
-    if (held_inputs_changed()) {
+    if (compare_held_inputs_ && held_inputs_changed()) {
       integrator_->reset(point_.time);
       ++solver_resets_;
     }
@@ -232,7 +239,7 @@ void Simulator::step() {
   }
   ++tick_;
   point_.time = t_next;
-  compute_outputs(false);
+  compute_outputs(schedule_->outputs(tick_));
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
   if (options_.scope) push_scope_frame();
@@ -276,35 +283,40 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
   point_.time = t;
   point_.state = x;
   point_.derivative = xdot;
-  int current = -1;
+  const ScheduledCall* current = nullptr;
   const char* hook = "output";
   try {
-    for (int b : continuous_order_) {
-      current = b;
-      diagram_.blocks[b].block->output(contexts_[b]);
+    for (const ScheduledCall& call : schedule_->continuous_outputs()) {
+      current = &call;
+      call.block->output(*call.context);
     }
     hook = "derivatives";
-    for (int b : stateful_) {
-      const auto& block = diagram_.blocks[b];
-      current = b;
-      block.block->derivatives(contexts_[b]);
-      for (int i = 0; i < block.block->continuous_state_size(); ++i)
-        if (!std::isfinite(xdot[block.state_offset + i])) {
-          nonfinite_block_ = b;
-          return false;
-        }
+    for (const ScheduledCall& call : schedule_->derivatives()) {
+      current = &call;
+      call.block->derivatives(*call.context);
     }
   } catch (...) {
     // Held until the solver has returned (see step()); the solver sees a failed evaluation.
     try {
-      block_failed(current, hook);
+      block_failed(current->index, hook);
     } catch (...) {
       block_exception_ = std::current_exception();
-      throwing_block_ = current;
+      throwing_block_ = current->index;
     }
     return false;
   }
-  return true;
+  // One pass over the whole derivative; the block is looked for only when one is not finite.
+  const int n = diagram_.state_size;
+  bool finite = true;
+  for (int i = 0; i < n; ++i) finite &= std::isfinite(xdot[i]);
+  if (finite) return true;
+  for (const ScheduledCall& call : schedule_->derivatives()) {
+    const auto& block = diagram_.blocks[static_cast<std::size_t>(call.index)];
+    for (int i = 0; i < call.block->continuous_state_size(); ++i)
+      if (!std::isfinite(xdot[block.state_offset + i])) nonfinite_block_ = call.index;
+    if (nonfinite_block_ >= 0) break;
+  }
+  return false;
 }
 
 Report Simulator::report() const {

@@ -11,8 +11,8 @@
 
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
-#include "tandem/scope_buffer.hpp"
 #include "tandem/mat_logger.hpp"
+#include "tandem/scope_buffer.hpp"
 #include "tandem/simulator.hpp"
 
 extern "C" {
@@ -163,6 +163,20 @@ TEST(NoAllocation, ArkodeErkStepLoopDoesNotAllocate) {
             0);
 }
 
+TEST(NoAllocation, FixedStepRungeKuttaStepLoopsDoNotAllocate) {
+  for (const std::string method : {"ode1", "ode4", "ode5"})
+    EXPECT_EQ(allocations_while_stepping(std::string(kEveryKindOfBlock) +
+                                         "solver: {method: " + method + ", substeps: 2}\n"),
+              0)
+        << method;
+}
+
+TEST(NoAllocation, ArkodeEsdirkStepLoopDoesNotAllocate) {
+  EXPECT_EQ(allocations_while_stepping(std::string(kEveryKindOfBlock) +
+                                       "solver: {method: arkode-esdirk, order: 4}\n"),
+            0);
+}
+
 TEST(NoAllocation, CvodeBdfStepLoopWithMatLogDoesNotAllocate) {
   EXPECT_EQ(
       allocations_while_stepping(
@@ -179,16 +193,19 @@ TEST(NoAllocation, ArkodeErkStepLoopWithMatLogDoesNotAllocate) {
 
 TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
   // The paper's controller with plants and simulated human, every role block included; its
-  // log to CSV, and to MAT for WPRA.
+  // log to CSV (written by the CSV logger's thread), and to MAT for WPRA.
   for (const std::string condition : {"cra", "wpra", "dpra", "wpra.mat"}) {
     const std::string extension = condition == "wpra.mat" ? ".mat" : ".csv";
     SimulatorOptions options;
     options.log_file = (std::filesystem::temp_directory_path() /
                         ("tandem_noalloc_figure8_" + condition.substr(0, 4) + extension))
                            .string();
-    Simulator sim(compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_" +
-                                            condition.substr(0, 4) + ".yaml")),
-                  options);
+    DiagramSpec spec = load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_" +
+                                         condition.substr(0, 4) + ".yaml");
+    // The three solvers a Figure 8 run may use: CVODE (the diagram's), ode4, arkode-esdirk.
+    if (condition == "cra") spec.solver.method = "ode4";
+    if (condition == "dpra") spec.solver.method = "arkode-esdirk";
+    Simulator sim(compile(spec), options);
     sim.initialize();
     sim.step();
     g_allocations = 0;

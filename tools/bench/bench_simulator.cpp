@@ -1,7 +1,10 @@
 // Step-loop speed of the simulator, against baselines measured in the same run:
 // - a hand-written RK4 loop of the same mass-spring-damper (the floor: no framework at all);
 // - CVODE restarted at every tick versus only when a held input changes (what a restart costs);
-// - the Figure 8 loop without and with the live scope's buffer (what `--scope` costs the loop).
+// - the Figure 8 loop without and with the live scope's buffer (what `--scope` costs the loop);
+// - tandem's fixed-step ode4 against ARKODE's ERKStep and CVODE, on the example and Figure 8;
+// - the cost of one scalar block-step in a 10,000-block chain, and an `expression` block
+//   against the native block computing the same.
 // Run: build/bin/tandem_bench   (items_per_second = base steps per second)
 
 #include <benchmark/benchmark.h>
@@ -88,6 +91,27 @@ void BM_MsdArkodeErk4(benchmark::State& state) {
 }
 BENCHMARK(BM_MsdArkodeErk4)->Unit(benchmark::kMillisecond);
 
+/// tandem's own RK4 loop (ode4): compare with BM_HandWrittenRk4, the same method by hand.
+void BM_MsdOde4(benchmark::State& state) { run_diagram(state, msd_with_solver("{method: ode4}")); }
+BENCHMARK(BM_MsdOde4)->Unit(benchmark::kMillisecond);
+
+/// The example with its CSV log (6 columns), formatted by the logger's writer thread.
+void BM_MsdOde4WithCsvLog(benchmark::State& state) {
+  tandem::DiagramSpec spec = msd_with_solver("{method: ode4}");
+  tandem::SimulatorOptions options;
+  options.log_file = "/tmp/tandem_bench_msd.csv";
+  for (auto _ : state) {
+    state.PauseTiming();
+    tandem::Simulator sim(tandem::compile(spec), options);
+    sim.initialize();
+    state.ResumeTiming();
+    for (int i = 0; i < kSteps; ++i) sim.step();
+    sim.finish();  // waits for the writer: every row formatted and written
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+BENCHMARK(BM_MsdOde4WithCsvLog)->Unit(benchmark::kMillisecond);
+
 void BM_MsdCvodeBdf(benchmark::State& state) {
   run_diagram(state, msd_with_solver("{method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}"));
 }
@@ -163,6 +187,14 @@ void run_figure8(benchmark::State& state, const std::string& solver, Scope scope
 
 const std::string kFigure8Rk4 = "{method: arkode-erk, order: 4, substeps: 1}";
 
+void BM_Figure8Ode4(benchmark::State& state) { run_figure8(state, "{method: ode4}"); }
+BENCHMARK(BM_Figure8Ode4)->Unit(benchmark::kMillisecond);
+
+void BM_Figure8ArkodeEsdirk4(benchmark::State& state) {
+  run_figure8(state, "{method: arkode-esdirk, order: 4}");
+}
+BENCHMARK(BM_Figure8ArkodeEsdirk4)->Unit(benchmark::kMillisecond);
+
 void BM_Figure8CvodeBdf(benchmark::State& state) {
   run_figure8(state, "{method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}");
 }
@@ -186,6 +218,57 @@ void BM_Figure8ArkodeErk4ScopeDrained(benchmark::State& state) {
   run_figure8(state, kFigure8Rk4, Scope::kDrained);
 }
 BENCHMARK(BM_Figure8ArkodeErk4ScopeDrained)->Unit(benchmark::kMillisecond);
+
+/// A chain of `blocks` scalar blocks driven by a sine: gains (k = 0.5) and two-input sums
+/// (previous + sine) in turn, or `expression` blocks computing the same as the gains.
+std::string chain_diagram(int blocks, bool expressions) {
+  std::string text =
+      "rate: 1000\nduration: 10\nblocks:\n  b0: {type: sine, amplitude: 1, frequency: 1}\n";
+  std::string wires = "wires:\n";
+  for (int i = 1; i < blocks; ++i) {
+    const std::string name = "b" + std::to_string(i), previous = "b" + std::to_string(i - 1);
+    if (i % 2 == 1) {
+      text +=
+          "  " + name +
+          (expressions ? ": {type: expression, expr: \"0.5*u1\"}\n" : ": {type: gain, k: 0.5}\n");
+      wires += "  - " + previous + ".y -> " + name + (expressions ? ".u1\n" : ".u\n");
+    } else {
+      text += "  " + name + ": {type: sum, signs: \"++\"}\n";
+      wires += "  - " + previous + ".y -> " + name + ".u1\n  - b0.y -> " + name + ".u2\n";
+    }
+  }
+  return text + wires;
+}
+
+void run_chain(benchmark::State& state, bool expressions) {
+  const int blocks = static_cast<int>(state.range(0));
+  const tandem::DiagramSpec spec =
+      tandem::load_diagram_text(chain_diagram(blocks, expressions), "chain.yaml");
+  tandem::SimulatorOptions options;
+  options.write_log = false;
+  tandem::Simulator sim(tandem::compile(spec), options);
+  sim.initialize();
+  const std::string last = "b" + std::to_string(blocks - 1) + ".y";
+  for (auto _ : state) {
+    sim.step();
+    if (sim.tick() >= sim.total_ticks()) {
+      state.PauseTiming();
+      sim.initialize();
+      state.ResumeTiming();
+    }
+  }
+  benchmark::DoNotOptimize(sim.signal(last)(0));
+  // items = block-steps: ns per item is the cost of one block's output() in the loop.
+  state.SetItemsProcessed(state.iterations() * blocks);
+}
+
+/// Gains and sums: the per-block cost of the step loop (dispatch, spans, the block's work).
+void BM_ScalarChain(benchmark::State& state) { run_chain(state, false); }
+BENCHMARK(BM_ScalarChain)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+/// The same chain with each gain replaced by `expression: "0.5*u1"` (muParser's bytecode).
+void BM_ScalarChainWithExpressions(benchmark::State& state) { run_chain(state, true); }
+BENCHMARK(BM_ScalarChainWithExpressions)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -73,6 +73,9 @@ class Block {
   SampleTime sample_time() const { return sample_time_; }
   /// Whether the constructor configured the block from its declaration.
   bool configured() const { return declaration_ != nullptr; }
+  /// Whether update() may do something: false when the class registered with register_block
+  /// inherits Block's empty update(), so that the simulator does not call it.
+  bool has_update() const { return has_update_; }
   /// Overrides the declared sample time (the common `period:` parameter).
   void set_sample_time(SampleTime sample_time) { sample_time_ = sample_time; }
 
@@ -91,6 +94,7 @@ class Block {
 
  private:
   friend class Parameters;
+  friend void mark_update_empty(Block& block);
   /// Takes the ports of `declaration` (Parameters::configure).
   void adopt(const BlockDeclaration& declaration);
 
@@ -100,6 +104,10 @@ class Block {
   int continuous_state_size_ = 0;
   int discrete_state_size_ = 0;
   SampleTime sample_time_ = SampleTime::inherited();
+  bool has_update_ = true;
 };
+
+/// Records that `block`'s update() is Block's empty one (register_block does, from the class).
+inline void mark_update_empty(Block& block) { block.has_update_ = false; }
 
 }  // namespace tandem

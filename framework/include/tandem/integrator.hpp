@@ -1,6 +1,7 @@
 #pragma once
 /// The continuous-time solver interface: advances the diagram's continuous state over one base
-/// step. Implementations wrap SUNDIALS (ARKODE ERKStep, CVODE BDF).
+/// step. Implementations: tandem's own fixed-step explicit Runge-Kutta loop (ode1..ode5), and
+/// SUNDIALS' ARKODE (ERKStep; ARKStep with an ESDIRK table) and CVODE (BDF).
 
 #include <memory>
 
@@ -24,6 +25,10 @@ class Integrator {
   virtual void reset(double t) = 0;
   /// Integrates to t_next; x is updated in place. Throws RuntimeFailure on solver failure.
   virtual void advance(double t_next) = 0;
+  /// Whether a jump of the held (discrete) inputs must restart the solver with reset(): true
+  /// for methods that keep a history (CVODE's BDF). When false, the simulator does not even
+  /// compare the held inputs between ticks.
+  virtual bool needs_restart_at_input_changes() const { return true; }
 
   /// Creates the solver named by `solver.method` for `size` states stored at `x`.
   static std::unique_ptr<Integrator> create(const SolverSpec& solver, ContinuousSystem& system,

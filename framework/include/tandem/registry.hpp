@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "tandem/block.hpp"
 #include "tandem/block_declaration.hpp"
@@ -60,7 +61,11 @@ BlockDeclaration declaration_of() {
 template <class Class>
 bool register_block(BlockRegistry& registry) {
   return registry.add(declaration_of<Class>(), [](const Parameters& parameters) {
-    return std::unique_ptr<Block>(std::make_unique<Class>(parameters));
+    std::unique_ptr<Block> block = std::make_unique<Class>(parameters);
+    // &Class::update names Block's member unless Class (or a base between) overrides it.
+    if constexpr (std::is_same_v<decltype(&Class::update), void (Block::*)(const Context&) const>)
+      mark_update_empty(*block);
+    return block;
   });
 }
 

@@ -20,6 +20,8 @@ namespace tandem {
 
 class LogWriter;
 class ScopeBuffer;
+class TickSchedule;
+struct ScheduledCall;
 
 /// Options of one run that are not part of the diagram.
 struct SimulatorOptions {
@@ -102,7 +104,8 @@ class Simulator final : public ContinuousSystem {
   /// hook (`output`, `update`, ...) and the simulated time: a block's code, a plugin's say, may
   /// throw anything.
   [[noreturn]] void block_failed(int b, const char* hook) const;
-  void compute_outputs(bool major);
+  /// Runs the output() of every call in `calls` that hits the current tick.
+  void compute_outputs(const std::vector<ScheduledCall>& calls);
   void push_scope_frame();
   void check_finite() const;
   bool held_inputs_changed();
@@ -116,9 +119,10 @@ class Simulator final : public ContinuousSystem {
   std::vector<double> held_snapshot_;
   std::vector<Span> spans_;
   std::vector<Context> contexts_;
-  std::vector<int> continuous_order_;             ///< continuous blocks in execution order
-  std::vector<int> stateful_;                     ///< blocks with continuous states
+  std::unique_ptr<TickSchedule> schedule_;        ///< what runs at each tick
   std::vector<std::pair<int, int>> held_ranges_;  ///< (offset, width) of discrete outputs
+  /// Whether the solver must be restarted when held inputs jump (then they are compared).
+  bool compare_held_inputs_ = false;
   int nonfinite_block_ = -1;
   bool interrupted_ = false;
   /// A block whose code threw inside the solver's callback, and what it threw (rethrown once

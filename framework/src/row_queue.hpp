@@ -1,0 +1,55 @@
+#pragma once
+// A bounded single-producer, single-consumer queue of fixed-width rows of doubles: the step
+// loop copies a log row in, a writer thread takes it out. Its memory is allocated once; the
+// producer never allocates and never drops a row (when the queue is full it waits).
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+namespace tandem {
+
+/// Rows of `width` doubles in a ring of `capacity` rows. One thread calls the producer half
+/// (next_slot, publish), one other thread the consumer half (front, pop).
+class RowQueue {
+ public:
+  RowQueue(std::size_t width, std::size_t capacity)
+      : width_(width), capacity_(capacity), storage_(width * capacity) {}
+
+  std::size_t width() const { return width_; }
+
+  /// Where the next row goes; waits while the queue is full (the consumer is behind), unless
+  /// `give_up` becomes true (then nullptr).
+  double* next_slot(const std::atomic<bool>& give_up) {
+    const std::uint64_t head = head_.load(std::memory_order_relaxed);
+    while (head - tail_.load(std::memory_order_acquire) >= capacity_) {
+      if (give_up.load(std::memory_order_acquire)) return nullptr;
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+    return storage_.data() + (head % capacity_) * width_;
+  }
+  /// Makes the row written at next_slot() visible to the consumer.
+  void publish() {
+    head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+  }
+
+  /// The oldest row not yet popped, or nullptr if there is none.
+  const double* front() const {
+    const std::uint64_t tail = tail_.load(std::memory_order_relaxed);
+    if (tail == head_.load(std::memory_order_acquire)) return nullptr;
+    return storage_.data() + (tail % capacity_) * width_;
+  }
+  /// Frees the row front() returned.
+  void pop() { tail_.store(tail_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
+
+ private:
+  std::size_t width_;
+  std::size_t capacity_;
+  std::vector<double> storage_;
+  alignas(64) std::atomic<std::uint64_t> head_{0};  ///< rows published
+  alignas(64) std::atomic<std::uint64_t> tail_{0};  ///< rows popped
+};
+
+}  // namespace tandem

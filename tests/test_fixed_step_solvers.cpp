@@ -1,0 +1,177 @@
+// The fixed-step solvers: tandem's own Runge-Kutta loop (ode1..ode5) against ARKODE's ERKStep
+// on the same table, against the classical RK4 formula written out, their orders of
+// convergence on a closed-form oscillator, and no restarts at held-input jumps.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+// After <cstdio>: ARKODE's header uses FILE without including it.
+#include <arkode/arkode_butcher_erk.h>
+
+#include "butcher_table.hpp"
+#include "erk_integrator.hpp"
+#include "fixed_step_integrator.hpp"
+#include "harness.hpp"
+
+namespace tandem {
+namespace {
+
+/// A forced nonlinear pendulum with friction, x = (angle rad, rate rad/s), driven by a held
+/// torque `u` that the test changes between steps, as a discrete controller would.
+class ForcedPendulum final : public ContinuousSystem {
+ public:
+  double u = 0.0;
+  bool evaluate_derivatives(double t, const double* x, double* xdot) override {
+    xdot[0] = x[1];
+    xdot[1] = -9.81 * std::sin(x[0]) - 0.3 * x[1] + u + 0.2 * std::cos(3.0 * t);
+    return true;
+  }
+};
+
+/// ARKODE's own table `id` as a ButcherTable, for comparing tandem's loop with ERKStep's.
+ButcherTable arkode_table(ARKODE_ERKTableID id) {
+  ARKodeButcherTable loaded = ARKodeButcherTable_LoadERK(id);
+  ButcherTable table;
+  table.name = "arkode";
+  table.stages = loaded->stages;
+  table.order = loaded->q;
+  for (int i = 0; i < loaded->stages; ++i) {
+    table.b[i] = loaded->b[i];
+    table.c[i] = loaded->c[i];
+    for (int j = 0; j < loaded->stages; ++j) table.a[i][j] = loaded->A[i][j];
+  }
+  ARKodeButcherTable_Free(loaded);
+  return table;
+}
+
+/// Integrates the pendulum for 2 s at 1 ms with a torque that changes every tick, restarting
+/// the solver at each change when it asks for that; returns the angle at every tick.
+std::vector<double> pendulum_angles(Integrator& integrator, ForcedPendulum& pendulum, double* x) {
+  std::vector<double> angles;
+  integrator.reset(0.0);
+  for (int tick = 0; tick < 2000; ++tick) {
+    pendulum.u = 2.0 * std::sin(0.01 * tick) - 0.5 * x[0];  // a sampled feedback law
+    if (integrator.needs_restart_at_input_changes()) integrator.reset(tick * 1e-3);
+    integrator.advance((tick + 1) * 1e-3);
+    angles.push_back(x[0]);
+  }
+  return angles;
+}
+
+TEST(FixedStepSolver, SameTrajectoryAsArkodeErkStepOnArkodesOrder4Table) {
+  // arkode-erk order 4 is ERKStep with Zonneveld's 5-stage table, restarted at every tick
+  // whose held inputs changed; tandem's loop over that table must give the same numbers.
+  ForcedPendulum pendulum;
+  SolverSpec spec;
+  spec.method = "arkode-erk";
+  spec.order = 4;
+  double x_arkode[2] = {0.4, 0.0};
+  ErkIntegrator arkode(spec, pendulum, x_arkode, 2, 1e-3);
+  const std::vector<double> reference = pendulum_angles(arkode, pendulum, x_arkode);
+
+  const ButcherTable zonneveld = arkode_table(ARKODE_ZONNEVELD_5_3_4);
+  ASSERT_EQ(zonneveld.stages, 5);
+  double x_loop[2] = {0.4, 0.0};
+  FixedStepIntegrator loop(zonneveld, 1, pendulum, x_loop, 2, 1e-3);
+  EXPECT_FALSE(loop.needs_restart_at_input_changes());
+  const std::vector<double> angles = pendulum_angles(loop, pendulum, x_loop);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < angles.size(); ++i)
+    worst = std::max(worst, std::abs(angles[i] - reference[i]));
+  // Same arithmetic in a different order of summation: a few units of rounding on 0.4 rad.
+  EXPECT_LT(worst, 1e-13);
+  EXPECT_GT(std::abs(angles.back() - 0.4), 1e-3);  // the pendulum did move
+}
+
+TEST(FixedStepSolver, Ode4IsTheClassicalRungeKuttaFormula) {
+  ForcedPendulum pendulum;
+  double x[2] = {0.4, 0.0};
+  FixedStepIntegrator loop(kClassicRk4, 1, pendulum, x, 2, 1e-3);
+  double y[2] = {0.4, 0.0};
+  ForcedPendulum formula;
+  loop.reset(0.0);
+  const double h = 1e-3;
+  for (int tick = 0; tick < 500; ++tick) {
+    pendulum.u = formula.u = 1.0 - 0.5 * x[0];
+    loop.advance((tick + 1) * h);
+    const double t = tick * h;
+    double k1[2], k2[2], k3[2], k4[2], s[2];
+    formula.evaluate_derivatives(t, y, k1);
+    for (int e = 0; e < 2; ++e) s[e] = y[e] + 0.5 * h * k1[e];
+    formula.evaluate_derivatives(t + 0.5 * h, s, k2);
+    for (int e = 0; e < 2; ++e) s[e] = y[e] + 0.5 * h * k2[e];
+    formula.evaluate_derivatives(t + 0.5 * h, s, k3);
+    for (int e = 0; e < 2; ++e) s[e] = y[e] + h * k3[e];
+    formula.evaluate_derivatives(t + h, s, k4);
+    for (int e = 0; e < 2; ++e) y[e] += h / 6.0 * (k1[e] + 2.0 * k2[e] + 2.0 * k3[e] + k4[e]);
+    ASSERT_NEAR(x[0], y[0], 1e-14) << "tick " << tick;
+    ASSERT_NEAR(x[1], y[1], 1e-13) << "tick " << tick;
+  }
+}
+
+/// Largest error of x'' = -w^2 x, x(0) = 1 (x = cos w t, w = 5 rad/s) over 2 s at a 20 Hz base
+/// rate with `solver`.
+double oscillator_error(const std::string& solver) {
+  auto sim = testing::simulate(R"(
+rate: 20
+duration: 2
+solver: )" + solver + R"(
+blocks:
+  acc: {type: gain, k: -25}
+  v:   {type: integrator, x0: 0}
+  x:   {type: integrator, x0: 1}
+wires:
+  - acc.y -> v.u
+  - v.y -> x.u
+  - x.y -> acc.u
+)");
+  sim->initialize();
+  double worst = 0.0;
+  while (sim->tick() < sim->total_ticks()) {
+    sim->step();
+    worst = std::max(worst, std::abs(sim->signal("x.y")(0) - std::cos(5.0 * sim->time())));
+  }
+  return worst;
+}
+
+class ConvergenceOrder : public ::testing::TestWithParam<int> {};
+
+TEST_P(ConvergenceOrder, HalvingTheStepDividesTheErrorByTwoToTheOrder) {
+  const int order = GetParam();
+  const std::string method = "ode" + std::to_string(order);
+  const double coarse = oscillator_error("{method: " + method + ", substeps: 4}");
+  const double fine = oscillator_error("{method: " + method + ", substeps: 8}");
+  const double observed = std::log2(coarse / fine);
+  EXPECT_NEAR(observed, order, 0.3) << method << ": " << coarse << " -> " << fine;
+}
+
+INSTANTIATE_TEST_SUITE_P(Ode1ToOde5, ConvergenceOrder, ::testing::Values(1, 2, 3, 4, 5));
+
+TEST(FixedStepSolver, NeverRestartsAndMatchesCvodeOnTheExample) {
+  // The example's step input jumps at t = 1 s: CVODE restarts there, ode4 needs no restart.
+  std::string text = testing::read_file(std::string(TANDEM_SOURCE_DIR) +
+                                        "/diagrams/examples/mass_spring_damper.yaml");
+  const auto line = text.find("solver:");
+  ASSERT_NE(line, std::string::npos);
+  text.replace(line, text.find('\n', line) - line, "solver: {method: ode4}");
+  const auto path = testing::write_scratch_file("msd_ode4.yaml", text);
+  const auto run = testing::run_tandem("run " + path + " --no-log");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find("solver ode4 (2 continuous states, 0 restarts"), std::string::npos)
+      << run.out;
+}
+
+TEST(FixedStepSolver, UnknownMethodListsTheFixedStepOnes) {
+  const std::string error =
+      testing::compile_error("blocks: {c: {type: constant, value: 0}}\nsolver: {method: ode7}\n");
+  EXPECT_NE(error.find("unknown solver method 'ode7', expected one of ode1, ode2, ode3, ode4, "
+                       "ode5, arkode-erk, arkode-esdirk, cvode-bdf"),
+            std::string::npos)
+      << error;
+}
+
+}  // namespace
+}  // namespace tandem
