@@ -1,7 +1,5 @@
 #include "tandem/simulator.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -15,14 +13,6 @@
 #include "tandem/scope_buffer.hpp"
 
 namespace tandem {
-
-namespace {
-std::int64_t monotonic_ns() {
-  timespec now{};
-  clock_gettime(CLOCK_MONOTONIC, &now);
-  return static_cast<std::int64_t>(now.tv_sec) * 1000000000LL + now.tv_nsec;
-}
-}  // namespace
 
 Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
     : diagram_(std::move(diagram)), options_(std::move(options)) {
@@ -79,6 +69,7 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
     if (path.empty()) path = spec.name + ".csv";
     logger_ = open_log_writer(path, diagram_, total_ticks_ + 1);
   }
+  if (options_.realtime) pacer_ = std::make_unique<RealtimePacer>(diagram_.step, options_.overrun);
   if (options_.scope) {
     std::size_t width = 1;
     for (const auto& signal : options_.scope_signals) {
@@ -193,12 +184,12 @@ void Simulator::initialize() {
   held_inputs_changed();
   if (integrator_) integrator_->reset(0.0);
   initialized_ = true;
-  realtime_start_ns_ = monotonic_ns();
+  if (pacer_) pacer_->start();
 }
 
 void Simulator::step() {
   if (!initialized_) initialize();
-  if (options_.realtime) step_start_ns_ = monotonic_ns();
+  if (pacer_) pacer_->begin_step();
   int current = -1;
   try {
     for (int b : diagram_.order) {
@@ -236,21 +227,7 @@ void Simulator::step() {
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
   if (options_.scope) push_scope_frame();
-  if (options_.realtime) {
-    const std::int64_t due =
-        realtime_start_ns_ + static_cast<std::int64_t>(std::llround(point_.time * 1e9));
-    const std::int64_t computed = monotonic_ns();
-    ++pacing_.steps;
-    pacing_.max_compute = std::max(pacing_.max_compute, 1e-9 * (computed - step_start_ns_));
-    if (computed > due) {
-      ++pacing_.overruns;
-      pacing_.max_lateness = std::max(pacing_.max_lateness, 1e-9 * (computed - due));
-    } else {
-      timespec wake{static_cast<time_t>(due / 1000000000LL), static_cast<long>(due % 1000000000LL)};
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr);
-      pacing_.max_wake_jitter = std::max(pacing_.max_wake_jitter, 1e-9 * (monotonic_ns() - due));
-    }
-  }
+  if (pacer_) pacer_->end_step(point_.time);
 }
 
 void Simulator::run() {

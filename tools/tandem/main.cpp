@@ -16,6 +16,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "plot_command.hpp"
@@ -29,6 +30,7 @@
 #include "tandem/interruption.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/plugin_loader.hpp"
+#include "tandem/realtime_scheduling.hpp"
 #include "tandem/scope_buffer.hpp"
 #include "tandem/simulator.hpp"
 #include "tandem/suggest.hpp"
@@ -104,6 +106,9 @@ struct RunOptions {
   std::string log;
   std::string summary;
   bool realtime = false;
+  std::string overrun = "continue";  ///< --overrun: what a paced run does with a late step
+  int rt_priority = 0;               ///< --rt-priority: SCHED_FIFO priority, 0: not asked
+  bool rt_require = false;           ///< --rt-require: fail if real-time scheduling is refused
   bool no_log = false;
   int scope_port = -1;  ///< -1: no scope; 0: any free port
   std::vector<std::string> scope_signals;
@@ -155,6 +160,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
   simulator_options.log_file = run_options.log;
   simulator_options.write_log = !run_options.no_log;
   simulator_options.realtime = run_options.realtime;
+  simulator_options.overrun = tandem::overrun_policy_from_name(run_options.overrun);
   tandem::CompiledDiagram compiled = compile_with_warnings(spec);
 
   // The scope: the loop pushes into the buffer, the server drains it (both outlive the run).
@@ -179,6 +185,20 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
   }
   tandem::Simulator simulator(std::move(compiled), simulator_options);
 
+  // Real-time scheduling last, for the thread that steps (the scope's threads stay normal).
+  std::optional<tandem::RealtimeScheduling> scheduling;
+  if (run_options.rt_priority > 0) {
+    scheduling = tandem::request_realtime_scheduling(run_options.rt_priority);
+    for (const auto& refusal : scheduling->refusals)
+      fmt::print(stderr, "tandem: {}{}\n", refusal,
+                 run_options.rt_require ? "" : "; going on without it");
+    if (run_options.rt_require && !scheduling->granted())
+      throw tandem::RuntimeFailure("real-time scheduling was refused (--rt-require): " +
+                                   scheduling->summary());
+    fmt::print("real-time scheduling: {}\n", scheduling->summary());
+    std::fflush(stdout);
+  }
+
   const auto start = std::chrono::steady_clock::now();
   simulator.run();
   const double wall =
@@ -197,12 +217,18 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
                diagram.logged.size());
   }
   if (run_options.realtime) {
-    const auto& pacing = simulator.pacing();
+    const auto pacing = simulator.pacing();
     fmt::print(
         "real time: {} steps, {} overruns (latest {:.0f} us late), longest step {:.0f} us, "
         "latest wake-up {:.0f} us after its deadline\n",
         pacing.steps, pacing.overruns, 1e6 * pacing.max_lateness, 1e6 * pacing.max_compute,
         1e6 * pacing.max_wake_jitter);
+    fmt::print(
+        "real time: wake-up latency p50 {:.0f} us, p99 {:.0f} us, p99.9 {:.0f} us, max {:.0f} us "
+        "over {} wake-ups; overrun policy {}, {} periods skipped\n",
+        1e6 * pacing.wake_p50, 1e6 * pacing.wake_p99, 1e6 * pacing.wake_p999,
+        1e6 * pacing.max_wake_jitter, pacing.wakeups, tandem::overrun_policy_name(pacing.policy),
+        pacing.skipped_periods);
   }
   if (scope) {
     const auto statistics = scope->statistics();
@@ -237,12 +263,27 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
                                       {"solver", diagram.spec.solver.method},
                                       {"solver_restarts", simulator.solver_resets()}};
     if (run_options.realtime) {
-      const auto& pacing = simulator.pacing();
+      const auto pacing = simulator.pacing();
       summary["pacing"] = {{"steps", pacing.steps},
                            {"overruns", pacing.overruns},
                            {"max_lateness", pacing.max_lateness},
                            {"max_compute", pacing.max_compute},
-                           {"max_wake_jitter", pacing.max_wake_jitter}};
+                           {"max_wake_jitter", pacing.max_wake_jitter},
+                           {"wakeups", pacing.wakeups},
+                           {"wake_p50", pacing.wake_p50},
+                           {"wake_p99", pacing.wake_p99},
+                           {"wake_p999", pacing.wake_p999},
+                           {"overrun_policy", tandem::overrun_policy_name(pacing.policy)},
+                           {"skipped_periods", pacing.skipped_periods}};
+    }
+    if (scheduling) {
+      summary["scheduling"] = {{"priority", scheduling->priority},
+                               {"priority_granted", scheduling->priority_granted},
+                               {"memory_locked", scheduling->memory_locked},
+                               {"stack_prefaulted", scheduling->stack_prefaulted},
+                               {"realtime_kernel", scheduling->realtime_kernel},
+                               {"kernel", scheduling->kernel},
+                               {"refusals", scheduling->refusals}};
     }
     nlohmann::ordered_json final_values = nlohmann::ordered_json::object();
     for (const auto& signal : diagram.logged) {
@@ -325,7 +366,24 @@ int main(int argc, char** argv) {
                           "in .mat");
   run_command->add_flag("--no-log", run_options.no_log, "do not write the log");
   run_command->add_option("--summary", run_options.summary, "write a JSON summary to FILE");
-  run_command->add_flag("--realtime", run_options.realtime, "pace major steps to the wall clock");
+  CLI::Option* realtime_flag = run_command->add_flag("--realtime", run_options.realtime,
+                                                     "pace major steps to the wall clock");
+  run_command
+      ->add_option("--overrun", run_options.overrun,
+                   "a paced step computed after it was due: continue (catch up), skip (drop the "
+                   "missed periods) or abort (fail the run)")
+      ->check(CLI::IsMember({"continue", "skip", "abort"}))
+      ->needs(realtime_flag);
+  CLI::Option* priority_option =
+      run_command
+          ->add_option("--rt-priority", run_options.rt_priority,
+                       "run the loop SCHED_FIFO at priority N (1-99), memory locked; says what "
+                       "the system refused and goes on at normal priority")
+          ->check(CLI::Range(1, 99));
+  run_command
+      ->add_flag("--rt-require", run_options.rt_require,
+                 "with --rt-priority: fail (exit code 1) if the system refuses it")
+      ->needs(priority_option);
   CLI::Option* scope_option =
       run_command
           ->add_option("--scope", run_options.scope_port,

@@ -14,6 +14,7 @@
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/context.hpp"
 #include "tandem/integrator.hpp"
+#include "tandem/realtime_pacer.hpp"
 #include "tandem/report.hpp"
 
 namespace tandem {
@@ -27,23 +28,14 @@ struct SimulatorOptions {
   /// file (MatLogger), any other CSV (CsvLogger).
   std::string log_file;
   bool write_log = true;  ///< false: ignore the diagram's `log:` section
-  bool realtime = false;  ///< pace major steps to the wall clock
+  bool realtime = false;  ///< pace major steps to the wall clock (RealtimePacer)
+  OverrunPolicy overrun = OverrunPolicy::kContinue;  ///< what a paced run does with a late step
   /// A live view of the run (the scope), not owned; it must outlive the run. When set, t = 0
   /// and every major step push one frame into it: t, then the values of `scope_signals` in
   /// order (so its frame width is 1 + their total width). A full buffer drops the frame and
   /// counts it; the step never waits for the reader.
   ScopeBuffer* scope = nullptr;
   std::vector<LoggedSignal> scope_signals;  ///< what a scope frame holds (find_signal())
-};
-
-/// How well a run with SimulatorOptions::realtime kept to the wall clock (all in s). A step is
-/// due when the wall clock reaches its simulated time; computing it later is an overrun.
-struct PacingStatistics {
-  std::int64_t steps = 0;
-  std::int64_t overruns = 0;     ///< steps computed after they were due
-  double max_lateness = 0.0;     ///< how late the latest overrun was
-  double max_compute = 0.0;      ///< longest computation of one step
-  double max_wake_jitter = 0.0;  ///< latest wake-up after a step was due
 };
 
 /// Runs one compiled diagram. Construction allocates everything; initialize() and step()
@@ -81,7 +73,7 @@ class Simulator final : public ContinuousSystem {
     return {signals_.data() + signal.offset, signal.width};
   }
   /// Pacing figures; all zero unless the run is paced (SimulatorOptions::realtime).
-  const PacingStatistics& pacing() const { return pacing_; }
+  PacingStatistics pacing() const { return pacer_ ? pacer_->statistics() : PacingStatistics{}; }
   /// True if a block asked to end the run before its duration.
   bool stopped_early() const { return point_.stop_requested; }
   /// Whether run() ended early because the process was asked to stop (interruption.hpp).
@@ -132,9 +124,7 @@ class Simulator final : public ContinuousSystem {
   std::int64_t total_ticks_ = 0;
   std::int64_t solver_resets_ = 0;
   bool initialized_ = false;
-  std::int64_t realtime_start_ns_ = 0;
-  std::int64_t step_start_ns_ = 0;
-  PacingStatistics pacing_;
+  std::unique_ptr<RealtimePacer> pacer_;  ///< set when the run is paced
 };
 
 }  // namespace tandem
