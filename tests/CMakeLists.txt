@@ -142,3 +142,20 @@ if(TANDEM_RUN_FUZZ_TEST)
   add_test(NAME fuzz_diagram COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fuzz 60)
   set_tests_properties(fuzz_diagram PROPERTIES TIMEOUT 900 LABELS fuzz)
 endif()
+
+# --- the robot link: Figure 8 split in two processes over UDP loopback (diagrams/hil,
+# tools/run-hil), in lockstep, 8 s of the course, against figure8_transport_delay.yaml (exactly)
+# and figure8.yaml (within the tolerance the delay explains). Ports are picked free at run time.
+add_test(NAME Hil.lockstep_split_figure8_against_single_process
+         COMMAND ${TANDEM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hil/test_hil_lockstep.py
+                 $<TARGET_FILE:tandem> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/hil_scratch 8)
+set_tests_properties(Hil.lockstep_split_figure8_against_single_process PROPERTIES
+  TIMEOUT 120 LABELS hil)
+# --- wake-up latency: tools/compare-latency for 2 s per run (cyclictest from Debian's rt-tests,
+# and tandem --realtime, each at normal priority and SCHED_FIFO). Alone, so that it measures the
+# machine and not the other tests. `ctest -L realtime`.
+add_test(NAME Realtime.compare_latency_short_run
+         COMMAND ${TANDEM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hil/test_compare_latency.py
+                 $<TARGET_FILE:tandem> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/latency_scratch)
+set_tests_properties(Realtime.compare_latency_short_run PROPERTIES
+  TIMEOUT 60 LABELS realtime RUN_SERIAL TRUE)

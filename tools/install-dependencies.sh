@@ -7,10 +7,11 @@ packages=(cmake make g++ pkg-config libeigen3-dev libsundials-dev libyaml-cpp-de
           libfmt-dev libcli11-dev libmuparser-dev nlohmann-json3-dev libmatio-dev libgtest-dev
           libbenchmark-dev graphviz libcpp-httplib-dev chromium slurm-wlm munge
           python3 python3-matplotlib python3-jsonschema python3-yaml python3-numpy python3-scipy
-          python3-pandas python3-statsmodels python3-h5py
+          python3-pandas python3-statsmodels python3-h5py rt-tests
           clang-14 libclang-rt-14-dev)  # the last two: tools/fuzz (libFuzzer)
 
 # libcpp-httplib-dev serves the live scope (`tandem run --scope`); chromium runs its browser test.
+# rt-tests is cyclictest, the kernel's latency floor that tools/compare-latency measures.
 # Node.js and npm run the editor and browser tests and install uPlot, the scope's plotting
 # library; Debian's, unless a node is there.
 command -v node >/dev/null 2>&1 || packages+=(nodejs npm)

@@ -2,7 +2,11 @@
 // entry points do the work) and counted while a diagram steps. Its own executable, so that the
 // interposition touches no other test.
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdlib>
@@ -11,8 +15,9 @@
 
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
-#include "tandem/scope_buffer.hpp"
 #include "tandem/mat_logger.hpp"
+#include "tandem/realtime_pacer.hpp"
+#include "tandem/scope_buffer.hpp"
 #include "tandem/simulator.hpp"
 
 extern "C" {
@@ -241,6 +246,63 @@ TEST(NoAllocation, Figure8WithAFullScopeBufferDropsWithoutAllocating) {
   EXPECT_EQ(run.allocations, 0);
   EXPECT_EQ(run.pushed, 1000u);
   EXPECT_EQ(run.dropped, 2002u);
+}
+
+/// A UDP port no socket has now (the kernel picks it).
+int free_udp_port() {
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  socklen_t size = sizeof address;
+  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size);
+  close(fd);
+  return ntohs(address.sin_port);
+}
+
+TEST(NoAllocation, UdpSendAndReceiveInBothModesDoNotAllocate) {
+  // A lockstep pair looped back to itself (each tick waits for, and takes, the packet of the
+  // tick before) and a pair in latest mode, every tick sending and receiving.
+  const std::string lockstep = std::to_string(free_udp_port());
+  const std::string latest = std::to_string(free_udp_port());
+  const std::string yaml = R"(
+duration: 3
+blocks:
+  wave: {type: sine, amplitude: 1, frequency: 2}
+  ramp: {type: ramp, slope: 1}
+  tx: {type: udp_send, port: )" +
+                           lockstep + R"(, widths: [1, 1], lockstep: true}
+  rx: {type: udp_receive, port: )" +
+                           lockstep + R"(, widths: [1, 1], lockstep: true}
+  tx2: {type: udp_send, port: )" +
+                           latest + R"(, widths: [1]}
+  rx2: {type: udp_receive, port: )" +
+                           latest + R"(, widths: [1], on_missing: zero}
+  sum: {type: sum, signs: "++"}
+wires:
+  - wave.y -> tx.u1
+  - ramp.y -> tx.u2
+  - rx.y1 -> sum.u1
+  - rx.y2 -> sum.u2
+  - sum.y -> tx2.u1
+log: {signals: [rx.y1, rx2.y1]}
+)";
+  EXPECT_EQ(allocations_while_stepping(yaml), 0);
+}
+
+TEST(NoAllocation, RealtimePacerDoesNotAllocate) {
+  RealtimePacer pacer(1e-3, OverrunPolicy::kSkip);
+  pacer.start();
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 1; k <= 300; ++k) {
+    pacer.begin_step();
+    pacer.end_step(1e-3 * k);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(pacer.statistics().steps, 300);
 }
 
 TEST(NoAllocation, TheCounterSeesAnAllocation) {
