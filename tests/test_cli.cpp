@@ -90,6 +90,42 @@ TEST(Cli, RealtimeRunIsPacedToTheWallClockAndReportsItsPacing) {
   EXPECT_GE(std::stod(json.substr(at + 13)), 0.199) << json;
 }
 
+TEST(Cli, RealtimeRunReportsWakeUpPercentilesAndTheOverrunPolicy) {
+  const Result r = tandem("run " + kExample +
+                          " --duration 0.2 --no-log --realtime --overrun skip --summary rt2.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("real time: wake-up latency p50 "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("overrun policy skip"), std::string::npos) << r.out;
+  const auto pacing = nlohmann::json::parse(
+      tandem::testing::read_file(tandem::testing::scratch_folder() / "rt2.json"))["pacing"];
+  EXPECT_EQ(pacing["overrun_policy"], "skip");
+  // With skip every step sleeps: an overrun to the next period boundary.
+  EXPECT_EQ(pacing["wakeups"], 200) << pacing;
+  EXPECT_LE(pacing["wake_p50"].get<double>(), pacing["wake_p99"].get<double>());
+  EXPECT_LE(pacing["wake_p999"].get<double>(), pacing["max_wake_jitter"].get<double>());
+  EXPECT_EQ(tandem("run " + kExample + " --realtime --overrun later").code, 2);
+}
+
+TEST(Cli, RtPrioritySaysWhatWasGrantedOrRefused) {
+  const Result r = tandem("run " + kExample +
+                          " --duration 0.05 --no-log --realtime --rt-priority 10 --summary s.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto scheduling = nlohmann::json::parse(
+      tandem::testing::read_file(tandem::testing::scratch_folder() / "s.json"))["scheduling"];
+  EXPECT_EQ(scheduling["priority"], 10);
+  // Root in a container may or may not be allowed SCHED_FIFO: either is said plainly.
+  if (scheduling["priority_granted"].get<bool>()) {
+    EXPECT_NE(r.out.find("real-time scheduling: SCHED_FIFO priority 10 granted"), std::string::npos)
+        << r.out;
+  } else {
+    EXPECT_NE(r.err.find("SCHED_FIFO priority 10 refused: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("going on without it"), std::string::npos) << r.err;
+    EXPECT_EQ(tandem("run " + kExample + " --duration 0.05 --rt-priority 10 --rt-require").code, 1);
+  }
+  EXPECT_EQ(tandem("run " + kExample + " --rt-priority 100").code, 2);  // outside 1..99
+  EXPECT_EQ(tandem("run " + kExample + " --rt-require").code, 2);       // needs --rt-priority
+}
+
 TEST(Cli, ScopeServesWhileTheRunGoesAndReportsWhatItSent) {
   // No page opens: the run ends at once, with every sample drained and none dropped.
   const Result r = tandem("run " + kExample +

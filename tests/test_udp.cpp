@@ -13,6 +13,7 @@
 
 #include "harness.hpp"
 #include "io/udp_packet.hpp"
+#include "io/udp_socket.hpp"
 #include "tandem/error.hpp"
 
 namespace {
@@ -266,7 +267,7 @@ TEST(UdpReceive, LockstepIsAnExactOneTickDelayOverLoopback) {
   for (int k = 0; k < 500; ++k) {
     sim->step();
     ASSERT_EQ(sim->signal("rx.y1")(0), sim->signal("delay.y")(0)) << "tick " << sim->tick();
-    ASSERT_EQ(sim->signal("rx.y2")(0), static_cast<double>(sim->tick() - 1) * 1e-3);
+    ASSERT_EQ(sim->signal("rx.y2")(0), static_cast<double>(sim->tick() - 1) / 1000.0);
   }
   EXPECT_EQ(reported(*sim, "udp_received"), 500);
   EXPECT_EQ(reported(*sim, "udp_sent"), 501);  // t = 0 too
@@ -336,8 +337,8 @@ TEST(UdpSend, SendsOnePacketPerTickWithTheInputsInOrder) {
 TEST(UdpBlocks, BadAddressesWidthsAndInitialValuesAreLocatedErrors) {
   EXPECT_EQ(tandem::testing::compile_error(tandem::testing::diagram_text(
                 {"rx: {type: udp_receive, port: 5000, widths: [2], address: localhost}"}, {})),
-            "test.yaml:6:59: error: block 'rx' (udp_receive): parameter 'address': 'localhost' "
-            "is not a dotted IPv4 address");
+            "test.yaml:6:61: error: block 'rx', parameter 'address': 'localhost' is not a dotted "
+            "IPv4 address");
   EXPECT_NE(tandem::testing::compile_error(
                 tandem::testing::diagram_text({"tx: {type: udp_send, port: 5000, widths: [100, "
                                                "100]}"},

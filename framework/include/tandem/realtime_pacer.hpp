@@ -35,8 +35,8 @@ struct PacingStatistics {
   double max_lateness = 0.0;         ///< how late the latest overrun was
   double max_compute = 0.0;          ///< longest computation of one step
   double max_wake_jitter = 0.0;      ///< latest wake-up after a deadline (the maximum latency)
-  std::int64_t wakeups = 0;          ///< steps that slept (not overruns): the latency samples
-  double wake_p50 = 0.0;             ///< wake-up latency percentiles (1 µs resolution)
+  std::int64_t wakeups = 0;  ///< steps that slept to a deadline (kSkip: overruns too): the samples
+  double wake_p50 = 0.0;     ///< wake-up latency percentiles (1 µs resolution)
   double wake_p99 = 0.0;
   double wake_p999 = 0.0;
   OverrunPolicy policy = OverrunPolicy::kContinue;
