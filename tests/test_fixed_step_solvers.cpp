@@ -8,9 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-// After <cstdio>: ARKODE's header uses FILE without including it.
-#include <arkode/arkode_butcher_erk.h>
-
+#include "arkode_erk_table.hpp"
 #include "butcher_table.hpp"
 #include "erk_integrator.hpp"
 #include "fixed_step_integrator.hpp"
@@ -31,22 +29,6 @@ class ForcedPendulum final : public ContinuousSystem {
   }
 };
 
-/// ARKODE's own table `id` as a ButcherTable, for comparing tandem's loop with ERKStep's.
-ButcherTable arkode_table(ARKODE_ERKTableID id) {
-  ARKodeButcherTable loaded = ARKodeButcherTable_LoadERK(id);
-  ButcherTable table;
-  table.name = "arkode";
-  table.stages = loaded->stages;
-  table.order = loaded->q;
-  for (int i = 0; i < loaded->stages; ++i) {
-    table.b[i] = loaded->b[i];
-    table.c[i] = loaded->c[i];
-    for (int j = 0; j < loaded->stages; ++j) table.a[i][j] = loaded->A[i][j];
-  }
-  ARKodeButcherTable_Free(loaded);
-  return table;
-}
-
 /// Integrates the pendulum for 2 s at 1 ms with a torque that changes every tick, restarting
 /// the solver at each change when it asks for that; returns the angle at every tick.
 std::vector<double> pendulum_angles(Integrator& integrator, ForcedPendulum& pendulum, double* x) {
@@ -61,29 +43,41 @@ std::vector<double> pendulum_angles(Integrator& integrator, ForcedPendulum& pend
   return angles;
 }
 
-TEST(FixedStepSolver, SameTrajectoryAsArkodeErkStepOnArkodesOrder4Table) {
-  // arkode-erk order 4 is ERKStep with Zonneveld's 5-stage table, restarted at every tick
-  // whose held inputs changed; tandem's loop over that table must give the same numbers.
+class ArkodeOrder : public ::testing::TestWithParam<int> {};
+
+TEST_P(ArkodeOrder, ArkodeErkRunsErkStepsTableInTandemsLoopWithTheSameTrajectory) {
+  // ERKStep itself (restarted at every tick whose held inputs changed, as the simulator used
+  // to) against what `arkode-erk` runs now: ARKODE's table of that order in tandem's loop.
+  const int order = GetParam();
   ForcedPendulum pendulum;
   SolverSpec spec;
   spec.method = "arkode-erk";
-  spec.order = 4;
+  spec.order = order;
   double x_arkode[2] = {0.4, 0.0};
   ErkIntegrator arkode(spec, pendulum, x_arkode, 2, 1e-3);
   const std::vector<double> reference = pendulum_angles(arkode, pendulum, x_arkode);
 
-  const ButcherTable zonneveld = arkode_table(ARKODE_ZONNEVELD_5_3_4);
-  ASSERT_EQ(zonneveld.stages, 5);
   double x_loop[2] = {0.4, 0.0};
-  FixedStepIntegrator loop(zonneveld, 1, pendulum, x_loop, 2, 1e-3);
-  EXPECT_FALSE(loop.needs_restart_at_input_changes());
-  const std::vector<double> angles = pendulum_angles(loop, pendulum, x_loop);
+  auto loop = Integrator::create(spec, pendulum, x_loop, 2, 1e-3);
+  EXPECT_FALSE(loop->needs_restart_at_input_changes());
+  const std::vector<double> angles = pendulum_angles(*loop, pendulum, x_loop);
   double worst = 0.0;
   for (std::size_t i = 0; i < angles.size(); ++i)
     worst = std::max(worst, std::abs(angles[i] - reference[i]));
   // Same arithmetic in a different order of summation: a few units of rounding on 0.4 rad.
-  EXPECT_LT(worst, 1e-13);
+  EXPECT_LT(worst, 1e-13) << "order " << order;
   EXPECT_GT(std::abs(angles.back() - 0.4), 1e-3);  // the pendulum did move
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders2To8, ArkodeOrder, ::testing::Values(2, 3, 4, 5, 6, 8));
+
+TEST(FixedStepSolver, ArkodesOrder4TableIsZonneveldsWithFiveStages) {
+  const ButcherTable table = arkode_erk_table(4);
+  EXPECT_EQ(table.stages, 5);
+  EXPECT_EQ(table.order, 4);
+  double weights = 0.0;
+  for (int i = 0; i < table.stages; ++i) weights += table.b[i];
+  EXPECT_NEAR(weights, 1.0, 1e-15);  // a consistent method
 }
 
 TEST(FixedStepSolver, Ode4IsTheClassicalRungeKuttaFormula) {

@@ -1,6 +1,7 @@
 #pragma once
 // Explicit Runge-Kutta methods as Butcher tables: the fixed-step solvers ode1 to ode5, named and
-// chosen as Simulink's fixed-step solvers are (the same method for each name).
+// chosen as Simulink's fixed-step solvers are (the same method for each name). arkode-erk runs
+// ARKODE's own tables through the same loop (arkode_erk_table.hpp).
 
 #include <array>
 #include <string_view>
@@ -10,7 +11,7 @@ namespace tandem {
 /// An explicit Runge-Kutta method with at most kMaxStages stages: stage i is evaluated at
 /// t + c[i] h with state x + h sum_{j<i} a[i][j] k_j, and the step is x + h sum_i b[i] k_i.
 struct ButcherTable {
-  static constexpr int kMaxStages = 6;
+  static constexpr int kMaxStages = 13;  ///< Fehlberg's order-8 table, ARKODE's largest
   std::string_view name;  ///< the solver method that selects it, e.g. "ode4"
   int stages = 0;
   int order = 0;

@@ -1,5 +1,5 @@
-// ARKODE ERKStep at a fixed step: explicit Runge-Kutta, `substeps` steps per base step.
-// The real-time choice: a fixed, known amount of work per tick.
+// ARKODE ERKStep at a fixed step: explicit Runge-Kutta, `substeps` steps per base step (the
+// reference implementation of arkode-erk; see erk_integrator.hpp).
 
 #include "erk_integrator.hpp"
 

@@ -1,5 +1,7 @@
 #pragma once
-// ARKODE ERKStep at a fixed step per base step (order and substeps from the solver section).
+// ARKODE's ERKStep at a fixed step per base step (order and substeps from the solver section).
+// Not what `arkode-erk` runs (that is ARKODE's table in FixedStepIntegrator): kept as the
+// reference the fixed-step loop is tested against, ERKStep itself.
 
 #include "sundials_vector.hpp"
 #include "tandem/integrator.hpp"

@@ -1,7 +1,7 @@
 #pragma once
-// tandem's own fixed-step explicit Runge-Kutta loop (ode1..ode5): exactly the stages of its
-// Butcher table per step, no error control, no interpolation and no history, so held inputs
-// that change at a tick need no restart.
+// tandem's own fixed-step explicit Runge-Kutta loop (ode1..ode5, and arkode-erk's tables): exactly
+// the stages of its Butcher table per step, no error control, no interpolation and no history, so
+// held inputs that change at a tick need no restart.
 
 #include <vector>
 
@@ -21,7 +21,7 @@ class FixedStepIntegrator final : public Integrator {
   bool needs_restart_at_input_changes() const override { return false; }
 
  private:
-  const ButcherTable& table_;
+  ButcherTable table_;
   ContinuousSystem& system_;
   double* x_;
   int size_;
