@@ -22,15 +22,29 @@ class Integrator final : public Block {
     set_input_width(0, n);
     set_output_width(0, n);
     declare_continuous_state(n);
+    scalar_ = n == 1;
     set_sample_time(SampleTime::continuous());
   }
 
   void initialize(const Context& c) const override { c.initial_continuous_state() = x0_; }
-  void output(const Context& c) const override { c.output(0) = c.continuous_state(); }
-  void derivatives(const Context& c) const override { c.derivative() = c.input(0); }
+  void output(const Context& c) const override {
+    if (scalar_) {
+      c.scalar_output(0) = c.continuous_state()(0);
+    } else {
+      c.output(0) = c.continuous_state();
+    }
+  }
+  void derivatives(const Context& c) const override {
+    if (scalar_) {
+      c.derivative()(0) = c.scalar_input(0);
+    } else {
+      c.derivative() = c.input(0);
+    }
+  }
 
  private:
   Eigen::VectorXd x0_;
+  bool scalar_ = false;  ///< one state: no maps in the step loop
 };
 
 TANDEM_REGISTER_BLOCK(Integrator)

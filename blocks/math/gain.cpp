@@ -18,6 +18,7 @@ class Gain final : public Block {
   explicit Gain(const Parameters& p) {
     p.configure(*this);
     scalar_ = k_.rows() == 1 && k_.cols() == 1;
+    k0_ = k_(0, 0);
     if (!scalar_) {
       set_input_width(0, static_cast<int>(k_.cols()));
       set_output_width(0, static_cast<int>(k_.rows()));
@@ -25,16 +26,26 @@ class Gain final : public Block {
   }
 
   void output(const Context& c) const override {
+    if (scalar_ && c.input_width(0) == 1) {
+      c.scalar_output(0) = k0_ * c.scalar_input(0);
+    } else {
+      output_vector(c);
+    }
+  }
+
+ private:
+  // Out of line, so that the scalar path above needs no register saves of Eigen's loops.
+  [[gnu::noinline]] void output_vector(const Context& c) const {
     if (scalar_) {
-      c.output(0) = k_(0, 0) * c.input(0);
+      c.output(0) = k0_ * c.input(0);
     } else {
       c.output(0).noalias() = k_ * c.input(0);
     }
   }
 
- private:
   Eigen::MatrixXd k_;
   bool scalar_ = true;
+  double k0_ = 0.0;  ///< k when it is a scalar
 };
 
 TANDEM_REGISTER_BLOCK(Gain)

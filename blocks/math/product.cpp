@@ -20,6 +20,12 @@ class Product final : public Block {
   }
 
   void output(const Context& c) const override {
+    if (c.input_width(0) == 1) {
+      double y = c.scalar_input(0);
+      for (int i = 1; i < count_; ++i) y *= c.scalar_input(i);
+      c.scalar_output(0) = y;
+      return;
+    }
     auto y = c.output(0);
     y = c.input(0);
     for (int i = 1; i < count_; ++i) y.array() *= c.input(i).array();

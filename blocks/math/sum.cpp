@@ -1,5 +1,6 @@
 /// sum: y = sum of sign_i u_i, one input per character of `signs`.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,26 @@ class Sum final : public Block {
       signs_.push_back(signs[i] == '+' ? 1.0 : -1.0);
     }
     declare_input_family(static_cast<int>(signs_.size()));
+    count_ = signs_.size();
+    for (std::size_t i = 0; i < count_ && i < kInlineSigns; ++i) inline_signs_[i] = signs_[i];
   }
 
   void output(const Context& c) const override {
+    if (c.input_width(0) == 1 && signs_.size() <= kInlineSigns) {
+      double y = inline_signs_[0] * c.scalar_input(0);
+      for (std::size_t i = 1; i < count_; ++i)
+        y += inline_signs_[i] * c.scalar_input(static_cast<int>(i));
+      c.scalar_output(0) = y;
+    } else {
+      output_vector(c);
+    }
+  }
+
+ private:
+  static constexpr std::size_t kInlineSigns = 8;
+
+  // Out of line, so that the scalar path above needs no register saves of Eigen's loops.
+  [[gnu::noinline]] void output_vector(const Context& c) const {
     auto y = c.output(0);
     y = signs_[0] * c.input(0);
     for (std::size_t i = 1; i < signs_.size(); ++i) {
@@ -43,8 +61,10 @@ class Sum final : public Block {
     }
   }
 
- private:
   std::vector<double> signs_;  ///< +1 or -1 per input
+  /// The first signs again, inside the block: a chain of sums then reads no other memory.
+  std::array<double, kInlineSigns> inline_signs_{};
+  std::size_t count_ = 0;
 };
 
 TANDEM_REGISTER_BLOCK(Sum)

@@ -15,7 +15,12 @@ FixedStepIntegrator::FixedStepIntegrator(const ButcherTable& table, int substeps
       size_(size),
       substeps_(substeps),
       stages_(static_cast<std::size_t>(table.stages) * static_cast<std::size_t>(size)),
-      stage_state_(static_cast<std::size_t>(size)) {}
+      stage_state_(static_cast<std::size_t>(size)) {
+  for (int i = 0; i < table_.stages; ++i)
+    for (int j = 0; j < i; ++j)
+      if (table_.a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] != 0.0)
+        used_[static_cast<std::size_t>(i)][static_cast<std::size_t>(used_count_[i]++)] = j;
+}
 
 void FixedStepIntegrator::advance(double t_next) {
   const int n = size_;
@@ -34,9 +39,14 @@ void FixedStepIntegrator::advance(double t_next) {
       const double* stage_x = x_;
       if (i > 0) {
         const auto& a = table_.a[static_cast<std::size_t>(i)];
+        const auto& used = used_[static_cast<std::size_t>(i)];
+        const int count = used_count_[static_cast<std::size_t>(i)];
         for (int e = 0; e < n; ++e) {
           double sum = 0.0;
-          for (int j = 0; j < i; ++j) sum += a[static_cast<std::size_t>(j)] * k[j * n + e];
+          for (int u = 0; u < count; ++u) {
+            const int j = used[static_cast<std::size_t>(u)];
+            sum += a[static_cast<std::size_t>(j)] * k[j * n + e];
+          }
           y[e] = x_[e] + h * sum;
         }
         stage_x = y;

@@ -3,6 +3,7 @@
 // the stages of its Butcher table per step, no error control, no interpolation and no history, so
 // held inputs that change at a tick need no restart.
 
+#include <array>
 #include <vector>
 
 #include "butcher_table.hpp"
@@ -22,6 +23,9 @@ class FixedStepIntegrator final : public Integrator {
 
  private:
   ButcherTable table_;
+  /// For each stage, the earlier stages with a non-zero coefficient (RK4 has one each).
+  std::array<std::array<int, ButcherTable::kMaxStages>, ButcherTable::kMaxStages> used_{};
+  std::array<int, ButcherTable::kMaxStages> used_count_{};
   ContinuousSystem& system_;
   double* x_;
   int size_;

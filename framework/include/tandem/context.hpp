@@ -47,6 +47,13 @@ class Context {
   ConstVector input(int port) const { return {inputs_[port].data, inputs_[port].size}; }
   /// Output port `port`; written by Block::output().
   Vector output(int port) const { return {outputs_[port].data, outputs_[port].size}; }
+  /// Width of input `port` as compiled; a block can take a scalar path when it is 1.
+  int input_width(int port) const { return inputs_[port].size; }
+  /// First element of input `port` (its only one when input_width(port) == 1): cheaper than
+  /// input(port)(0), which builds a map.
+  double scalar_input(int port) const { return inputs_[port].data[0]; }
+  /// First element of output `port`, writable.
+  double& scalar_output(int port) const { return outputs_[port].data[0]; }
 
   /// Continuous state of this block.
   ConstVector continuous_state() const { return {point_->state + state_offset_, state_size_}; }
