@@ -62,6 +62,9 @@ CvodeIntegrator::~CvodeIntegrator() {
 }
 
 void CvodeIntegrator::reset(double t) {
+  // CVodeReInit zeroes CVODE's counters: keep what they held.
+  const SolverStatistics since = statistics();
+  earlier_ = since;
   t_ = t;
   CVodeReInit(memory_, t, state_.vector());
 }
@@ -77,6 +80,29 @@ void CvodeIntegrator::advance(double t_next) {
     throw RuntimeFailure(text);
   }
   t_ = t_next;
+}
+
+SolverStatistics CvodeIntegrator::statistics() const {
+  SolverStatistics s = counted_since_reset();
+  s.steps += earlier_.steps;
+  s.derivative_evaluations += earlier_.derivative_evaluations;
+  s.newton_iterations += earlier_.newton_iterations;
+  s.jacobian_evaluations += earlier_.jacobian_evaluations;
+  s.factorisations += earlier_.factorisations;
+  return s;
+}
+
+SolverStatistics CvodeIntegrator::counted_since_reset() const {
+  SolverStatistics s;
+  long evaluations = 0;
+  CVodeGetNumSteps(memory_, &s.steps);
+  CVodeGetNumRhsEvals(memory_, &evaluations);
+  CVodeGetNumNonlinSolvIters(memory_, &s.newton_iterations);
+  CVodeGetNumJacEvals(memory_, &s.jacobian_evaluations);
+  CVodeGetNumLinSolvSetups(memory_, &s.factorisations);
+  s.derivative_evaluations =
+      evaluations + s.jacobian_evaluations * static_cast<long>(N_VGetLength(state_.vector()));
+  return s;
 }
 
 }  // namespace tandem

@@ -17,17 +17,21 @@ class CvodeIntegrator final : public Integrator {
   ~CvodeIntegrator() override;
   void reset(double t) override;
   void advance(double t_next) override;
+  SolverStatistics statistics() const override;
 
   ContinuousSystem& system() { return system_; }
   void* memory() { return memory_; }
 
  private:
+  SolverStatistics counted_since_reset() const;
+
   SundialsVector state_;
   ContinuousSystem& system_;
   SUNMatrix jacobian_ = nullptr;
   SUNLinearSolver linear_solver_ = nullptr;
   void* memory_ = nullptr;
   double t_ = 0.0;
+  SolverStatistics earlier_;  ///< counted before the latest CVodeReInit
   char message_[512] = {};
 };
 

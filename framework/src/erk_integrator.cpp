@@ -52,4 +52,11 @@ void ErkIntegrator::advance(double t_next) {
   t_ = t_next;
 }
 
+SolverStatistics ErkIntegrator::statistics() const {
+  SolverStatistics s;
+  ERKStepGetNumSteps(memory_, &s.steps);
+  ERKStepGetNumRhsEvals(memory_, &s.derivative_evaluations);
+  return s;
+}
+
 }  // namespace tandem

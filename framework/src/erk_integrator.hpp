@@ -15,6 +15,7 @@ class ErkIntegrator final : public Integrator {
   ~ErkIntegrator() override;
   void reset(double t) override;
   void advance(double t_next) override;
+  SolverStatistics statistics() const override;
 
  private:
   SundialsVector state_;

@@ -92,12 +92,17 @@ void EsdirkIntegrator::advance(double t_next) {
   t_ = t_next;
 }
 
-ImplicitSolverStatistics EsdirkIntegrator::statistics() const {
-  ImplicitSolverStatistics s;
+SolverStatistics EsdirkIntegrator::statistics() const {
+  SolverStatistics s;
+  long explicit_evaluations = 0, implicit_evaluations = 0, jacobian_columns = 0;
   ARKStepGetNumSteps(memory_, &s.steps);
+  ARKStepGetNumRhsEvals(memory_, &explicit_evaluations, &implicit_evaluations);
   ARKStepGetNumNonlinSolvIters(memory_, &s.newton_iterations);
   ARKStepGetNumJacEvals(memory_, &s.jacobian_evaluations);
   ARKStepGetNumLinSolvSetups(memory_, &s.factorisations);
+  // The Jacobian is tandem's own (difference_jacobian): one evaluation per state and column.
+  jacobian_columns = s.jacobian_evaluations * N_VGetLength(state_.vector());
+  s.derivative_evaluations = explicit_evaluations + implicit_evaluations + jacobian_columns;
   return s;
 }
 

@@ -13,14 +13,6 @@
 
 namespace tandem {
 
-/// Solver counts of an EsdirkIntegrator since construction.
-struct ImplicitSolverStatistics {
-  long steps = 0;
-  long newton_iterations = 0;
-  long jacobian_evaluations = 0;
-  long factorisations = 0;  ///< linear solver setups (one LU each)
-};
-
 /// `substeps` ESDIRK steps of order `solver.order` (2: TR-BDF2, 3: ARK3(2)4L[2]SA, 4:
 /// ARK4(3)6L[2]SA, 5: ARK5(4)8L[2]SA, Kennedy and Carpenter) per base step; Newton's method
 /// with a dense direct linear solver, converged to solver.rtol and solver.atol. The Jacobian is
@@ -42,7 +34,7 @@ class EsdirkIntegrator final : public Integrator {
 
   ContinuousSystem& system() { return system_; }
   void* memory() { return memory_; }
-  ImplicitSolverStatistics statistics() const;
+  SolverStatistics statistics() const override;
 
  private:
   SundialsVector state_;

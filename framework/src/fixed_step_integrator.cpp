@@ -66,6 +66,7 @@ void FixedStepIntegrator::advance(double t_next) {
       x_[e] += h * sum;
     }
   }
+  steps_ += substeps_;
   t_ = t_next;
 }
 

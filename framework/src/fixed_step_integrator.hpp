@@ -20,6 +20,7 @@ class FixedStepIntegrator final : public Integrator {
   void reset(double t) override { t_ = t; }
   void advance(double t_next) override;
   bool needs_restart_at_input_changes() const override { return false; }
+  SolverStatistics statistics() const override { return {steps_, steps_ * table_.stages, 0, 0, 0}; }
 
  private:
   ButcherTable table_;
@@ -31,6 +32,7 @@ class FixedStepIntegrator final : public Integrator {
   int size_;
   int substeps_;
   double t_ = 0.0;
+  long steps_ = 0;
   std::vector<double> stages_;  ///< table.stages vectors k_i of `size` values, one after another
   std::vector<double> stage_state_;
 };

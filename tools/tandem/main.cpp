@@ -211,6 +211,15 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
              diagram.spec.name, simulator.tick(), simulated, wall, factor);
   fmt::print("solver {} ({} continuous states, {} restarts at held-input changes)\n",
              diagram.spec.solver.method, diagram.state_size, simulator.solver_resets());
+  const tandem::SolverStatistics work = simulator.solver_statistics();
+  if (work.steps > 0) {
+    const double ticks = static_cast<double>(std::max<std::int64_t>(1, simulator.tick()));
+    fmt::print(
+        "solver work per tick: {:.2f} steps, {:.2f} evaluations of f, {:.2f} Newton iterations, "
+        "{:.3f} Jacobians, {:.3f} factorisations\n",
+        work.steps / ticks, work.derivative_evaluations / ticks, work.newton_iterations / ticks,
+        work.jacobian_evaluations / ticks, work.factorisations / ticks);
+  }
   if (!diagram.logged.empty() && !run_options.no_log) {
     const std::string path = !run_options.log.empty() ? run_options.log : diagram.spec.log.file;
     fmt::print("log: {} ({} signals)\n", path.empty() ? diagram.spec.name + ".csv" : path,
@@ -262,6 +271,11 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
                                       {"realtime_factor", factor},
                                       {"solver", diagram.spec.solver.method},
                                       {"solver_restarts", simulator.solver_resets()}};
+    summary["solver_work"] = {{"steps", work.steps},
+                              {"derivative_evaluations", work.derivative_evaluations},
+                              {"newton_iterations", work.newton_iterations},
+                              {"jacobian_evaluations", work.jacobian_evaluations},
+                              {"factorisations", work.factorisations}};
     if (run_options.realtime) {
       const auto pacing = simulator.pacing();
       summary["pacing"] = {{"steps", pacing.steps},

@@ -16,6 +16,16 @@ class ContinuousSystem {
   virtual bool evaluate_derivatives(double t, const double* x, double* xdot) = 0;
 };
 
+/// What a solver did over a run: its own steps, evaluations of f and, for the implicit
+/// solvers, Newton iterations, Jacobian evaluations and factorisations (LU decompositions).
+struct SolverStatistics {
+  long steps = 0;
+  long derivative_evaluations = 0;  ///< calls of f, Jacobian columns included
+  long newton_iterations = 0;
+  long jacobian_evaluations = 0;
+  long factorisations = 0;
+};
+
 /// Advances x over [t, t_next]. The state vector is owned by the caller and wrapped, not
 /// copied; nothing is allocated after construction.
 class Integrator {
@@ -29,6 +39,8 @@ class Integrator {
   /// for methods that keep a history (CVODE's BDF). When false, the simulator does not even
   /// compare the held inputs between ticks.
   virtual bool needs_restart_at_input_changes() const { return true; }
+  /// The counts since construction.
+  virtual SolverStatistics statistics() const = 0;
 
   /// Creates the solver named by `solver.method` for `size` states stored at `x`.
   static std::unique_ptr<Integrator> create(const SolverSpec& solver, ContinuousSystem& system,

@@ -85,6 +85,10 @@ class Simulator final : public ContinuousSystem {
   Report report() const;
   /// Number of times the solver was reset at a discontinuity of held inputs.
   std::int64_t solver_resets() const { return solver_resets_; }
+  /// What the solver did so far (all zero without continuous states).
+  SolverStatistics solver_statistics() const {
+    return integrator_ ? integrator_->statistics() : SolverStatistics{};
+  }
   const CompiledDiagram& diagram() const { return diagram_; }
 
   /// Evaluates the continuous part at (t, x) and writes xdot; called by the solver.
