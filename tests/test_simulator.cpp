@@ -54,7 +54,12 @@ double max_msd_error(const std::string& solver_override) {
 
 TEST(MassSpringDamper, CvodeBdfMatchesClosedForm) {
   // rtol 1e-8 on a response of amplitude 0.04 m: 1e-7 m is a 2.5e-6 relative bound.
-  EXPECT_LT(max_msd_error(""), 1e-7);
+  EXPECT_LT(max_msd_error("{method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}"), 1e-7);
+}
+
+TEST(MassSpringDamper, TheExamplesOwnSolverMatchesClosedForm) {
+  // ode4 at h = 1 ms on omega = 5 rad/s: local error ~ (h omega)^5, far below 1e-9 m.
+  EXPECT_LT(max_msd_error(""), 1e-9);
 }
 
 TEST(MassSpringDamper, ArkodeErkOrder4MatchesClosedForm) {
@@ -79,7 +84,9 @@ TEST(MassSpringDamper, SubstepsReduceErrorOfLowOrderMethod) {
 TEST(MassSpringDamper, CvodeRestartsOnlyWhenTheHeldStepChanges) {
   SimulatorOptions options;
   options.write_log = false;
-  Simulator sim(compile(load_diagram_file(kMsdPath)), options);
+  DiagramSpec spec = load_diagram_file(kMsdPath);
+  spec.solver.method = "cvode-bdf";
+  Simulator sim(compile(spec), options);
   sim.run();
   // The step source jumps once, at t = 1 s; the solver is restarted exactly then.
   EXPECT_EQ(sim.solver_resets(), 1);

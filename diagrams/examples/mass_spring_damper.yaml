@@ -3,7 +3,7 @@
 name: mass_spring_damper
 rate: 1000                 # base rate, Hz
 duration: 10               # simulated seconds
-solver: {method: cvode-bdf, rtol: 1.0e-8, atol: 1.0e-10}
+solver: {method: ode4}     # classical RK4 at the base step: the plant is not stiff
 parameters: {m: 2.0, k: 50.0, c: 1.0}
 blocks:
   force: {type: step, time: 1.0, after: 1.0}
