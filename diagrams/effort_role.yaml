@@ -11,7 +11,7 @@ parameters:
   grasp_robot: [0.0, -0.9]
   tau_plus: 0.02          # WPRA tau_+,w, 1/(N s)
   tau_minus: -0.04        # WPRA tau_-,w, 1/(N s)
-  threshold: 10.0         # WPRA silent-agreement threshold, N
+  threshold: 10.0         # silent-agreement threshold of WPRA (section 5.2) and DPRA, N
   dpra_tau_plus: 0.2      # DPRA tau_+,d, 1/s
   dpra_tau_minus: -2.0    # DPRA tau_-,d, 1/s
   tau_blend: 2.0          # DPRA tau_b, 1/s
@@ -21,7 +21,7 @@ blocks:
   wpra: {type: role_weighted, tau_plus: $tau_plus, tau_minus: $tau_minus, threshold: $threshold,
          alpha0: $alpha0}
   dpra: {type: role_discrete, tau_plus: $dpra_tau_plus, tau_minus: $dpra_tau_minus,
-         tau_blend: $tau_blend, alpha0: $alpha0}
+         tau_blend: $tau_blend, threshold: $threshold, alpha0: $alpha0}
   allocation: {type: multiport_switch, inputs: 3, index: $condition}
   sharing: {type: effort_sharing, grasp_human: $grasp_human, grasp_robot: $grasp_robot,
             period: 0.001}

@@ -33,6 +33,7 @@ parameters:
   human_noise: 1.5
   human_stiffness: 300.0
   human_damping: 80.0
+  human_adaptation: 1.0
   human_disagreement_rate: 0.05
   human_seed: 1
 blocks:
@@ -60,7 +61,7 @@ blocks:
           grasp_robot: $grasp_robot}
   human: {type: simulated_human, parking: $course, dwell: $dwell, speed: $human_speed,
           reaction_delay: $human_delay, bandwidth: $human_bandwidth, noise: $human_noise,
-          stiffness: $human_stiffness, damping: $human_damping,
+          stiffness: $human_stiffness, damping: $human_damping, adaptation_time: $human_adaptation,
           disagreement_rate: $human_disagreement_rate, seed: $human_seed,
           grasp_human: $grasp_human}
   # --- measures of section 6.1, and the end of the run
@@ -107,8 +108,9 @@ wires:
   - table.velocity -> metrics.velocity
   - role.alpha -> metrics.alpha
   - plan.done -> metrics.done
+  - role.robot -> metrics.robot_applied
   - plan.done -> finished.u
 log:
   file: figure8.csv
   signals: [table.pose, table.velocity, plan.pose, plan.progress, human.force, sensor.wrench,
-            estimator.human_y, role.expected, role.alpha, robot.base_pose, robot.reach]
+            estimator.human_y, role.expected, role.alpha, role.robot, robot.base_pose, robot.reach]

@@ -8,7 +8,10 @@
 # Per-subject human parameters are drawn from these distributions (see
 # blocks/phri/simulated_human.cpp for what each does and where its range comes from):
 # preferred speed around the plan's 0.5 m/s, reaction delay 0.1-0.25 s, force bandwidth
-# around 3 Hz, arm stiffness and damping, force noise, and how often the subject disagrees.
+# around 3 Hz, arm stiffness and damping, force noise, how often the subject disagrees, and
+# the time in which it takes up a lead of its partner (no measured value known: a factor of 2
+# either side of the default 1 s). Conditions set nothing but the robot's role allocation:
+# every subject is the same human in all three.
 #
 # The solver is RK4 at the base rate: at this wrist-sensor stiffness its metrics agree with
 # CVODE BDF within 0.3 % (README, Benchmarks) and it is about 18x faster.
@@ -32,4 +35,5 @@ study:
     human_noise: {normal: [1.5, 0.5], min: 0.3, max: 3.0}
     human_stiffness: {normal: [300.0, 80.0], min: 150.0, max: 500.0}
     human_damping: {normal: [80.0, 20.0], min: 40.0, max: 130.0}
+    human_adaptation: {uniform: [0.5, 2.0]}
     human_disagreement_rate: {uniform: [0.02, 0.08]}

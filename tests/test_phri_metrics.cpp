@@ -24,7 +24,7 @@ constexpr double kDiscard = 0.3;  // s, default `discard`
 constexpr double kCutoff = 15.0;  // Hz, default `cutoff`
 
 // The inputs of one metrics block, each a block definition (YAML flow map) named h, r, p, v,
-// al, d; `extra` adds blocks and `extra_wires` wires.
+// al, d, ra (the robot's applied force); `extra` adds blocks and `extra_wires` wires.
 struct Inputs {
   std::string human = "{type: constant, value: [0, 0]}";
   std::string robot = "{type: constant, value: [0, 0, 0]}";
@@ -32,6 +32,7 @@ struct Inputs {
   std::string velocity = "{type: constant, value: [0, 0, 0]}";
   std::string alpha = "{type: constant, value: 0}";
   std::string done = "{type: constant, value: 0}";
+  std::string applied = "{type: constant, value: [0, 0]}";
   std::string parameters;  // appended to the metrics block, e.g. ", bins: 4"
   std::vector<std::string> extra;
   std::vector<std::string> extra_wires;
@@ -43,12 +44,13 @@ std::string metrics_diagram(const Inputs& in) {
       "name: t\nrate: 1000\nduration: 10\nsolver: {method: arkode-erk, order: 4, substeps: 1}\n"
       "blocks:\n";
   text += "  h: " + in.human + "\n  r: " + in.robot + "\n  p: " + in.pose +
-          "\n  v: " + in.velocity + "\n  al: " + in.alpha + "\n  d: " + in.done + "\n";
+          "\n  v: " + in.velocity + "\n  al: " + in.alpha + "\n  d: " + in.done +
+          "\n  ra: " + in.applied + "\n";
   for (const auto& block : in.extra) text += "  " + block + "\n";
   text += "  m: {type: effort_metrics" + in.parameters + "}\n";
   text += "wires:\n  - " + in.human_port +
           " -> m.human\n  - r.y -> m.robot\n  - p.y -> m.pose\n  - v.y -> m.velocity\n"
-          "  - al.y -> m.alpha\n  - d.y -> m.done\n";
+          "  - al.y -> m.alpha\n  - d.y -> m.done\n  - ra.y -> m.robot_applied\n";
   for (const auto& wire : in.extra_wires) text += "  - " + wire + "\n";
   return text;
 }
@@ -58,6 +60,12 @@ Report run_to(const Inputs& in, double t) {
   auto sim = simulate(metrics_diagram(in));
   sim->advance_to(t);
   return sim->report();
+}
+
+// Sets the robot's measured wrench (no torque) and its applied force to the same (fx, fy).
+void robot_force(Inputs& in, const std::string& fx, const std::string& fy) {
+  in.robot = "{type: constant, value: [0, " + fx + ", " + fy + "]}";
+  in.applied = "{type: constant, value: [" + fx + ", " + fy + "]}";
 }
 
 const std::vector<double>& entry(const Report& report, const std::string& name) {
@@ -79,7 +87,8 @@ TEST(PhriMetrics, ReportsEveryMeasureInOrder) {
   for (const auto& e : report) names.push_back(e.name);
   EXPECT_EQ(names, (std::vector<std::string>{"completion_time", "human_mean_force",
                                              "robot_mean_force", "human_work", "robot_work",
-                                             "table_work", "adi", "alpha_histogram"}));
+                                             "table_work", "adi", "adi_measured",
+                                             "alpha_histogram"}));
   EXPECT_EQ(entry(report, "alpha_histogram").size(), 20u);
   for (const auto& e : report)
     if (e.name != "alpha_histogram") {
@@ -131,45 +140,87 @@ TEST(PhriMetrics, WorkUsesTheGraspPointVelocitiesOfATurningTable) {
   EXPECT_NEAR(table_power, p1 + p2 + 1.0 * w, 1e-12);
 }
 
+// Both ADIs of the same robot force (measured = applied) and the expected value.
+void expect_adi(const Inputs& in, double expected, double tolerance) {
+  const Report report = run_to(in, 2.0);
+  EXPECT_NEAR(scalar(report, "adi"), expected, tolerance);
+  EXPECT_NEAR(scalar(report, "adi_measured"), expected, tolerance);
+}
+
 TEST(PhriMetrics, OppositePushesAlongTheTableAreDisagreementOfTheSmallerForce) {
   // The human pushes +5 N along y^C, the robot -8 N: |u_I| = 5 N, ADI = 5 N (T - 0.3 s).
   Inputs in;
   in.human = "{type: constant, value: [0, 5]}";
-  in.robot = "{type: constant, value: [0, 0, -8]}";
-  EXPECT_NEAR(scalar(run_to(in, 2.0), "adi"), 5.0 * (2.0 - kDiscard), 1e-9);
+  robot_force(in, "0", "-8");
+  expect_adi(in, 5.0 * (2.0 - kDiscard), 1e-9);
   // The same pushes with the table turned by 0.7 rad, so along y^C = (-sin, cos).
   const double s = std::sin(0.7), c = std::cos(0.7);
   in.pose = "{type: constant, value: [0.7, 0, 0]}";
   in.human =
       "{type: constant, value: [" + std::to_string(-5 * s) + ", " + std::to_string(5 * c) + "]}";
-  in.robot =
-      "{type: constant, value: [0, " + std::to_string(8 * s) + ", " + std::to_string(-8 * c) + "]}";
-  EXPECT_NEAR(scalar(run_to(in, 2.0), "adi"), 5.0 * (2.0 - kDiscard), 1e-5);
+  robot_force(in, std::to_string(8 * s), std::to_string(-8 * c));
+  expect_adi(in, 5.0 * (2.0 - kDiscard), 1e-5);
   // The robot the weaker one: u_I = -u_2,y^C, |u_I| = 3.
   in.pose = "{type: constant, value: [0, 0, 0]}";
   in.human = "{type: constant, value: [0, -7]}";
-  in.robot = "{type: constant, value: [0, 0, 3]}";
-  EXPECT_NEAR(scalar(run_to(in, 2.0), "adi"), 3.0 * (2.0 - kDiscard), 1e-9);
+  robot_force(in, "0", "3");
+  expect_adi(in, 3.0 * (2.0 - kDiscard), 1e-9);
+}
+
+TEST(PhriMetrics, DisagreementIsOnTheAppliedWrenchesTheMeasuredOneBesideIt) {
+  // Section 6.1.3 on the applied wrenches. The human pushes +6 N along y^C. The robot applies
+  // -4 N (it disagrees) while its sensor reads +2 N (its admittance is carried along):
+  // adi = min(6, 4) = 4 N over 1.7 s = 6.8 N s; on the measured wrench the signs agree, 0.
+  Inputs in;
+  in.human = "{type: constant, value: [0, 6]}";
+  in.applied = "{type: constant, value: [0, -4]}";
+  in.robot = "{type: constant, value: [0, 0, 2]}";
+  Report report = run_to(in, 2.0);
+  EXPECT_NEAR(scalar(report, "adi"), 4.0 * 1.7, 1e-9);
+  EXPECT_DOUBLE_EQ(scalar(report, "adi_measured"), 0.0);
+  // Minimum robot effort: the robot applies nothing along y^C (|u_I| = min(6, 0) = 0), and
+  // its sensor reads the rendered damping -D_r v = -100 N s/m x 0.1 m/s = -10 N against the
+  // human's push: adi = 0, adi_measured = min(6, 10) = 6 N over 1.7 s.
+  in.applied = "{type: constant, value: [3, 0]}";  // sideways only: not along y^C
+  in.robot = "{type: constant, value: [0, 0, -10]}";
+  report = run_to(in, 2.0);
+  EXPECT_DOUBLE_EQ(scalar(report, "adi"), 0.0);
+  EXPECT_NEAR(scalar(report, "adi_measured"), 6.0 * 1.7, 1e-9);
+  // The applied force is low-pass filtered like the others: a -4 N step of the robot's
+  // applied force at 1 s against the human's 6 N gives 4 (1 - p^(n+1)) on the n-th sample
+  // after it (p = exp(-2 pi 15 Hz h)), the same sum as the force filter's test.
+  in.applied = "{type: gain, k: [[0], [-4]]}";
+  in.extra = {"s: {type: step, time: 1.0, after: 1}"};
+  in.extra_wires = {"s.y -> ra.u"};
+  in.robot = "{type: constant, value: [0, 0, 0]}";
+  const double p = std::exp(-2.0 * M_PI * kCutoff * kStep);
+  const int n = 1000;  // samples 1.000 .. 1.999 s
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double filtered = 4.0 * (1.0 - std::pow(p, k + 1));
+    if (filtered >= 1.0) sum += filtered;  // |u_I| below 1 N is no disagreement
+  }
+  EXPECT_NEAR(scalar(run_to(in, 2.0), "adi"), sum * kStep, 1e-9);
 }
 
 TEST(PhriMetrics, DisagreementBelowTheThresholdCountsAsNone) {
   Inputs in;
   in.human = "{type: constant, value: [0, 0.8]}";
-  in.robot = "{type: constant, value: [0, 0, -8]}";
-  EXPECT_DOUBLE_EQ(scalar(run_to(in, 2.0), "adi"), 0.0);
+  robot_force(in, "0", "-8");
+  expect_adi(in, 0.0, 0.0);
   in.parameters = ", disagreement_threshold: 0.5";
-  EXPECT_NEAR(scalar(run_to(in, 2.0), "adi"), 0.8 * (2.0 - kDiscard), 1e-9);
+  expect_adi(in, 0.8 * (2.0 - kDiscard), 1e-9);
   // Sideways forces (along x^C) are not disagreement whatever their signs.
   in.parameters = "";
   in.human = "{type: constant, value: [20, 0]}";
-  in.robot = "{type: constant, value: [0, -20, 0]}";
-  EXPECT_DOUBLE_EQ(scalar(run_to(in, 2.0), "adi"), 0.0);
+  robot_force(in, "-20", "0");
+  expect_adi(in, 0.0, 0.0);
 }
 
 TEST(PhriMetrics, DoneEndsTheTrialAndSetsTheCompletionTime) {
   Inputs in;
   in.human = "{type: constant, value: [0, 5]}";
-  in.robot = "{type: constant, value: [0, 0, -8]}";
+  robot_force(in, "0", "-8");
   in.velocity = "{type: constant, value: [0, 0, 0.5]}";
   in.done = "{type: step, time: 1.5}";
   const Report report = run_to(in, 3.0);
@@ -190,7 +241,7 @@ TEST(PhriMetrics, DoneEndsTheTrialAndSetsTheCompletionTime) {
 TEST(PhriMetrics, DiscardsTheFirstSamplesByItsParameter) {
   Inputs in;
   in.human = "{type: constant, value: [0, 5]}";
-  in.robot = "{type: constant, value: [0, 0, -8]}";
+  robot_force(in, "0", "-8");
   in.parameters = ", discard: 0";
   EXPECT_NEAR(scalar(run_to(in, 2.0), "adi"), 5.0 * 2.0, 1e-9);
   in.parameters = ", discard: 1.25";

@@ -305,6 +305,59 @@ TEST(PhriRoleDiscrete, Alpha0SetsTheStartingLevel) {
   EXPECT_DOUBLE_EQ(sim->signal("role.alpha")(0), 0.0);
 }
 
+// Sign flips of +-5 N every 50 ms for 10 s (an estimate's noise around zero).
+std::vector<Piece> flipping_profile(double force) {
+  std::vector<Piece> pieces;
+  for (int i = 0; i < 200; ++i) pieces.push_back({0.05 * i, 0.05 * (i + 1), i % 2 ? -force : force});
+  return pieces;
+}
+
+TEST(PhriRoleDiscrete, SubThresholdSignFlipsAreSilentAgreement) {
+  // Below the 10 N threshold (section 3.4.2: "a neutral human force input which is treated as
+  // silent agreement") xi = 1 throughout: alpha^ = -1 + 0.2 t, level 0 above -0.4 (3 s), 1
+  // above 0.6 (8 s).
+  auto sim = simulate(role_diagram(flipping_profile(5.0), "role_discrete"));
+  sim->advance_to(5.0);
+  EXPECT_NEAR(sim->signal("role.internal")(0), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(sim->signal("role.level")(0), 0.0);
+  sim->advance_to(9.0);
+  EXPECT_NEAR(sim->signal("role.internal")(0), 0.8, 1e-9);
+  EXPECT_DOUBLE_EQ(sim->signal("role.level")(0), 1.0);
+  // Without the band (eq. 19 alone) every -5 N half is disagreement at -2 /s: over a 0.1 s
+  // cycle alpha^ moves by 0.05 (0.2 - 2) = -0.09, so it stays at -1 and so does the level.
+  auto bare = simulate(role_diagram(flipping_profile(5.0), "role_discrete", ", threshold: 0"));
+  bare->advance_to(9.0);
+  EXPECT_LE(bare->signal("role.internal")(0), -1.0 + 0.2 * 0.05 + 1e-9);
+  EXPECT_DOUBLE_EQ(bare->signal("role.level")(0), -1.0);
+  // The same flips at 12 N are beyond the threshold: disagreement half the time again.
+  auto strong = simulate(role_diagram(flipping_profile(12.0), "role_discrete"));
+  strong->advance_to(9.0);
+  EXPECT_DOUBLE_EQ(strong->signal("role.level")(0), -1.0);
+}
+
+TEST(PhriRoleDiscrete, DisagreementBeyondTheThresholdSwitchesDown) {
+  // From maximum effort (alpha0 = 1): 1 s of -9 N (neutral: alpha^ held at its bound 1), then
+  // 1 s of -11 N (disagreement, -2 /s): alpha^ = 1 - 2 (t - 1), level 0 below 0.4 (1.3 s),
+  // -1 below -0.6 (1.8 s).
+  const std::vector<Piece> pieces = {{0, 1, -9}, {1, 2, -11}};
+  auto sim = simulate(role_diagram(pieces, "role_discrete", ", alpha0: 1"));
+  sim->advance_to(1.0);
+  EXPECT_DOUBLE_EQ(sim->signal("role.internal")(0), 1.0);
+  EXPECT_DOUBLE_EQ(sim->signal("role.level")(0), 1.0);
+  sim->advance_to(1.25);
+  EXPECT_NEAR(sim->signal("role.internal")(0), 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(sim->signal("role.level")(0), 1.0);
+  sim->advance_to(1.5);
+  EXPECT_DOUBLE_EQ(sim->signal("role.level")(0), 0.0);
+  sim->advance_to(1.95);
+  EXPECT_NEAR(sim->signal("role.internal")(0), -0.9, 1e-9);
+  EXPECT_DOUBLE_EQ(sim->signal("role.level")(0), -1.0);
+  // A threshold of 12 N makes the -11 N neutral too.
+  auto high = simulate(role_diagram(pieces, "role_discrete", ", alpha0: 1, threshold: 12"));
+  high->advance_to(1.95);
+  EXPECT_DOUBLE_EQ(high->signal("role.level")(0), 1.0);
+}
+
 TEST(PhriRoleDiscrete, RejectsBadParameters) {
   EXPECT_NE(compile_error(role_diagram({{0, 1, 0}}, "role_discrete", ", hysteresis: 1"))
                 .find("test.yaml:7:"),
@@ -314,6 +367,9 @@ TEST(PhriRoleDiscrete, RejectsBadParameters) {
       std::string::npos);
   EXPECT_NE(
       compile_error(role_diagram({{0, 1, 0}}, "role_discrete", ", alpha0: -1.5")).find("alpha0"),
+      std::string::npos);
+  EXPECT_NE(
+      compile_error(role_diagram({{0, 1, 0}}, "role_discrete", ", threshold: -1")).find("threshold"),
       std::string::npos);
 }
 

@@ -14,7 +14,8 @@ namespace tandem::phri {
 /// Accumulates the measures of section 6.1 over a trial and reports them (Block::report).
 ///
 /// Each sample k (at the block's period h, time t_k) stands for the interval [t_k, t_k + h)
-/// (rectangle rule). The measured forces are first low-pass filtered, first order at `cutoff`,
+/// (rectangle rule). The forces (human, robot measured, robot applied) are first low-pass
+/// filtered, first order at `cutoff`,
 /// discretised exactly for a held input: y[k] = p y[k-1] + (1 - p) u[k], p = exp(-2 pi cutoff
 /// h), with y[0] = u[0] (no start-up transient). Velocities and alpha are used unfiltered.
 /// Samples with t_k < `discard` (the first 300 ms) and from the first sample at which `done` is
@@ -30,9 +31,19 @@ namespace tandem::phri {
 ///   component (B_2 = [0 1 0; 0 0 1]) and does not count.
 /// - `table_work` (J): sum |u_c . x_c'| h with u_c = G_1 f_1 + G_2 u_2,m (eq. 3; G_2 the full
 ///   grasp matrix, the measured wrench includes the torque the grasp transmits).
-/// - `adi` (N s): sum |u_I| h, u_I of section 6.1.3 from u_1,y^C = (R^T f_1)_y and
-///   u_2,y^C = (R^T f_2)_y: when their signs differ |u_I| = min(|u_1,y^C|, |u_2,y^C|), else 0;
-///   |u_I| below `disagreement_threshold` counts as 0.
+/// - `adi` (N s): the amount of disagreement of section 6.1.3, on the partners' *applied*
+///   wrenches (6.1.3 writes u~_1,y^C and u~_2,y^C without the subscript m of the measured
+///   wrenches of 6.1.2, and 7.1.3 "we consider only the signs of the applied wrenches"):
+///   sum |u_I| h, u_I from u_1,y^C = (R^T f_1)_y and u_2,y^C = (R^T a_2)_y with a_2 the
+///   robot's applied force u~_2 of its effort-role behaviour (input `robot_applied`; section 4:
+///   "the robot's applied wrench u~_2 reflects the robot's voluntary contribution to the task
+///   effort"); when their signs differ |u_I| = min(|u_1,y^C|, |u_2,y^C|), else 0; |u_I| below
+///   `disagreement_threshold` counts as 0. The human's applied force is its force at the
+///   handle, which the paper measured with a wrench sensor there; the `human` input is both.
+/// - `adi_measured` (N s): the same sum with the robot's measured wrench f_2 (input `robot`)
+///   for a_2. Not the paper's measure: under minimum robot effort (alpha = -1, u~_2,y^C = 0)
+///   the measured wrench is the robot's rendered admittance -(M_r x_2'' + D_r x_2') (eq. 21),
+///   which opposes every motion and so counts as disagreement.
 /// - `alpha_histogram` (`bins` values): fraction of T_acc that alpha spent in each of `bins`
 ///   equal bins over [-1, 1] (bin j = [-1 + j w, -1 + (j + 1) w), w = 2 / bins; alpha = 1 and
 ///   values outside [-1, 1] go to the end bins); sums to 1.
@@ -51,6 +62,8 @@ class EffortMetrics final : public Block {
     d.input("velocity", 3, "table velocity x_c' (rad/s, m/s, m/s)").no_feedthrough();
     d.input("alpha", 1, "policy parameter alpha in [-1, 1]").no_feedthrough();
     d.input("done", 1, "nonzero once the task is complete").no_feedthrough();
+    d.input("robot_applied", 2, "robot's applied force u~_2 of the effort-role behaviour (N)")
+        .no_feedthrough();
     declare_grasp_human(d);
     declare_grasp_robot(d);
     d.parameter("cutoff", &EffortMetrics::cutoff_)
@@ -93,11 +106,13 @@ class EffortMetrics final : public Block {
     if (s(kStarted) == 0.0) {
       s.segment<2>(kHumanFilter) = c.input(0);
       s.segment<3>(kRobotFilter) = c.input(1);
+      s.segment<2>(kAppliedFilter) = c.input(6);
       s(kStarted) = 1.0;
     } else {
       const double gain = 1.0 - std::exp(-2.0 * std::numbers::pi * cutoff_ * h);
       s.segment<2>(kHumanFilter) += gain * (c.input(0) - s.segment<2>(kHumanFilter));
       s.segment<3>(kRobotFilter) += gain * (c.input(1) - s.segment<3>(kRobotFilter));
+      s.segment<2>(kAppliedFilter) += gain * (c.input(6) - s.segment<2>(kAppliedFilter));
     }
     s(kLastTime) = t + h;
     if (s(kDone) != 0.0) return;
@@ -111,6 +126,7 @@ class EffortMetrics final : public Block {
     const Vector2 human = s.segment<2>(kHumanFilter);
     const Vector3 robot = s.segment<3>(kRobotFilter);
     const Vector2 robot_force = robot.tail<2>();
+    const Vector2 robot_applied = s.segment<2>(kAppliedFilter);
     const Vector3 pose = c.input(2);
     const Vector3 velocity = c.input(3);
     const double phi = pose(0);
@@ -122,11 +138,8 @@ class EffortMetrics final : public Block {
 
     const Matrix2 rt = rotation(phi).transpose();
     const double human_y = (rt * human)(1);
-    const double robot_y = (rt * robot_force)(1);
-    double interactive = 0.0;
-    if (sign(human_y) != sign(robot_y))
-      interactive = std::min(std::abs(human_y), std::abs(robot_y));
-    if (interactive < threshold_) interactive = 0.0;
+    const double interactive = interactive_force(human_y, (rt * robot_applied)(1));
+    const double interactive_measured = interactive_force(human_y, (rt * robot_force)(1));
 
     const double alpha = c.input(4)(0);
     const int bin =
@@ -139,6 +152,7 @@ class EffortMetrics final : public Block {
     s(kRobotWork) += std::abs(robot_force.dot(robot_velocity)) * h;
     s(kTableWork) += std::abs(external.dot(velocity)) * h;
     s(kAdi) += interactive * h;
+    s(kAdiMeasured) += interactive_measured * h;
     s(kHistogram + bin) += h;
   }
 
@@ -153,6 +167,7 @@ class EffortMetrics final : public Block {
     report.push_back({"robot_work", {s(kRobotWork)}});
     report.push_back({"table_work", {s(kTableWork)}});
     report.push_back({"adi", {s(kAdi)}});
+    report.push_back({"adi_measured", {s(kAdiMeasured)}});
     ReportEntry histogram{"alpha_histogram", std::vector<double>(static_cast<std::size_t>(bins_))};
     for (int j = 0; j < bins_; ++j)
       histogram.values[static_cast<std::size_t>(j)] = s(kHistogram + j) * scale;
@@ -174,11 +189,21 @@ class EffortMetrics final : public Block {
     kHumanWork = 12,   ///< J
     kRobotWork = 13,   ///< J
     kTableWork = 14,   ///< J
-    kAdi = 15,         ///< N s
-    kHistogram = 16,   ///< bins: time alpha spent in each bin, s
+    kAdi = 15,            ///< N s, on the applied wrenches
+    kAdiMeasured = 16,    ///< N s, on the robot's measured wrench
+    kAppliedFilter = 17,  ///< 2: filtered robot applied force, N
+    kHistogram = 19,      ///< bins: time alpha spent in each bin, s
   };
 
   static int sign(double v) { return (v > 0.0) - (v < 0.0); }
+
+  /// |u_I| of section 6.1.3 for the partners' forces along y^C (N): the smaller magnitude
+  /// when their signs differ, else 0; below the threshold, 0.
+  double interactive_force(double human_y, double robot_y) const {
+    if (sign(human_y) == sign(robot_y)) return 0.0;
+    const double magnitude = std::min(std::abs(human_y), std::abs(robot_y));
+    return magnitude < threshold_ ? 0.0 : magnitude;
+  }
 
   Vector2 grasp_human_;  ///< r_1c, m
   Vector2 grasp_robot_;  ///< r_2c, m

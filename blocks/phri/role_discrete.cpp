@@ -10,7 +10,17 @@ namespace tandem::phri {
 
 /// Discrete proactive role allocation, three stages per period T (forward Euler):
 /// 1. Internal policy parameter: alpha^[k+1] = clamp(alpha^[k] + T rate, -1, 1), with rate
-///    tau_plus if xi = 1 and tau_minus otherwise (xi of eq. 19 from `human` and `expected`).
+///    tau_plus if xi = 1 and tau_minus otherwise. xi is eq. 19 with the silent-agreement
+///    threshold of section 3.4.2: a human force |u| < `threshold` is neutral, xi = 1 whatever
+///    its sign; a larger one gives xi of eq. 19 from `human` and `expected`. The paper's
+///    reasons: DPRA's rate is "chosen depending on the agreement indicator xi from (19)"
+///    (section 3.4.3), and of (19) it says "A threshold u_thr is used to define a neutral
+///    human force input which is treated as silent agreement" (section 3.4.2). WPRA writes
+///    the threshold into eq. 18's agreement case only; there a small opposite force still
+///    counts, but lowers alpha at tau_minus |u|, in proportion to it (at most 0.4 /s below
+///    10 N). DPRA's rate is a constant, so without the neutral band any sub-newton sign flip
+///    of the estimate (noise, estimator error where the expected share is near zero) would
+///    drive alpha^ down at the full tau_minus. threshold = 0 gives eq. 19 without a band.
 /// 2. Quantiser with hysteresis to a level zeta in {-1, 0, 1}: from level zeta it moves up
 ///    when alpha^ > zeta + 0.5 + h/2 and down when alpha^ < zeta - 0.5 - h/2 (repeated, so a
 ///    long period may cross two levels). The paper asks for a chattering-free quantisation
@@ -52,6 +62,11 @@ class RoleDiscrete final : public Block {
         .unit("1/s")
         .positive()
         .doc("rate of the ramp of alpha toward the level");
+    d.parameter("threshold", &RoleDiscrete::threshold_)
+        .default_value(10.0)
+        .unit("N")
+        .non_negative()
+        .doc("human force below which it is neutral, silent agreement (WPRA's u_thr, 10 N)");
     d.parameter("hysteresis", &RoleDiscrete::hysteresis_)
         .default_value(0.2)
         .at_least(0.0)
@@ -67,6 +82,11 @@ class RoleDiscrete final : public Block {
     p.configure(*this);
     declare_discrete_state(3);  // alpha^, zeta, alpha
     set_sample_time(SampleTime::discrete());
+  }
+
+  /// xi of eq. 19 with the neutral band: 1 for |human| < threshold, else eq. 19 (N, N).
+  int agreement(double human, double expected) const {
+    return std::abs(human) < threshold_ ? 1 : agreement_indicator(human, expected);
   }
 
   /// The level after `level` given the internal parameter `internal` (quantiser, stage 2).
@@ -94,8 +114,7 @@ class RoleDiscrete final : public Block {
   void update(const Context& c) const override {
     auto state = c.discrete_state();
     const double t = c.period();
-    const double rate =
-        agreement_indicator(c.input(0)(0), c.input(1)(0)) == 1 ? tau_plus_ : tau_minus_;
+    const double rate = agreement(c.input(0)(0), c.input(1)(0)) == 1 ? tau_plus_ : tau_minus_;
     state(0) = std::clamp(state(0) + t * rate, -1.0, 1.0);
     state(1) = quantise(state(1), state(0));
     const double step = tau_blend_ * t;
@@ -106,6 +125,7 @@ class RoleDiscrete final : public Block {
   double tau_plus_;
   double tau_minus_;
   double tau_blend_;
+  double threshold_;
   double hysteresis_;
   double alpha0_;
 };

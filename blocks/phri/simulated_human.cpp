@@ -1,10 +1,13 @@
-/// simulated_human: the human partner of the dyad, a model that knows the shared plan but has
-/// its own preferred speed, a reaction delay, limited force bandwidth, force noise and episodes
-/// of disagreement (DESIGN.md, "The simulated human").
+/// simulated_human: the human partner of the dyad, a model that knows the shared plan, moves
+/// along it on its own minimum-jerk timing, takes up a lead the partner gives the table, and has
+/// a reaction delay, limited force bandwidth, force noise and episodes of disagreement
+/// (DESIGN.md, "The simulated human").
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "course_progress.hpp"
 #include "phri_parameters.hpp"
@@ -12,31 +15,80 @@
 
 namespace tandem::phri {
 
-/// The human's applied force at its grasp (ũ_1 of eq. 10, inertial frame).
+/// The human's applied force at its grasp (u~_1 of eq. 10, inertial frame).
 ///
-/// The human sees the table as it was `reaction_delay` s ago, finds where it is on the course
-/// (the same course as the robot's plan) and wants its own grasp point to move along the course
-/// at its own preferred speed profile: f = K (x_1,d - x_1)_across + D (x_1,d' - x_1') + noise,
-/// with x_1,d the course point's grasp position (eq. 4), x_1,d' its velocity at the human's
-/// speed, and (.)_across the component across the course. The intention (x_1,d, x_1,d') comes
-/// from the delayed percept; the impedance K, D acts on the hand as it is now, because the
+/// Intention. On each leg of the course (the same course as the robot's plan) the human means
+/// its grasp point to be at arc length s_h(t) = clamp(s_own(t) + delta, 0, L):
+/// - s_own(t) = L p(t_leg / T), p(q) = 10 q^3 - 15 q^4 + 6 q^5, the minimum-jerk profile of
+///   point-to-point arm movements (Flash and Hogan 1985; transferred to cooperative
+///   manipulation by Maeda et al. 2001, both as cited in the paper's section 1.1). t_leg is the
+///   human's own clock since the leg began, so the intention advances in time and not only
+///   with the table: a table that lags leaves the intention ahead and the human pushes harder.
+///   T is the time the human's own speed profile (`speed`, `acceleration`, `start_speed`,
+///   trapezoidal like the plan's) takes over the leg: the same pace over a leg, distributed
+///   as minimum jerk (peak speed 1.875 L / T).
+/// - delta, the partner adaptation: delta' = max(0, s_table - s_h) / `adaptation_time`, with
+///   s_table the perceived table's arc length. When the partner drives the table ahead of the
+///   human's intention, the human takes up the lead in about `adaptation_time` instead of
+///   braking against it; when the table lags, the human keeps its goal and pushes. Grounds: the
+///   paper's section 8 observes subjects who "accelerated and decelerated from time to time as
+///   an effect of adaptation to the changing policy alpha", citing Reed et al. (2005) on force
+///   changes "in an effort to adapt to the varying velocity enforced by the robot", and under
+///   WPRA users who "tend to go along under the supervision of the robot"; and Groten et al.
+///   (2009), as cited in section 2.2, found role distributions "partly person-specific and
+///   partly interaction-dependent": the rule is the same for every condition, how much it acts
+///   depends only on what the partner does to the table. The human is never told the
+///   condition.
+/// Force. f = K e + D (s_h' t_1 - x_1') + noise, with t_1 the grasp point's velocity per unit
+/// arc length (its direction along the course), x_1' the grasp's velocity now, and
+/// e = (s_h - s_now) t_1 + (x_1,d - x_1)_across the stiffness error along the course (from
+/// where the table is now, s_now) and across it (from the course point x_1,d of the percept,
+/// the component across t_1). The intention's geometry and the adaptation come from the table
+/// as seen `reaction_delay` ago; the impedance K, D acts on the hand as it is now, because the
 /// arm's stiffness and damping are mechanical and need no reaction time (a delayed stiffness
 /// would make the model oscillate, which people carrying a table do not). The force is limited
-/// to `max_force` and passed through a first-order low-pass at `bandwidth`. During a disagreement
-/// episode (Poisson arrivals at `disagreement_rate`, lasting `disagreement_duration` x U(0.5, 1.5))
-/// the human wants to stop: x_1,d' = 0, so it brakes the table against the plan. Determinism: the
-/// noise and the episodes come from a generator seeded with `seed` when the run is initialised; it
-/// lives in the block (as a mutable member, not in the context's doubles) and is reseeded by every
-/// initialize(), so the same seed gives the same run. The course and the speed profile are
-/// declared as path_plan's (declare_course), but the profile here is the human's own
-/// preferred one. The model is sampled at `rate` (its own period, 1 / rate); a delay is a
-/// whole number of those periods, kept in a ring buffer of the discrete state. The inputs
-/// act only through the state (no direct feed-through).
+/// to `max_force` and passed through a first-order low-pass at `bandwidth`.
+/// Disagreement episodes (Poisson arrivals at `disagreement_rate`, lasting
+/// `disagreement_duration` x U(0.5, 1.5)): the human wants to stop; its clock t_leg stops, so
+/// s_own holds and the human brakes the table against the plan (the adaptation still lets the
+/// intention follow a table pushed on, so the human does not drag it back afterwards).
+/// In a parking configuration (the dwell, and at the end) the intention is the leg's end; the
+/// clock and delta restart with each leg.
+///
+/// Parameters and where their values come from (the defaults; the study draws per-subject
+/// values around them, diagrams/study.yaml):
+/// - `speed` 0.5 m/s, `acceleration` 0.3 m/s^2, `start_speed` 0.05 m/s: the plan's profile
+///   (the human knows the shared plan and is assumed to keep its pace over a leg).
+/// - `stiffness` K = 300 N/m, along and across the course alike: the hand's static stiffness
+///   in the horizontal plane is a few hundred N/m (Mussa-Ivaldi, Hogan and Bizzi 1985); one
+///   value for both directions, for want of a measured anisotropy for this posture.
+/// - `damping` D = 80 N s/m: our choice, the effective damping of a person walking with the
+///   table (arm and gait), so that a speed deficit of 0.18 m/s gives the 14 N of the table's
+///   friction.
+/// - `adaptation_time` 1 s: no measured value is known to us; between the reaction delay (an
+///   adaptation as fast as a reaction would make the human a passive follower) and a leg's
+///   duration (8-15 s; one much slower would not act within a leg). The study spreads it.
+/// - `reaction_delay` 0.15 s: human reaction times to haptic cues, 0.1-0.25 s.
+/// - `bandwidth` 3 Hz: voluntary force changes of the arm have a bandwidth of a few hertz.
+/// - `noise` 1.5 N: our choice, the unsteadiness of a held force of some tens of newtons.
+/// - `max_force` 80 N: our choice, a one-handed push or pull a standing adult sustains.
+/// - `disagreement_rate` 0.05 /s, `disagreement_duration` 1.5 s: our choice, about three
+///   episodes of a second or two per trial, so that every role allocation meets a human who
+///   counteracts now and then, as in the paper's Figure 17.
+///
+/// Determinism: the noise and the episodes come from a generator seeded with `seed` when the
+/// run is initialised; it lives in the block (as a mutable member, not in the context's
+/// doubles) and is reseeded by every initialize(), so the same seed gives the same run. The
+/// model is sampled at `rate` (its own period, 1 / rate); a delay is a whole number of those
+/// periods, kept in a ring buffer of the discrete state. The inputs act only through the state
+/// (no direct feed-through).
 class SimulatedHuman final : public Block {
  public:
   static void declare(BlockDeclaration& d) {
     d.type("simulated_human")
-        .summary("human partner: plan-aware impedance with delay, bandwidth, noise, disagreement");
+        .summary(
+            "human partner: minimum-jerk intention along the plan, partner adaptation, "
+            "impedance with delay, bandwidth, noise, disagreement");
     d.input("pose", 3, "table pose (rad, m, m)").no_feedthrough();
     d.input("velocity", 3, "table velocity (rad/s, m/s, m/s)").no_feedthrough();
     d.output("force", 2, "applied force at the human's grasp (N), inertial");
@@ -59,11 +111,16 @@ class SimulatedHuman final : public Block {
     d.parameter("stiffness", &SimulatedHuman::stiffness_)
         .default_value(300.0)
         .unit("N/m")
-        .doc("arm stiffness K, across the course");
+        .doc("arm stiffness K, along and across the course");
     d.parameter("damping", &SimulatedHuman::damping_)
         .default_value(80.0)
         .unit("N s/m")
         .doc("arm damping D");
+    d.parameter("adaptation_time", &SimulatedHuman::adaptation_time_)
+        .default_value(1.0)
+        .unit("s")
+        .positive()
+        .doc("time constant with which the intention takes up a lead of the table");
     d.parameter("max_force", &SimulatedHuman::max_force_)
         .default_value(80.0)
         .unit("N")
@@ -94,6 +151,8 @@ class SimulatedHuman final : public Block {
         tolerance_(p.number("tolerance")),
         seed_(static_cast<std::uint64_t>(p.integer("seed"))) {
     p.configure(*this);
+    for (int leg = 0; leg < path_.legs(); ++leg)
+      leg_duration_.push_back(profile_.duration(path_.length(leg)));
     delay_ticks_ = static_cast<int>(std::lround(delay_ * rate_));
     const double step = 1.0 / rate_;
     smoothing_ = 1.0 - std::exp(-2.0 * M_PI * bandwidth_ * step);
@@ -101,6 +160,13 @@ class SimulatedHuman final : public Block {
     white_noise_ = noise_ * std::sqrt((2.0 - smoothing_) / smoothing_);
     declare_discrete_state(kRing + 6 * (delay_ticks_ + 1));
     set_sample_time(SampleTime::discrete(step));
+  }
+
+  /// Minimum-jerk position p(q) and its derivative dp/dq on q in [0, 1] (held outside).
+  static void minimum_jerk(double q, double& position, double& rate) {
+    q = std::clamp(q, 0.0, 1.0);
+    position = q * q * q * (10.0 - 15.0 * q + 6.0 * q * q);
+    rate = 30.0 * q * q * (1.0 - q) * (1.0 - q);
   }
 
   void initialize(const Context& c) const override {
@@ -132,7 +198,11 @@ class SimulatedHuman final : public Block {
     auto progress = state.segment<CourseProgress::kSize>(kProgress);
     const auto reference =
         CourseProgress::reference(path_, profile_, progress, Vector2(pose.tail<2>()));
-    CourseProgress::advance(path_, progress, pose.tail<2>(), tolerance_, dwell_, step);
+    const int leg = static_cast<int>(progress(CourseProgress::kLeg));
+    const double length = path_.length(leg);
+    const bool holding =
+        progress(CourseProgress::kDone) != 0.0 || progress(CourseProgress::kDwellLeft) > 0.0;
+    const double perceived = holding ? length : path_.project(leg, pose.tail<2>(), progress(CourseProgress::kArc));
 
     // Disagreement episodes.
     if (state(kEpisodeLeft) > 0.0) {
@@ -142,24 +212,47 @@ class SimulatedHuman final : public Block {
     }
     const bool disagreeing = state(kEpisodeLeft) > 0.0;
 
-    // Intention from the delayed percept; the arm's impedance acts on the hand as it is now
-    // (muscle stiffness and damping need no reaction time). Only the error across the course
-    // is corrected by stiffness: along it, the human drives by speed, through the damping.
-    const Vector2 target = grasp_position(reference.pose, grasp_);
-    const Vector2 target_velocity =
-        disagreeing ? Vector2::Zero()
-                    : Vector2(grasp_velocity(reference.pose, reference.velocity, grasp_).tail<2>());
+    // The intention: the human's own minimum-jerk progress plus what it took up of the
+    // partner's lead.
+    double intended = length, intended_rate = 0.0;
+    if (!holding) {
+      const double duration = leg_duration_[static_cast<std::size_t>(leg)];
+      double shape = 0.0, shape_rate = 0.0;
+      minimum_jerk(state(kClock) / duration, shape, shape_rate);
+      const double own = length * shape + state(kShift);
+      intended = std::clamp(own, 0.0, length);
+      const double lead = std::max(0.0, perceived - intended) / adaptation_time_;
+      if (own < length) intended_rate = (disagreeing ? 0.0 : length * shape_rate / duration) + lead;
+      state(kShift) += step * lead;
+      if (!disagreeing) state(kClock) += step;
+    }
+    CourseProgress::advance(path_, progress, pose.tail<2>(), tolerance_, dwell_, step);
+    if (static_cast<int>(progress(CourseProgress::kLeg)) != leg) {
+      state(kClock) = 0.0;
+      state(kShift) = 0.0;
+    }
+
+    // Impedance on the hand as it is now (muscle stiffness and damping need no reaction time):
+    // along the course toward the intended arc length, across it toward the course point of
+    // the percept.
     const Vector3 now_pose = c.input(0);
     const Vector3 now_velocity = c.input(1);
     const Vector2 position = grasp_position(now_pose, grasp_);
     const Vector2 grasp_rate = grasp_velocity(now_pose, now_velocity, grasp_).tail<2>();
-    Vector2 error = target - position;
-    const double speed = reference.velocity.tail<2>().norm();
-    if (speed > 1e-9) {
-      const Vector2 along = reference.velocity.tail<2>() / speed;
+    const double now_arc = holding ? length : path_.project(leg, now_pose.tail<2>(), perceived);
+    const CoursePoint here = path_.at(leg, now_arc);
+    // The grasp point's displacement per metre along the course (it turns with the table).
+    const Vector2 tangent = grasp_velocity(here.pose, here.d_ds, grasp_).tail<2>();
+    // In a parking configuration the whole error to the leg's end; on the way, the error
+    // across the course plus the arc-length error along it.
+    Vector2 error = grasp_position(reference.pose, grasp_) - position;
+    const double tangent_norm = tangent.norm();
+    if (!holding && tangent_norm > 1e-9) {
+      const Vector2 along = tangent / tangent_norm;
       error -= error.dot(along) * along;
+      error += (intended - now_arc) * tangent;
     }
-    Vector2 force = stiffness_ * error + damping_ * (target_velocity - grasp_rate);
+    Vector2 force = stiffness_ * error + damping_ * (intended_rate * tangent - grasp_rate);
     force += white_noise_ * Vector2(gaussian(), gaussian());
     const double magnitude = force.norm();
     if (magnitude > max_force_) force *= max_force_ / magnitude;
@@ -169,12 +262,14 @@ class SimulatedHuman final : public Block {
 
  private:
   enum Layout {
-    kProgress = 0,
-    kFilter = 4,
+    kProgress = 0,  ///< CourseProgress::kSize: the perceived table's progress
+    kFilter = 4,    ///< 2: filtered force, N
     kEpisodeLeft = 6,
-    kRingHead = 7,
-    kRingFilled = 8,
-    kRing = 9
+    kClock = 7,  ///< the human's own time since the leg began, s
+    kShift = 8,  ///< delta: the lead taken up from the partner, m
+    kRingHead = 9,
+    kRingFilled = 10,
+    kRing = 11
   };
 
   /// Uniform on [0, 1), from the top 53 bits: the same numbers on every platform.
@@ -191,8 +286,9 @@ class SimulatedHuman final : public Block {
   Vector2 grasp_;
   double dwell_, tolerance_;
   std::uint64_t seed_;
-  double rate_, delay_, bandwidth_, noise_, stiffness_, damping_, max_force_;
+  double rate_, delay_, bandwidth_, noise_, stiffness_, damping_, adaptation_time_, max_force_;
   double disagreement_rate_, disagreement_duration_;
+  std::vector<double> leg_duration_;  ///< T of each leg, s
   int delay_ticks_ = 0;
   double smoothing_ = 1.0, white_noise_ = 0.0;
   mutable std::mt19937_64 generator_;

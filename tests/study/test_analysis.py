@@ -21,6 +21,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools", "study"))
 import analysis  # noqa: E402
+import statements  # noqa: E402
 
 FIXTURE = os.path.join(ROOT, "tests", "data", "study_fixture.csv")
 
@@ -151,14 +152,87 @@ class Loading(unittest.TestCase):
     def test_results_table(self):
         runs, _ = analysis.load_study(FIXTURE)
         results = analysis.analyze(runs)
-        self.assertEqual(list(results.index), list(analysis.MEASURES))
+        # the fixture predates adi_measured: every measure it has, in MEASURES order
+        self.assertEqual(list(results.index), [m for m in analysis.MEASURES if m in runs])
         self.assertTrue((results["n"] == 18).all())
         text = analysis.markdown_table(results)
-        self.assertEqual(len(text.strip().splitlines()), 2 + len(analysis.MEASURES))
+        self.assertEqual(len(text.strip().splitlines()), 2 + len(results))
         self.assertIn("WPRA–DPRA ***", text.splitlines()[2])       # completion time
         histograms = analysis.alpha_histograms(runs)
         np.testing.assert_allclose(histograms.sum(axis=1), 1.0, atol=1e-3)
         self.assertGreater(histograms.loc["CRA", "alpha_histogram[10]"], 0.9)  # alpha = 0
+
+
+def completion_time_results(dpra_mean=58.0, cra_dpra_p=0.5):
+    """analyze()-like results with only completion_time: CRA 60, WPRA 50, DPRA `dpra_mean` s;
+    ANOVA p = 1e-4 without correction; Bonferroni p CRA-WPRA 1e-4, CRA-DPRA `cra_dpra_p`,
+    WPRA-DPRA 2e-3."""
+    row = {"mean_CRA": 60.0, "mean_WPRA": 50.0, "mean_DPRA": dpra_mean, "F": 20.0, "df1": 2,
+           "df2": 34, "df1_hf": 2.0, "df2_hf": 34.0, "p_report": 1e-4, "corrected": False,
+           "p_bonf_CRA-WPRA": 1e-4, "p_bonf_CRA-DPRA": cra_dpra_p, "p_bonf_WPRA-DPRA": 2e-3}
+    return pd.DataFrame.from_dict({"completion_time": row}, orient="index")
+
+
+def by_id(rows):
+    return {r["id"]: r for r in rows}
+
+
+class Statements(unittest.TestCase):
+    def test_every_statement_of_7_1_1_decided_from_the_results(self):
+        rows = by_id(statements.evaluate(completion_time_results()))
+        for sid in ("ct_effect", "ct_wpra_cra", "ct_wpra_dpra", "ct_dpra_cra_order",
+                    "ct_dpra_cra_ns"):
+            self.assertTrue(rows[sid]["holds"], sid)
+        self.assertTrue(rows["ct_effect"]["at_level"])             # 1e-4 < 0.001
+        self.assertFalse(rows["ct_wpra_dpra"]["at_level"] is None)
+        self.assertIn("WPRA 50 vs DPRA 58", rows["ct_wpra_dpra"]["value"])
+        # measures the results lack are undecided, not failed
+        self.assertIsNone(rows["adi_dpra_cra"]["holds"])
+        self.assertIsNone(rows["fig18_wpra_max"]["holds"])
+
+    def test_ordering_and_not_significant_can_differ(self):
+        rows = by_id(statements.evaluate(completion_time_results(dpra_mean=62.0,
+                                                                 cra_dpra_p=0.01)))
+        self.assertFalse(rows["ct_dpra_cra_order"]["holds"])    # DPRA 62 > CRA 60
+        self.assertFalse(rows["ct_dpra_cra_ns"]["holds"])       # p = 0.01 is significant
+        self.assertTrue(rows["ct_wpra_cra"]["holds"])
+        # a significant pair in the wrong direction does not hold
+        results = completion_time_results()
+        results.loc["completion_time", "mean_WPRA"] = 61.0
+        self.assertFalse(by_id(statements.evaluate(results))["ct_wpra_cra"]["holds"])
+
+    def test_figure18_criteria(self):
+        towards = [0.0] * 20
+        towards[0], towards[15], towards[19] = 0.1, 0.2, 0.7
+        self.assertTrue(statements.towards_maximum(towards)[0])
+        towards[19], towards[0] = 0.3, 0.5        # most time at alpha = -1
+        self.assertFalse(statements.towards_maximum(towards)[0])
+        levels = [0.0] * 20
+        levels[0], levels[10], levels[19], levels[5] = 0.3, 0.3, 0.3, 0.1
+        self.assertTrue(statements.three_states_uniform(levels)[0])
+        self.assertTrue(statements.between_states(levels)[0])
+        levels[0], levels[10], levels[19], levels[5] = 0.8, 0.1, 0.1, 0.0
+        self.assertFalse(statements.three_states_uniform(levels)[0])   # 1/10 < 1/6
+        self.assertFalse(statements.between_states(levels)[0])
+
+    def test_table_counts_and_reasons(self):
+        rows = statements.evaluate(completion_time_results(dpra_mean=62.0))
+        text = statements.markdown_table(rows, {"ct_dpra_cra_order": "the human is slow"})
+        self.assertTrue(text.startswith("4 of 5 statements of section 7.1 hold"))
+        line = next(l for l in text.splitlines() if "slightly smaller" in l)
+        self.assertIn("**differs**", line)
+        self.assertIn("the human is slow", line)
+        self.assertIn("no reason recorded",
+                      statements.markdown_table(rows, {}).split("slightly smaller")[1])
+        self.assertEqual(len(statements.STATEMENTS), len({s[0] for s in statements.STATEMENTS}))
+
+    def test_reasons_for_unknown_statements_refused(self):
+        with tempfile.TemporaryDirectory() as out:
+            path = os.path.join(out, "reasons.yaml")
+            with open(path, "w") as f:
+                f.write("ct_effect: fine\nno_such_statement: why\n")
+            with self.assertRaisesRegex(ValueError, "no_such_statement"):
+                statements.load_reasons(path)
 
 
 class CommandLine(unittest.TestCase):
@@ -170,7 +244,9 @@ class CommandLine(unittest.TestCase):
                  "--out", out, "--table", table], capture_output=True, text=True, check=True)
             self.assertIn("1 failed run", done.stdout)
             with open(table) as f:
-                self.assertIn("| completion time (s) |", f.read())
+                text = f.read()
+            self.assertIn("| completion time (s) |", text)
+            self.assertRegex(text, r"\d+ of 32 statements of section 7.1 hold")
             for name in ("figure13", "figure14", "figure15", "figure16", "figure18"):
                 for ext in ("png", "svg"):
                     self.assertTrue(os.path.getsize(os.path.join(out, f"{name}.{ext}")) > 0)

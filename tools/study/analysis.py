@@ -25,7 +25,8 @@ MEASURES = {
     "human_work": ("human work W1", "J"),
     "robot_work": ("robot work W2", "J"),
     "table_work": ("work on table W_table", "J"),
-    "adi": ("ADI", "N s"),
+    "adi": ("ADI, applied wrenches (the paper's)", "N s"),
+    "adi_measured": ("ADI, robot's measured wrench", "N s"),
 }
 
 ALPHA = 0.05

@@ -19,7 +19,8 @@ GREYS = {"CRA": "0.85", "WPRA": "0.55", "DPRA": "0.25"}   # bar fill per conditi
 TABLE_SIZE = (0.85, 1.7)   # m along x^C and y^C (the grasp points sit on the y^C axis)
 COURSE_SIZE = 8.0          # m, side of the square lab area
 BAR_LABELS = {"human_mean_force": "human", "robot_mean_force": "robot",
-              "human_work": "W₁ (human)", "robot_work": "W₂ (robot)", "table_work": "W_table"}
+              "human_work": "W₁ (human)", "robot_work": "W₂ (robot)", "table_work": "W_table",
+              "adi": "applied wrenches\n(the paper's)", "adi_measured": "robot's measured\nwrench"}
 
 plt.rcParams.update({"font.size": 9, "axes.spines.top": False, "axes.spines.right": False,
                      "svg.hashsalt": "tandem", "svg.fonttype": "none"})
@@ -169,14 +170,20 @@ def bar_figure(results, measures, ylabel, name, out):
 
 def bar_figures(results, out):
     """Figures 13-16 from analyze()'s results: completion time; mean wrenches of human and
-    robot; work W1, W2, W_table; ADI. A figure whose measures are missing is skipped.
+    robot; work W1, W2, W_table; ADI on the applied wrenches (section 6.1.3, the paper's)
+    and, when the study has it, beside it on the robot's measured wrench. A figure whose
+    (first) measures are missing is skipped.
     Returns {figure name: paths}."""
     specs = (("figure13", ("completion_time",), "completion time (s)"),
              ("figure14", ("human_mean_force", "robot_mean_force"), "mean applied wrench (N)"),
              ("figure15", ("human_work", "robot_work", "table_work"), "work (J)"),
-             ("figure16", ("adi",), "amount of disagreement ADI (N s)"))
-    return {name: bar_figure(results, measures, ylabel, name, out)
-            for name, measures, ylabel in specs if all(m in results.index for m in measures)}
+             ("figure16", ("adi", "adi_measured"), "amount of disagreement ADI (N s)"))
+    figures = {}
+    for name, measures, ylabel in specs:
+        present = tuple(m for m in measures if m in results.index)
+        if present and present[0] == measures[0] and (name == "figure16" or present == measures):
+            figures[name] = bar_figure(results, present, ylabel, name, out)
+    return figures
 
 
 def segment_times(log, course, tolerance=1e-3):
