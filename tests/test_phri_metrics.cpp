@@ -85,10 +85,9 @@ TEST(PhriMetrics, ReportsEveryMeasureInOrder) {
   const Report report = run_to(Inputs{}, 1.0);
   std::vector<std::string> names;
   for (const auto& e : report) names.push_back(e.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"completion_time", "human_mean_force",
-                                             "robot_mean_force", "human_work", "robot_work",
-                                             "table_work", "adi", "adi_measured",
-                                             "alpha_histogram"}));
+  EXPECT_EQ(names, (std::vector<std::string>{
+                       "completion_time", "human_mean_force", "robot_mean_force", "human_work",
+                       "robot_work", "table_work", "adi", "adi_measured", "alpha_histogram"}));
   EXPECT_EQ(entry(report, "alpha_histogram").size(), 20u);
   for (const auto& e : report)
     if (e.name != "alpha_histogram") {

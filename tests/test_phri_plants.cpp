@@ -6,7 +6,6 @@
 #include <cstdio>
 
 #include "harness.hpp"
-#include "phri/course_path.hpp"
 
 namespace tandem {
 namespace {
@@ -195,7 +194,7 @@ TEST(PhriPathPlan, LegsEndWithADwellAndTheCourseWithDone) {
 }
 
 const char* kHuman = R"(
-duration: 4
+duration: 5
 blocks:
   travelled: {type: ramp, slope: VELOCITY}
   pose: {type: gain, k: [[0], [0], [1]]}
@@ -225,42 +224,16 @@ std::string human_yaml(const std::string& noise, const std::string& seed, double
   return yaml;
 }
 
-// The leg of kHuman: 4 m; the human's own profile (0.5 m/s, 0.3 m/s^2, from 0.1 m/s) ramps up
-// over 0.4 m in 4/3 s, ramps down over 0.25 / 0.6 m in 5/3 s and cruises the rest at 0.5 m/s:
-// T = 4/3 + 5/3 + (4 - 0.4 - 0.25 / 0.6) / 0.5 s.
+// The leg of kHuman: 4 m, which the human's minimum-jerk profile with a peak speed of
+// 0.5 m/s (the default `speed`) runs in T = 15 L / (8 x 0.5 m/s) = 15 s.
 constexpr double kLeg = 4.0;
-const double kLegTime = 4.0 / 3.0 + 5.0 / 3.0 + (4.0 - 0.4 - 0.25 / 0.6) / 0.5;
+constexpr double kLegTime = 15.0 * kLeg / (8.0 * 0.5);
 
-// The human's force along the leg (before its low-pass) at time t with the table held at the
-// start: K s_own + D s_own', s_own = L p(t / T) the minimum-jerk progress (Flash and Hogan),
-// limited to 80 N.
 double held_still_push(double t) {
   const double q = std::min(t / kLegTime, 1.0);
   const double position = kLeg * q * q * q * (10 - 15 * q + 6 * q * q);
   const double rate = kLeg / kLegTime * 30 * q * q * (1 - q) * (1 - q);
   return std::min(300.0 * position + 80.0 * rate, 80.0);
-}
-
-TEST(PhriSimulatedHuman, LegDurationOfItsOwnSpeedProfile) {
-  tandem::phri::SpeedProfile profile;
-  profile.speed = 0.5;
-  profile.acceleration = 0.3;
-  profile.start_speed = 0.1;
-  EXPECT_NEAR(profile.duration(kLeg), kLegTime, 1e-12);
-  // A leg too short to cruise: the ramps meet at v with (v^2 - 0.01) / 0.6 + v^2 / 0.6 = 0.5.
-  const double peak = std::sqrt((0.3 + 0.01) / 2.0);
-  EXPECT_NEAR(profile.duration(0.5), (peak - 0.1) / 0.3 + peak / 0.3, 1e-12);
-  // The time is the integral of ds / v(s) of the profile itself (midpoint rule).
-  for (double length : {0.5, 4.0}) {
-    double time = 0.0;
-    const int n = 200000;
-    for (int i = 0; i < n; ++i) {
-      double v = 0.0, dv_ds = 0.0;
-      profile.at((i + 0.5) * length / n, length, v, dv_ds);
-      time += length / n / v;
-    }
-    EXPECT_NEAR(time, profile.duration(length), 2e-3) << length;
-  }
 }
 
 TEST(PhriSimulatedHuman, PushGrowsWhileTheTableIsHeldStill) {
@@ -271,17 +244,20 @@ TEST(PhriSimulatedHuman, PushGrowsWhileTheTableIsHeldStill) {
   const double a = 1.0 - std::exp(-2.0 * M_PI * 3.0 * 1e-3);
   double filtered = 0.0, previous = -1.0;
   int tick = 0;
-  for (double t : {0.5, 1.0, 1.5, 2.0, 3.0}) {
-    for (; tick * 1e-3 < t - 1e-9; ++tick) filtered += a * (held_still_push(tick * 1e-3) - filtered);
+  for (double t : {0.5, 1.0, 1.5, 1.8, 4.0}) {
+    for (; tick * 1e-3 < t - 1e-9; ++tick)
+      filtered += a * (held_still_push(tick * 1e-3) - filtered);
     sim->advance_to(t);
     const double push = sim->signal("human.force")(1);
     // One tick of the filter either way: the push grows by less than 0.1 N per tick.
     EXPECT_NEAR(push, filtered, 0.1) << "t = " << t;
-    EXPECT_GT(push, previous + 1.0) << "t = " << t;  // strictly growing
+    if (t < 2.0) {
+      EXPECT_GT(push, previous + 1.0) << "t = " << t;  // growing, below the limit
+    }
     EXPECT_NEAR(sim->signal("human.force")(0), 0.0, 1e-9);
     previous = push;
   }
-  EXPECT_GT(previous, 79.9);  // at its limit by 3 s
+  EXPECT_NEAR(previous, 80.0, 1e-6);  // at its limit by 4 s
   // Adaptation only takes up a lead of the table: a held table gets the same push whatever
   // the adaptation time.
   auto slow = simulate(human_yaml("0", "1", 0.0, 100.0));
@@ -293,13 +269,13 @@ TEST(PhriSimulatedHuman, PushGrowsWhileTheTableIsHeldStill) {
 
 TEST(PhriSimulatedHuman, TakesUpTheLeadOfATableItsPartnerDrivesAhead) {
   // The table moves along the leg at 0.5 m/s from rest, far ahead of the human's minimum-jerk
-  // start (0.04 m by 1 s). Without adaptation (100 s) the human brakes against the whole lead
-  // (300 N/m x 0.7 m at 2 s, limited to 80 N); adapting in 0.5 s, then in 0.2 s, it takes
-  // up the lead and brakes less and less (about 43 N and 22 N at 2 s, integrated by hand):
+  // start (0.2 m by 3 s). Without adaptation (100 s) the human brakes against the whole lead
+  // (300 N/m x 1.3 m at 3 s, limited to 80 N); adapting in 0.5 s, then in 0.2 s, it takes
+  // up the lead and brakes less and less (about 62 N and 32 N at 3 s, integrated by hand):
   // the lag behind the percept then stays near adaptation_time x (0.5 m/s - its own speed).
   const auto brake = [](double adaptation) {
     auto sim = simulate(human_yaml("0", "1", 0.5, adaptation));
-    sim->advance_to(2.0);
+    sim->advance_to(3.0);
     return sim->signal("human.force")(1);
   };
   const double none = brake(100.0), slow = brake(0.5), fast = brake(0.2);
@@ -307,7 +283,7 @@ TEST(PhriSimulatedHuman, TakesUpTheLeadOfATableItsPartnerDrivesAhead) {
   EXPECT_LT(none, slow - 10.0);
   EXPECT_LT(slow, fast - 10.0);
   EXPECT_LT(fast, 0.0);  // still a brake: the lead is taken up, not overtaken
-  // 0.2 s x 0.5 m/s plus the 0.1 s of reaction delay x 0.5 m/s: about 0.15 m, 45 N at most.
+  // 0.2 s x 0.5 m/s plus the 0.1 s of reaction delay x 0.5 m/s: 0.15 m, 45 N at most.
   EXPECT_GT(fast, -300.0 * 0.15 - 5.0);
 }
 

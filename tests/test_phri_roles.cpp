@@ -308,7 +308,8 @@ TEST(PhriRoleDiscrete, Alpha0SetsTheStartingLevel) {
 // Sign flips of +-5 N every 50 ms for 10 s (an estimate's noise around zero).
 std::vector<Piece> flipping_profile(double force) {
   std::vector<Piece> pieces;
-  for (int i = 0; i < 200; ++i) pieces.push_back({0.05 * i, 0.05 * (i + 1), i % 2 ? -force : force});
+  for (int i = 0; i < 200; ++i)
+    pieces.push_back({0.05 * i, 0.05 * (i + 1), i % 2 ? -force : force});
   return pieces;
 }
 
@@ -368,9 +369,9 @@ TEST(PhriRoleDiscrete, RejectsBadParameters) {
   EXPECT_NE(
       compile_error(role_diagram({{0, 1, 0}}, "role_discrete", ", alpha0: -1.5")).find("alpha0"),
       std::string::npos);
-  EXPECT_NE(
-      compile_error(role_diagram({{0, 1, 0}}, "role_discrete", ", threshold: -1")).find("threshold"),
-      std::string::npos);
+  EXPECT_NE(compile_error(role_diagram({{0, 1, 0}}, "role_discrete", ", threshold: -1"))
+                .find("threshold"),
+            std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------

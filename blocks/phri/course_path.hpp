@@ -47,18 +47,6 @@ struct SpeedProfile {
       dv_ds = falling > 1e-9 ? -acceleration / falling : 0.0;
     }
   }
-
-  /// Time to run a leg of `length` (m) along this profile from start_speed to rest (s): the
-  /// ramp from start_speed, the cruise, the ramp down; a short leg peaks below `speed`, where
-  /// the two ramps meet ((v^2 - v0^2) / 2a + v^2 / 2a = length).
-  double duration(double length) const {
-    const double a = acceleration, v0 = std::min(start_speed, speed);
-    const double rising = (speed * speed - v0 * v0) / (2.0 * a), falling = speed * speed / (2.0 * a);
-    if (rising + falling <= length)
-      return (speed - v0) / a + speed / a + (length - rising - falling) / speed;
-    const double peak = std::sqrt(a * length + 0.5 * v0 * v0);
-    return (peak - v0) / a + peak / a;
-  }
 };
 
 /// A course of legs between parking configurations.

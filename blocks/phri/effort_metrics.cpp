@@ -177,18 +177,18 @@ class EffortMetrics final : public Block {
  private:
   /// Layout of the discrete state.
   enum Slot : int {
-    kHumanFilter = 0,  ///< 2: filtered human force, N
-    kRobotFilter = 2,  ///< 3: filtered robot wrench, N m, N, N
-    kStarted = 5,      ///< 1 once the filter holds a sample
-    kDone = 6,         ///< 1 once `done` was nonzero
-    kCompletion = 7,   ///< time `done` first was nonzero, s
-    kLastTime = 8,     ///< end of the last sample seen, s
-    kDuration = 9,     ///< accumulated time T_acc, s
-    kHumanForce = 10,  ///< integral of |f_1|, N s
-    kRobotForce = 11,  ///< integral of |f_2|, N s
-    kHumanWork = 12,   ///< J
-    kRobotWork = 13,   ///< J
-    kTableWork = 14,   ///< J
+    kHumanFilter = 0,     ///< 2: filtered human force, N
+    kRobotFilter = 2,     ///< 3: filtered robot wrench, N m, N, N
+    kStarted = 5,         ///< 1 once the filter holds a sample
+    kDone = 6,            ///< 1 once `done` was nonzero
+    kCompletion = 7,      ///< time `done` first was nonzero, s
+    kLastTime = 8,        ///< end of the last sample seen, s
+    kDuration = 9,        ///< accumulated time T_acc, s
+    kHumanForce = 10,     ///< integral of |f_1|, N s
+    kRobotForce = 11,     ///< integral of |f_2|, N s
+    kHumanWork = 12,      ///< J
+    kRobotWork = 13,      ///< J
+    kTableWork = 14,      ///< J
     kAdi = 15,            ///< N s, on the applied wrenches
     kAdiMeasured = 16,    ///< N s, on the robot's measured wrench
     kAppliedFilter = 17,  ///< 2: filtered robot applied force, N

@@ -24,9 +24,10 @@ namespace tandem::phri {
 ///   manipulation by Maeda et al. 2001, both as cited in the paper's section 1.1). t_leg is the
 ///   human's own clock since the leg began, so the intention advances in time and not only
 ///   with the table: a table that lags leaves the intention ahead and the human pushes harder.
-///   T is the time the human's own speed profile (`speed`, `acceleration`, `start_speed`,
-///   trapezoidal like the plan's) takes over the leg: the same pace over a leg, distributed
-///   as minimum jerk (peak speed 1.875 L / T).
+///   T = 15 L / (8 `speed`): the minimum-jerk profile's peak speed is 15/8 of its mean
+///   (Flash and Hogan 1985), so `speed` is the human's top speed, as the cruise speed is the
+///   top of the plan's trapezoidal profile. (`acceleration` and `start_speed`, declared with
+///   the course, are the plan's and unused here.)
 /// - delta, the partner adaptation: delta' = max(0, s_table - s_h) / `adaptation_time`, with
 ///   s_table the perceived table's arc length. When the partner drives the table ahead of the
 ///   human's intention, the human takes up the lead in about `adaptation_time` instead of
@@ -57,8 +58,8 @@ namespace tandem::phri {
 ///
 /// Parameters and where their values come from (the defaults; the study draws per-subject
 /// values around them, diagrams/study.yaml):
-/// - `speed` 0.5 m/s, `acceleration` 0.3 m/s^2, `start_speed` 0.05 m/s: the plan's profile
-///   (the human knows the shared plan and is assumed to keep its pace over a leg).
+/// - `speed` 0.5 m/s: the plan's cruise speed (the human knows the shared plan and is
+///   assumed to walk no faster than it).
 /// - `stiffness` K = 300 N/m, along and across the course alike: the hand's static stiffness
 ///   in the horizontal plane is a few hundred N/m (Mussa-Ivaldi, Hogan and Bizzi 1985); one
 ///   value for both directions, for want of a measured anisotropy for this posture.
@@ -152,7 +153,7 @@ class SimulatedHuman final : public Block {
         seed_(static_cast<std::uint64_t>(p.integer("seed"))) {
     p.configure(*this);
     for (int leg = 0; leg < path_.legs(); ++leg)
-      leg_duration_.push_back(profile_.duration(path_.length(leg)));
+      leg_duration_.push_back(15.0 * path_.length(leg) / (8.0 * profile_.speed));
     delay_ticks_ = static_cast<int>(std::lround(delay_ * rate_));
     const double step = 1.0 / rate_;
     smoothing_ = 1.0 - std::exp(-2.0 * M_PI * bandwidth_ * step);
@@ -202,7 +203,8 @@ class SimulatedHuman final : public Block {
     const double length = path_.length(leg);
     const bool holding =
         progress(CourseProgress::kDone) != 0.0 || progress(CourseProgress::kDwellLeft) > 0.0;
-    const double perceived = holding ? length : path_.project(leg, pose.tail<2>(), progress(CourseProgress::kArc));
+    const double perceived =
+        holding ? length : path_.project(leg, pose.tail<2>(), progress(CourseProgress::kArc));
 
     // Disagreement episodes.
     if (state(kEpisodeLeft) > 0.0) {
