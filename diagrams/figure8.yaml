@@ -113,4 +113,4 @@ wires:
 log:
   file: figure8.csv
   signals: [table.pose, table.velocity, plan.pose, plan.progress, human.force, sensor.wrench,
-            estimator.human_y, role.expected, role.alpha, role.robot, robot.base_pose, robot.reach]
+            estimator.human_y, role.expected, role.alpha, robot.base_pose, robot.reach]

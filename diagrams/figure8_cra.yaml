@@ -5,4 +5,4 @@ parameters: {condition: 0}
 log:
   file: figure8_cra.csv
   signals: [table.pose, table.velocity, plan.pose, plan.progress, human.force, sensor.wrench,
-            estimator.human_y, role.expected, role.alpha, role.robot, robot.base_pose, robot.reach]
+            estimator.human_y, role.expected, role.alpha, robot.base_pose, robot.reach]

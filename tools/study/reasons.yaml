@@ -2,7 +2,8 @@
 # tools/study/statements.py) -> the reason found. tools/analyze-study shows a reason only in
 # the row of a statement that differs. "Sample trials" are the logged runs of
 # diagrams/figure8_{cra,wpra,dpra}.yaml (default human, seed 1) that tools/run-study writes to
-# build/study/trials/; the numbers quoted were measured there by hand from the logs.
+# build/study/trials/; the numbers quoted were measured by hand on those logs with role.robot
+# added to their log: signals (the robot's applied force; it is not logged by default).
 ct_dpra_cra_order: >
   The two means are equal within noise (66.2 vs 65.9 s, Bonferroni p = 1.0); the paper's
   difference was not significant either, so its sign is not a finding a second sample must
