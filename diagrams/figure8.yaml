@@ -62,8 +62,7 @@ blocks:
   human: {type: simulated_human, parking: $course, dwell: $dwell, speed: $human_speed,
           reaction_delay: $human_delay, bandwidth: $human_bandwidth, noise: $human_noise,
           stiffness: $human_stiffness, damping: $human_damping, adaptation_time: $human_adaptation,
-          disagreement_rate: $human_disagreement_rate, seed: $human_seed,
-          grasp_human: $grasp_human}
+          disagreement_rate: $human_disagreement_rate, seed: $human_seed}
   # --- measures of section 6.1, and the end of the run
   metrics: {type: effort_metrics, grasp_human: $grasp_human, grasp_robot: $grasp_robot}
   finished: {type: stop}

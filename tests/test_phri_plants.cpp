@@ -267,6 +267,40 @@ TEST(PhriSimulatedHuman, PushGrowsWhileTheTableIsHeldStill) {
   EXPECT_DOUBLE_EQ(slow->signal("human.force")(1), fast->signal("human.force")(1));
 }
 
+TEST(PhriSimulatedHuman, PullsTheTablesCentreBackOntoTheCourseWhateverItsHeading) {
+  // The table held still, turned by 0.2 rad about the human's hand: the grasp point
+  // (centre - R r_1c, r_1c = (0, 0.9) m) is on the course x = 0, the centre at
+  // x = -0.9 sin(0.2) = -0.179 m beside it. The human corrects the centre's offset,
+  // K x 0.179 m = 53.6 N along +x (a model that compared its grasp point with the course would
+  // push 0 N here), and along the course it pushes as for a table held at the start.
+  const double heading = 0.2, offset = -0.9 * std::sin(heading);
+  auto sim = simulate(R"(
+duration: 2
+blocks:
+  pose: {type: constant, value: [)" +
+                      num(heading) + ", " + num(offset) + R"(, 0]}
+  rate: {type: constant, value: [0, 0, 0]}
+  human: {type: simulated_human, parking: [[0, 0, 0], [0, 4, 0]], reaction_delay: 0.1,
+          noise: 0, disagreement_rate: 0, stiffness: 300, damping: 80, start_speed: 0.1}
+wires:
+  - pose.y -> human.pose
+  - rate.y -> human.velocity
+)");
+  const double a = 1.0 - std::exp(-2.0 * M_PI * 3.0 * 1e-3);
+  double across = 0.0, along = 0.0;
+  int tick = 0;
+  for (double t : {0.5, 1.0}) {
+    for (; tick * 1e-3 < t - 1e-9; ++tick) {
+      across += a * (300.0 * -offset - across);
+      along += a * (held_still_push(tick * 1e-3) - along);
+    }
+    sim->advance_to(t);
+    EXPECT_NEAR(sim->signal("human.force")(0), across, 0.1) << "t = " << t;
+    EXPECT_NEAR(sim->signal("human.force")(1), along, 0.1) << "t = " << t;
+  }
+  EXPECT_NEAR(sim->signal("human.force")(0), 53.6, 0.1);
+}
+
 TEST(PhriSimulatedHuman, TakesUpTheLeadOfATableItsPartnerDrivesAhead) {
   // The table moves along the leg at 0.5 m/s from rest, far ahead of the human's minimum-jerk
   // start (0.2 m by 3 s). Without adaptation (100 s) the human brakes against the whole lead

@@ -18,7 +18,7 @@ namespace tandem::phri {
 /// The human's applied force at its grasp (u~_1 of eq. 10, inertial frame).
 ///
 /// Intention. On each leg of the course (the same course as the robot's plan) the human means
-/// its grasp point to be at arc length s_h(t) = clamp(s_own(t) + delta, 0, L):
+/// the table's centre to be at arc length s_h(t) = clamp(s_own(t) + delta, 0, L):
 /// - s_own(t) = L p(t_leg / T), p(q) = 10 q^3 - 15 q^4 + 6 q^5, the minimum-jerk profile of
 ///   point-to-point arm movements (Flash and Hogan 1985; transferred to cooperative
 ///   manipulation by Maeda et al. 2001, both as cited in the paper's section 1.1). t_leg is the
@@ -40,15 +40,27 @@ namespace tandem::phri {
 ///   partly interaction-dependent": the rule is the same for every condition, how much it acts
 ///   depends only on what the partner does to the table. The human is never told the
 ///   condition.
-/// Force. f = K e + D (s_h' t_1 - x_1') + noise, with t_1 the grasp point's velocity per unit
-/// arc length (its direction along the course), x_1' the grasp's velocity now, and
-/// e = (s_h - s_now) t_1 + (x_1,d - x_1)_across the stiffness error along the course (from
-/// where the table is now, s_now) and across it (from the course point x_1,d of the percept,
-/// the component across t_1). The intention's geometry and the adaptation come from the table
-/// as seen `reaction_delay` ago; the impedance K, D acts on the hand as it is now, because the
-/// arm's stiffness and damping are mechanical and need no reaction time (a delayed stiffness
-/// would make the model oscillate, which people carrying a table do not). The force is limited
-/// to `max_force` and passed through a first-order low-pass at `bandwidth`.
+/// Force. f = K e + D (s_h' t - x_c') + noise, applied at the human's grasp (the table block
+/// applies it there), with t the unit tangent of the course at s_now, the arc length of the
+/// course point closest to the table's centre now, x_c' the centre's velocity now, and
+/// e = (s_h - s_now) t + (x_c,d(s_now) - x_c)_across: along the course the progress gap, across
+/// it the centre's offset from the course. The errors are the object's, not the hand's: the
+/// shared plan is a path of the object, which dyads track better when they see its central part
+/// (the paper's section 2.2, citing Salleh et al. 2011), and in the paper's model each agent
+/// closes its impedance loop on the object's configuration (Figure 2). An error taken at the
+/// grasp point instead is blind to a rotation of the table about the human's hand, and that is
+/// how a corner goes wrong: while the table lags the plan (the human's minimum-jerk start, a
+/// disagreement episode), the plan still asks for the heading rate of its planned speed
+/// (path_plan; eq. 24 and 25 at x_c,d'), the robot turns the table ahead of its progress, and a
+/// human holding its own end on the course lets the table pivot about its hand, swinging the
+/// centre inside the corner by about 0.9 m x sin(heading lead) (0.35 m in Figure 8's WPRA run
+/// with such a human).
+/// The heading is left to the partner: with one force at one end the human cannot hold the
+/// centre and the heading at once. The intention's geometry and the adaptation come from the
+/// table as seen `reaction_delay` ago; the impedance K, D acts on the table as it is now,
+/// because the arm's stiffness and damping are mechanical and need no reaction time (a delayed
+/// stiffness would make the model oscillate, which people carrying a table do not). The force
+/// is limited to `max_force` and passed through a first-order low-pass at `bandwidth`.
 /// Disagreement episodes (Poisson arrivals at `disagreement_rate`, lasting
 /// `disagreement_duration` x U(0.5, 1.5)): the human wants to stop; its clock t_leg stops, so
 /// s_own holds and the human brakes the table against the plan (the adaptation still lets the
@@ -141,13 +153,11 @@ class SimulatedHuman final : public Block {
         .unit("Hz")
         .positive()
         .doc("sampling rate of the model");
-    declare_grasp_human(d);
   }
 
   explicit SimulatedHuman(const Parameters& p)
       : path_(read_course(p)),
         profile_(read_speed_profile(p)),
-        grasp_(read_grasp_human(p)),
         dwell_(p.number("dwell")),
         tolerance_(p.number("tolerance")),
         seed_(static_cast<std::uint64_t>(p.integer("seed"))) {
@@ -197,8 +207,6 @@ class SimulatedHuman final : public Block {
     const Vector3 pose = state.segment<3>(kRing + 6 * slot);
 
     auto progress = state.segment<CourseProgress::kSize>(kProgress);
-    const auto reference =
-        CourseProgress::reference(path_, profile_, progress, Vector2(pose.tail<2>()));
     const int leg = static_cast<int>(progress(CourseProgress::kLeg));
     const double length = path_.length(leg);
     const bool holding =
@@ -234,27 +242,26 @@ class SimulatedHuman final : public Block {
       state(kShift) = 0.0;
     }
 
-    // Impedance on the hand as it is now (muscle stiffness and damping need no reaction time):
-    // along the course toward the intended arc length, across it toward the course point of
-    // the percept.
+    // Impedance as it acts now (muscle stiffness and damping need no reaction time), on the
+    // table's centre relative to the course at the centre's projection: along the course by
+    // the progress gap, across it by the centre's offset (see the class comment for why the
+    // centre and not the grasp point).
     const Vector3 now_pose = c.input(0);
     const Vector3 now_velocity = c.input(1);
-    const Vector2 position = grasp_position(now_pose, grasp_);
-    const Vector2 grasp_rate = grasp_velocity(now_pose, now_velocity, grasp_).tail<2>();
-    const double now_arc = holding ? length : path_.project(leg, now_pose.tail<2>(), perceived);
+    const Vector2 centre = now_pose.tail<2>();
+    const Vector2 centre_rate = now_velocity.tail<2>();
+    const double now_arc = holding ? length : path_.project(leg, centre, perceived);
     const CoursePoint here = path_.at(leg, now_arc);
-    // The grasp point's displacement per metre along the course (it turns with the table).
-    const Vector2 tangent = grasp_velocity(here.pose, here.d_ds, grasp_).tail<2>();
-    // In a parking configuration the whole error to the leg's end; on the way, the error
-    // across the course plus the arc-length error along it.
-    Vector2 error = grasp_position(reference.pose, grasp_) - position;
+    Vector2 error = here.pose.tail<2>() - centre;  // parking: the whole error to the leg's end
+    Vector2 wanted_rate = Vector2::Zero();
+    const Vector2 tangent = here.d_ds.tail<2>();
     const double tangent_norm = tangent.norm();
     if (!holding && tangent_norm > 1e-9) {
       const Vector2 along = tangent / tangent_norm;
-      error -= error.dot(along) * along;
-      error += (intended - now_arc) * tangent;
+      error += (intended - now_arc - error.dot(along)) * along;
+      wanted_rate = intended_rate * along;
     }
-    Vector2 force = stiffness_ * error + damping_ * (intended_rate * tangent - grasp_rate);
+    Vector2 force = stiffness_ * error + damping_ * (wanted_rate - centre_rate);
     force += white_noise_ * Vector2(gaussian(), gaussian());
     const double magnitude = force.norm();
     if (magnitude > max_force_) force *= max_force_ / magnitude;
@@ -285,7 +292,6 @@ class SimulatedHuman final : public Block {
 
   CoursePath path_;
   SpeedProfile profile_;
-  Vector2 grasp_;
   double dwell_, tolerance_;
   std::uint64_t seed_;
   double rate_, delay_, bandwidth_, noise_, stiffness_, damping_, adaptation_time_, max_force_;
