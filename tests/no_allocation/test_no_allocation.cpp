@@ -11,8 +11,8 @@
 
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
-#include "tandem/scope_buffer.hpp"
 #include "tandem/mat_logger.hpp"
+#include "tandem/scope_buffer.hpp"
 #include "tandem/simulator.hpp"
 
 extern "C" {
@@ -199,6 +199,25 @@ TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
     sim.finish();
     EXPECT_TRUE(log_is(options.log_file, extension)) << condition;
   }
+}
+
+TEST(NoAllocation, Figure8WholeCourseDoesNotAllocate) {
+  // The whole course under DPRA (unlogged, to stay quick): every leg and its corner, the
+  // parking dwells, the human's leg changes (clock and lead reset) and its disagreement
+  // episodes, DPRA's switches, and the end of the course.
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator sim(
+      compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_dpra.yaml")),
+      options);
+  sim.initialize();
+  sim.step();
+  g_allocations = 0;
+  g_counting = true;
+  while (sim.tick() < sim.total_ticks() && !sim.stopped_early()) sim.step();
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(sim.stopped_early()) << "the course was not complete after " << sim.time() << " s";
 }
 
 /// The Figure 8 loop (WPRA) with a scope buffer of `capacity` frames attached to its logged
