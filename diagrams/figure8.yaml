@@ -33,6 +33,7 @@ parameters:
   human_noise: 1.5
   human_stiffness: 300.0
   human_damping: 80.0
+  human_adaptation: 1.0
   human_disagreement_rate: 0.05
   human_seed: 1
 blocks:
@@ -60,9 +61,8 @@ blocks:
           grasp_robot: $grasp_robot}
   human: {type: simulated_human, parking: $course, dwell: $dwell, speed: $human_speed,
           reaction_delay: $human_delay, bandwidth: $human_bandwidth, noise: $human_noise,
-          stiffness: $human_stiffness, damping: $human_damping,
-          disagreement_rate: $human_disagreement_rate, seed: $human_seed,
-          grasp_human: $grasp_human}
+          stiffness: $human_stiffness, damping: $human_damping, adaptation_time: $human_adaptation,
+          disagreement_rate: $human_disagreement_rate, seed: $human_seed}
   # --- measures of section 6.1, and the end of the run
   metrics: {type: effort_metrics, grasp_human: $grasp_human, grasp_robot: $grasp_robot}
   finished: {type: stop}
@@ -107,6 +107,7 @@ wires:
   - table.velocity -> metrics.velocity
   - role.alpha -> metrics.alpha
   - plan.done -> metrics.done
+  - role.robot -> metrics.robot_applied
   - plan.done -> finished.u
 log:
   file: figure8.csv

@@ -83,6 +83,7 @@ wires:
   - from_robot.y1 -> metrics.pose
   - from_robot.y2 -> metrics.velocity
   - role.alpha -> metrics.alpha
+  - role.robot -> metrics.robot_applied
   - plan.done -> metrics.done
   - plan.done -> finished.u
   - admittance.pose -> to_robot.u1

@@ -25,6 +25,7 @@ parameters:
   human_noise: 1.5
   human_stiffness: 300.0
   human_damping: 80.0
+  human_adaptation: 1.0
   human_disagreement_rate: 0.05
   human_seed: 1
 blocks:
@@ -51,9 +52,8 @@ blocks:
           grasp_robot: $grasp_robot}
   human: {type: simulated_human, parking: $course, dwell: $dwell, speed: $human_speed,
           reaction_delay: $human_delay, bandwidth: $human_bandwidth, noise: $human_noise,
-          stiffness: $human_stiffness, damping: $human_damping,
-          disagreement_rate: $human_disagreement_rate, seed: $human_seed,
-          grasp_human: $grasp_human}
+          stiffness: $human_stiffness, damping: $human_damping, adaptation_time: $human_adaptation,
+          disagreement_rate: $human_disagreement_rate, seed: $human_seed}
   # --- the link: robot to controller (udp_receive from_robot's initial values)
   pose_link: {type: unit_delay, x0: [0.0, 1.5, 1.2]}
   velocity_link: {type: unit_delay, width: 3}
@@ -103,6 +103,7 @@ wires:
   - pose_link.y -> metrics.pose
   - velocity_link.y -> metrics.velocity
   - role.alpha -> metrics.alpha
+  - role.robot -> metrics.robot_applied
   - plan.done -> metrics.done
   - plan.done -> finished.u
   # the plants' wiring of robot.yaml, from the delayed commands

@@ -19,6 +19,7 @@ parameters:
   human_noise: 1.5
   human_stiffness: 300.0
   human_damping: 80.0
+  human_adaptation: 1.0
   human_disagreement_rate: 0.05
   human_seed: 1
   # The link: this side receives on robot_port and sends to controller_address:controller_port.
@@ -40,9 +41,8 @@ blocks:
           grasp_robot: $grasp_robot}
   human: {type: simulated_human, parking: $course, dwell: $dwell, speed: $human_speed,
           reaction_delay: $human_delay, bandwidth: $human_bandwidth, noise: $human_noise,
-          stiffness: $human_stiffness, damping: $human_damping,
-          disagreement_rate: $human_disagreement_rate, seed: $human_seed,
-          grasp_human: $grasp_human}
+          stiffness: $human_stiffness, damping: $human_damping, adaptation_time: $human_adaptation,
+          disagreement_rate: $human_disagreement_rate, seed: $human_seed}
   finished: {type: stop}
   # --- to the controller: table pose and velocity, measured wrench, human force, base and
   # gripper pose

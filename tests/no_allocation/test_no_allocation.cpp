@@ -223,6 +223,25 @@ TEST(NoAllocation, Figure8ClosedLoopDoesNotAllocate) {
   }
 }
 
+TEST(NoAllocation, Figure8WholeCourseDoesNotAllocate) {
+  // The whole course under DPRA (unlogged, to stay quick): every leg and its corner, the
+  // parking dwells, the human's leg changes (clock and lead reset) and its disagreement
+  // episodes, DPRA's switches, and the end of the course.
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator sim(
+      compile(load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_dpra.yaml")),
+      options);
+  sim.initialize();
+  sim.step();
+  g_allocations = 0;
+  g_counting = true;
+  while (sim.tick() < sim.total_ticks() && !sim.stopped_early()) sim.step();
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(sim.stopped_early()) << "the course was not complete after " << sim.time() << " s";
+}
+
 /// The Figure 8 loop (WPRA) with a scope buffer of `capacity` frames attached to its logged
 /// signals and one element of a vector; the allocations while it steps 3000 times, and the
 /// frames the buffer took and dropped.
