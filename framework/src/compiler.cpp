@@ -30,10 +30,12 @@ std::string CompiledDiagram::signal_name(int offset) const {
   return "?";
 }
 
-CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry) {
+CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry, PhaseClock* clock) {
   load_plugins(spec, registry);
+  lap(clock, "plugins");
   CompiledDiagram out;
   out.spec = spec;
+  lap(clock, "copy of the spec");
   out.step = 1.0 / spec.rate;
   // A bound on the run's length, so that `duration: 1e300` is refused rather than run as a
   // tick count that overflows.
@@ -50,16 +52,23 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry) {
   passes::FlatDiagram flat = passes::flatten_subsystems(spec, diagnostics);
   passes::add_metric_blocks(spec, flat, diagnostics);
   out.wires = flat.wires;
+  lap(clock, "flatten_subsystems");
   passes::build_blocks(flat, registry, out, diagnostics);
+  lap(clock, "build_blocks");
   const passes::Connections connections = passes::resolve_wires(flat.wires, out, diagnostics);
   diagnostics.throw_if_any();
+  lap(clock, "resolve_wires");
   passes::infer_widths(connections, flat.wires, out, diagnostics);
   diagnostics.throw_if_any();
+  lap(clock, "infer_widths");
   passes::resolve_sample_times(connections, out);
+  lap(clock, "resolve_sample_times");
   out.order = passes::sort_blocks(connections, out);
+  lap(clock, "sort_blocks");
   passes::lay_out_signals(connections, out);
   passes::resolve_logged_signals(spec, out);
   out.warnings = passes::unused_parameters(flat);
+  lap(clock, "lay_out_signals, logged signals");
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <set>
 
+#include "tandem/phase_clock.hpp"
 #include "tandem/suggest.hpp"
 #include "yaml_document.hpp"
 #include "yaml_location.hpp"
@@ -40,7 +41,8 @@ std::string trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
-DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain);
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
+                       PhaseClock* clock = nullptr);
 
 /// Reads a diagram section by section; each reader knows the file name for locations.
 class Reader {
@@ -503,18 +505,21 @@ std::vector<MetricSpec> read_metrics_section(const YAML::Node& node, const std::
 namespace {
 
 DiagramSpec parse(const std::string& text, const std::string& file_name,
-                  std::vector<std::string> chain) {
-  const YAML::Node root = load_yaml_document(text, file_name);
+                  std::vector<std::string> chain, PhaseClock* clock = nullptr) {
+  const YAML::Node root = load_yaml_document(text, file_name, {}, clock);
   chain.push_back(file_name);
   try {
-    return Reader(file_name, std::move(chain)).read(root);
+    DiagramSpec spec = Reader(file_name, std::move(chain)).read(root);
+    lap(clock, "spec: sections read");
+    return spec;
   } catch (const YAML::Exception& e) {
     // e.g. a key that is a list where a name is expected
     throw DiagramError(location_of(file_name, e.mark), "unexpected YAML here: " + e.msg);
   }
 }
 
-DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain) {
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
+                       PhaseClock* clock) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
   // Read no further than the size a diagram may have: `extends: /dev/zero` was read until
@@ -529,7 +534,8 @@ DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& 
   if (text.size() > limit)
     throw DiagramError({path, 0, 0}, "the file has more than the " + std::to_string(limit) +
                                          " bytes a diagram or sweep may have");
-  return parse(text, path, chain);
+  lap(clock, "read the file");
+  return parse(text, path, chain, clock);
 }
 
 }  // namespace
@@ -538,8 +544,8 @@ DiagramSpec load_diagram_text(const std::string& text, const std::string& file_n
   return parse(text, file_name, {});
 }
 
-DiagramSpec load_diagram_file(const std::string& path) {
-  return load_chain(std::filesystem::path(path).lexically_normal().string(), {});
+DiagramSpec load_diagram_file(const std::string& path, PhaseClock* clock) {
+  return load_chain(std::filesystem::path(path).lexically_normal().string(), {}, clock);
 }
 
 namespace {

@@ -212,7 +212,7 @@ class DocumentChecker : public YAML::EventHandler {
 }  // namespace
 
 YAML::Node load_yaml_document(const std::string& text, const std::string& file,
-                              const YamlLimits& limits) {
+                              const YamlLimits& limits, PhaseClock* clock) {
   if (text.size() > limits.max_bytes)
     throw DiagramError({file, 0, 0},
                        "the file has " + std::to_string(text.size()) + " bytes, more than the " +
@@ -228,13 +228,17 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file,
     throw DiagramError(
         position(file, text, deep),
         "maps and lists nest more than " + std::to_string(limits.max_depth) + " levels deep");
+  lap(clock, "yaml: size, UTF-8, flow depth");
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
     DocumentChecker checker(file, limits);
     while (parser.HandleNextDocument(checker)) {
     }
-    return YAML::Load(text);
+    lap(clock, "yaml: event pass (checks)");
+    YAML::Node root = YAML::Load(text);
+    lap(clock, "yaml: node tree (YAML::Load)");
+    return root;
   } catch (const YAML::ParserException& e) {
     throw DiagramError(location_of(file, e.mark), "malformed YAML: " + e.msg);
   }

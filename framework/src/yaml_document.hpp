@@ -8,6 +8,8 @@
 #include <cstddef>
 #include <string>
 
+#include "tandem/phase_clock.hpp"
+
 namespace tandem {
 
 /// Limits on a document tandem reads.
@@ -23,7 +25,8 @@ struct YamlLimits {
 /// UTF-8, the nesting depth, the size with aliases expanded, and that no map has a key twice.
 /// Every failed check, and malformed YAML, is a DiagramError located in the text (a duplicate
 /// key at its second occurrence).
+/// `clock`, if given, gets a lap for the text checks, the event pass and the node tree.
 YAML::Node load_yaml_document(const std::string& text, const std::string& file,
-                              const YamlLimits& limits = {});
+                              const YamlLimits& limits = {}, PhaseClock* clock = nullptr);
 
 }  // namespace tandem

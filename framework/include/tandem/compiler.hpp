@@ -6,6 +6,7 @@
 
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/diagram_spec.hpp"
+#include "tandem/phase_clock.hpp"
 #include "tandem/plugin_loader.hpp"
 #include "tandem/registry.hpp"
 
@@ -18,8 +19,10 @@ inline constexpr std::int64_t kMaxTicks = std::int64_t{1} << 40;
 /// and its subsystems name (load_plugins()). Throws DiagramError on any bad input: a plugin
 /// that cannot be loaded, unknown type, port or parameter, an input driven twice or not at
 /// all, a width mismatch, an algebraic loop, a period that is not a multiple of the base step.
+/// `clock`, if given, gets a lap for each pass (tools/bench/scale_bench.cpp).
 CompiledDiagram compile(const DiagramSpec& spec,
-                        BlockRegistry& registry = BlockRegistry::instance());
+                        BlockRegistry& registry = BlockRegistry::instance(),
+                        PhaseClock* clock = nullptr);
 
 /// The slice of the signal buffer that `name` denotes in a compiled diagram: an output
 /// `block.port` as `log:` names it (through subsystems: `a.b.port`, or a subsystem's exposed

@@ -8,8 +8,11 @@
 
 namespace tandem {
 
-/// Loads and checks the structure of a diagram file.
-DiagramSpec load_diagram_file(const std::string& path);
+class PhaseClock;
+
+/// Loads and checks the structure of a diagram file. `clock`, if given, gets a lap for each
+/// phase (reading, the YAML checks and parse, the sections); diagrams it includes are untimed.
+DiagramSpec load_diagram_file(const std::string& path, PhaseClock* clock = nullptr);
 /// Loads a diagram from text; `file_name` is used in error locations.
 DiagramSpec load_diagram_text(const std::string& text, const std::string& file_name);
 
