@@ -1,6 +1,9 @@
 #include "tandem/block_declaration.hpp"
 
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
 
 namespace tandem {
 namespace {
@@ -18,7 +21,14 @@ std::string width_text(int width) { return width == kInheritedWidth ? "w" : std:
 
 }  // namespace
 
-BlockDeclaration::BlockDeclaration() : period_("period", ParameterKind::kNumber) {
+struct BlockDeclaration::SharedPorts {
+  std::mutex mutex;
+  /// (outputs?, family members, their width) -> the list.
+  std::map<std::tuple<bool, int, int>, std::shared_ptr<const std::vector<PortDeclaration>>> lists;
+};
+
+BlockDeclaration::BlockDeclaration()
+    : period_("period", ParameterKind::kNumber), shared_ports_(std::make_shared<SharedPorts>()) {
   period_.unit("s")
       .positive()
       .optional("inherited")
@@ -39,33 +49,39 @@ BlockDeclaration& BlockDeclaration::summary(std::string text) {
 }
 
 PortDeclaration& BlockDeclaration::input(std::string name, int width, std::string doc) {
+  shared_ports_ = std::make_shared<SharedPorts>();
   inputs_.push_back(port(std::move(name), width, width_text(width), std::move(doc)));
   return inputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::input(std::string name, std::string width, std::string doc) {
+  shared_ports_ = std::make_shared<SharedPorts>();
   inputs_.push_back(port(std::move(name), kInheritedWidth, std::move(width), std::move(doc)));
   return inputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::inputs(std::string prefix, std::string width, std::string doc) {
+  shared_ports_ = std::make_shared<SharedPorts>();
   input_family_ = port(std::move(prefix), kInheritedWidth, std::move(width), std::move(doc));
   return *input_family_;
 }
 
 PortDeclaration& BlockDeclaration::output(std::string name, int width, std::string doc) {
+  shared_ports_ = std::make_shared<SharedPorts>();
   outputs_.push_back(port(std::move(name), width, width_text(width), std::move(doc)));
   outputs_.back().direct_feedthrough = false;
   return outputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::output(std::string name, std::string width, std::string doc) {
+  shared_ports_ = std::make_shared<SharedPorts>();
   outputs_.push_back(port(std::move(name), kInheritedWidth, std::move(width), std::move(doc)));
   outputs_.back().direct_feedthrough = false;
   return outputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::outputs(std::string prefix, std::string width, std::string doc) {
+  shared_ports_ = std::make_shared<SharedPorts>();
   output_family_ = port(std::move(prefix), kInheritedWidth, std::move(width), std::move(doc));
   output_family_->direct_feedthrough = false;
   return *output_family_;
@@ -95,6 +111,37 @@ ParameterDeclaration& BlockDeclaration::vector(std::string name) {
 }
 ParameterDeclaration& BlockDeclaration::matrix(std::string name) {
   return add(std::move(name), ParameterKind::kMatrix);
+}
+
+std::shared_ptr<const std::vector<PortDeclaration>> BlockDeclaration::shared_ports(
+    bool outputs, int family, int width) const {
+  std::lock_guard lock(shared_ports_->mutex);
+  auto& list = shared_ports_->lists[{outputs, family, width}];
+  if (list == nullptr) {
+    auto ports = std::make_shared<std::vector<PortDeclaration>>(outputs ? outputs_ : inputs_);
+    const auto& member = outputs ? output_family_ : input_family_;
+    if (family > 0 && !member)
+      throw std::logic_error("block type '" + type_ + "' declares no " +
+                             (outputs ? "output" : "input") + " family");
+    for (int i = 1; i <= family; ++i) {
+      PortDeclaration port = *member;
+      port.name += std::to_string(i);
+      port.width = width;
+      ports->push_back(std::move(port));
+    }
+    list = std::move(ports);
+  }
+  return list;
+}
+
+std::shared_ptr<const std::vector<PortDeclaration>> BlockDeclaration::shared_inputs(
+    int family, int width) const {
+  return shared_ports(false, family, width);
+}
+
+std::shared_ptr<const std::vector<PortDeclaration>> BlockDeclaration::shared_outputs(
+    int family, int width) const {
+  return shared_ports(true, family, width);
 }
 
 const ParameterDeclaration* BlockDeclaration::find(const std::string& name) const {

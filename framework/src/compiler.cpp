@@ -34,8 +34,8 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry, PhaseC
   load_plugins(spec, registry);
   lap(clock, "plugins");
   CompiledDiagram out;
-  out.spec = spec;
-  lap(clock, "copy of the spec");
+  out.spec = passes::outline_spec(spec);
+  lap(clock, "outline of the spec");
   out.step = 1.0 / spec.rate;
   // A bound on the run's length, so that `duration: 1e300` is refused rather than run as a
   // tick count that overflows.
@@ -51,12 +51,18 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry, PhaseC
   passes::Diagnostics diagnostics;
   passes::FlatDiagram flat = passes::flatten_subsystems(spec, diagnostics);
   passes::add_metric_blocks(spec, flat, diagnostics);
-  out.wires = flat.wires;
   lap(clock, "flatten_subsystems");
   passes::build_blocks(flat, registry, out, diagnostics);
   lap(clock, "build_blocks");
   const passes::Connections connections = passes::resolve_wires(flat.wires, out, diagnostics);
   diagnostics.throw_if_any();
+  // Every wire drives one input (the others were errors).
+  out.wires.resize(flat.wires.size());
+  for (std::size_t b = 0; b < connections.driver.size(); ++b)
+    for (std::size_t i = 0; i < connections.driver[b].size(); ++i)
+      out.wires[static_cast<std::size_t>(connections.wire[b][i])] = {
+          connections.driver[b][i].block, connections.driver[b][i].port, static_cast<int>(b),
+          static_cast<int>(i)};
   lap(clock, "resolve_wires");
   passes::infer_widths(connections, flat.wires, out, diagnostics);
   diagnostics.throw_if_any();

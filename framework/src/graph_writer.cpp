@@ -86,13 +86,13 @@ std::string to_dot(const CompiledDiagram& diagram) {
       << "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   emit(dot, diagram, "", "  ");
   for (const auto& wire : diagram.wires) {
-    const int to = diagram.find_block(wire.to_block);
-    int width = 1;
-    const auto& inputs = diagram.blocks[to].block->inputs();
-    for (std::size_t i = 0; i < inputs.size(); ++i)
-      if (inputs[i].name == wire.to_port) width = diagram.blocks[to].input_widths[i];
-    dot << "  \"" << wire.from_block << "\":\"out_" << wire.from_port << "\" -> \"" << wire.to_block
-        << "\":\"in_" << wire.to_port << "\"";
+    const CompiledBlock& from = diagram.blocks[static_cast<std::size_t>(wire.from_block)];
+    const CompiledBlock& to = diagram.blocks[static_cast<std::size_t>(wire.to_block)];
+    const auto to_port = static_cast<std::size_t>(wire.to_port);
+    const int width = to.input_widths[to_port];
+    dot << "  \"" << from.name << "\":\"out_"
+        << from.block->outputs()[static_cast<std::size_t>(wire.from_port)].name << "\" -> \""
+        << to.name << "\":\"in_" << to.block->inputs()[to_port].name << "\"";
     if (width != 1) dot << " [label=\"" << width << "\"]";
     dot << ";\n";
   }

@@ -68,6 +68,15 @@ std::optional<double> yaml_number(const YAML::Node& value) {
 std::optional<double> scalar_value(const YAML::Node& value, std::string& error) {
   if (!value.IsScalar() || value.Scalar().empty()) return std::nullopt;
   double number = 0.0;
+  // A plain decimal number is read by from_chars (correctly rounded, as the stream yaml-cpp
+  // uses is): the same double, without a stringstream per value. Anything else (a sign '+',
+  // spaces, .inf, a formula) goes the way it always went.
+  const std::string& written = value.Scalar();
+  if (written.find_first_not_of("0123456789.eE-") == std::string::npos) {
+    const auto end = written.data() + written.size();
+    const auto parsed = std::from_chars(written.data(), end, number);
+    if (parsed.ec == std::errc() && parsed.ptr == end && std::isfinite(number)) return number;
+  }
   if (YAML::convert<double>::decode(value, number)) {
     if (std::isfinite(number)) return number;
     error = "expected a finite number, got '" + value.Scalar() + "'";

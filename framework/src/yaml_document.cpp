@@ -3,6 +3,8 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
+#include <exception>
+#include <future>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -209,6 +211,40 @@ class DocumentChecker : public YAML::EventHandler {
   int last_start_ = 0;  ///< where the last one started (byte offset)
 };
 
+/// An upper bound on the nodes of `text`, its aliases not expanded: every node but the first
+/// begins after a separator, an opening bracket, a key indicator, a block entry ("- ") or a
+/// line break; one character starts at most two nodes (a collection and its first entry, as
+/// in `[a` or `- a: b`, or an implicit map in a flow sequence and its key, `[a: b, c: d]`),
+/// and a key's value (after ':') or a line's first key (after the line break) one.
+std::size_t node_bound(const std::string& text) {
+  std::size_t bound = 2;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '[' || ch == '{' || ch == ',' || ch == '?') {
+      bound += 2;
+    } else if (ch == '-') {
+      const char next = i + 1 < text.size() ? text[i + 1] : '\n';
+      if (next == ' ' || next == '\t' || next == '\n' || next == '\r' || next == '-') bound += 2;
+    } else if (ch == ':' || ch == '\n') {
+      bound += 1;
+    }
+  }
+  return bound;
+}
+
+/// The event pass: every document of `text` through DocumentChecker.
+void check_events(const std::string& text, const std::string& file, const YamlLimits& limits) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentChecker checker(file, limits);
+  while (parser.HandleNextDocument(checker)) {
+  }
+}
+
+/// Documents from this size on are checked and parsed at once, on two threads: each pass is a
+/// full scan by yaml-cpp, and for a small document a thread costs more than it saves.
+constexpr std::size_t kConcurrentFrom = 256u << 10;
+
 }  // namespace
 
 YAML::Node load_yaml_document(const std::string& text, const std::string& file,
@@ -230,11 +266,26 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file,
         "maps and lists nest more than " + std::to_string(limits.max_depth) + " levels deep");
   lap(clock, "yaml: size, UTF-8, flow depth");
   try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentChecker checker(file, limits);
-    while (parser.HandleNextDocument(checker)) {
+    // yaml-cpp builds its nodes only after the event pass has accepted the text, unless the
+    // text is large and has so few nodes, even counted generously, that building them costs
+    // at most twice what an accepted document may: then both run at once (yaml-cpp's parse
+    // does not expand aliases, and its own depth guard bounds its nesting). The outcome is
+    // the sequential one: the event pass's error first, then the parser's.
+    if (text.size() >= kConcurrentFrom && node_bound(text) <= 2 * limits.max_expanded_nodes) {
+      auto checked = std::async(std::launch::async, [&] { check_events(text, file, limits); });
+      YAML::Node root;
+      std::exception_ptr parse_error;
+      try {
+        root = YAML::Load(text);
+      } catch (...) {
+        parse_error = std::current_exception();
+      }
+      checked.get();  // rethrows the event pass's error
+      lap(clock, "yaml: event pass and node tree, at once");
+      if (parse_error) std::rethrow_exception(parse_error);
+      return root;
     }
+    check_events(text, file, limits);
     lap(clock, "yaml: event pass (checks)");
     YAML::Node root = YAML::Load(text);
     lap(clock, "yaml: node tree (YAML::Load)");

@@ -3,6 +3,7 @@
 /// hooks the simulator calls. A block is built once from its parameters and is constant after;
 /// its values live in a Context (the Drake model).
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -66,8 +67,8 @@ class Block {
   /// right for element-wise blocks. Returns false if the known widths contradict the block.
   virtual bool infer_widths(std::span<int> inputs, std::span<int> outputs) const;
 
-  const std::vector<PortDeclaration>& inputs() const { return inputs_; }
-  const std::vector<PortDeclaration>& outputs() const { return outputs_; }
+  const std::vector<PortDeclaration>& inputs() const { return inputs_ ? *inputs_ : no_ports(); }
+  const std::vector<PortDeclaration>& outputs() const { return outputs_ ? *outputs_ : no_ports(); }
   int continuous_state_size() const { return continuous_state_size_; }
   int discrete_state_size() const { return discrete_state_size_; }
   SampleTime sample_time() const { return sample_time_; }
@@ -93,10 +94,18 @@ class Block {
   friend class Parameters;
   /// Takes the ports of `declaration` (Parameters::configure).
   void adopt(const BlockDeclaration& declaration);
+  static const std::vector<PortDeclaration>& no_ports();
+  /// The ports of this block alone, copied from the shared list the first time they change.
+  static std::vector<PortDeclaration>& own(
+      std::shared_ptr<const std::vector<PortDeclaration>>& ports,
+      std::shared_ptr<std::vector<PortDeclaration>>& owned);
 
   const BlockDeclaration* declaration_ = nullptr;
-  std::vector<PortDeclaration> inputs_;
-  std::vector<PortDeclaration> outputs_;
+  // The ports: while they are as declared (with a port family's members), a list shared by the
+  // blocks of the type (BlockDeclaration::shared_inputs()); `own_*` holds a block's own copy
+  // once it changed a width or a feed-through, and `*_` then points at it.
+  std::shared_ptr<const std::vector<PortDeclaration>> inputs_, outputs_;
+  std::shared_ptr<std::vector<PortDeclaration>> own_inputs_, own_outputs_;
   int continuous_state_size_ = 0;
   int discrete_state_size_ = 0;
   SampleTime sample_time_ = SampleTime::inherited();

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <typeindex>
@@ -60,6 +61,14 @@ class BlockDeclaration {
   const std::string& summary_text() const { return summary_; }
   const std::vector<PortDeclaration>& input_ports() const { return inputs_; }
   const std::vector<PortDeclaration>& output_ports() const { return outputs_; }
+  /// The declared inputs (outputs) followed by `family` members of the input (output) family
+  /// of width `width` (none: family = 0), as one list that every block of the type with these
+  /// ports shares (Block keeps a pointer to it, not a copy of its own). Built once per
+  /// (family, width); safe to call from several threads.
+  std::shared_ptr<const std::vector<PortDeclaration>> shared_inputs(int family = 0,
+                                                                    int width = 0) const;
+  std::shared_ptr<const std::vector<PortDeclaration>> shared_outputs(int family = 0,
+                                                                     int width = 0) const;
   /// The input (output) family, or nullptr.
   const PortDeclaration* input_family() const { return input_family_ ? &*input_family_ : nullptr; }
   const PortDeclaration* output_family() const {
@@ -87,6 +96,10 @@ class BlockDeclaration {
   struct Binding {
     std::function<void(void*, const Parameters&)> assign;
   };
+  /// The lists shared_inputs() and shared_outputs() built so far.
+  struct SharedPorts;
+  std::shared_ptr<const std::vector<PortDeclaration>> shared_ports(bool outputs, int family,
+                                                                   int width) const;
 
   std::string type_;
   std::string summary_;
@@ -96,6 +109,8 @@ class BlockDeclaration {
   ParameterDeclaration period_;
   std::vector<Binding> bindings_;
   std::optional<std::type_index> bound_type_;
+  /// Made anew whenever a port is declared (a list built before would miss it).
+  std::shared_ptr<SharedPorts> shared_ports_;
 };
 
 }  // namespace tandem

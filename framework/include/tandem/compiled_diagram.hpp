@@ -41,8 +41,18 @@ struct LoggedSignal {
   int width = 1;
 };
 
+/// A wire of the flattened diagram, resolved to ports: output `from_port` of block
+/// `from_block` drives input `to_port` of block `to_block` (indices into CompiledDiagram::blocks
+/// and into their blocks' outputs() and inputs()).
+struct CompiledWire {
+  int from_block = -1, from_port = -1, to_block = -1, to_port = -1;
+};
+
 /// A diagram ready to run.
 struct CompiledDiagram {
+  /// The diagram's settings, parameters, metrics and log as loaded, and its subsystems (for
+  /// signal paths through them); not its other blocks or wires, nor any node of the YAML
+  /// document, which is freed when the DiagramSpec it was compiled from is.
   DiagramSpec spec;
   std::vector<CompiledBlock> blocks;  ///< in the order of the diagram file
   std::vector<int> order;             ///< execution order (indices into blocks)
@@ -51,9 +61,9 @@ struct CompiledDiagram {
   int discrete_state_size = 0;
   double step = 1.0e-3;  ///< base step, s
   std::vector<LoggedSignal> logged;
-  /// The wires of the flattened diagram: subsystems replaced by their blocks (full names such
-  /// as `role.sharing`), their exposed ports by the inner ports.
-  std::vector<WireSpec> wires;
+  /// The wires of the flattened diagram, in the order of the files: subsystems replaced by
+  /// their blocks (full names such as `role.sharing`), their exposed ports by the inner ports.
+  std::vector<CompiledWire> wires;
   /// Remarks that do not stop the run (diagram parameters nothing uses).
   std::vector<DiagramWarning> warnings;
 

@@ -11,7 +11,7 @@ namespace {
 
 CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) {
   // `flat.scope` is shared by the blocks of one level; resolving marks parameters used.
-  const BlockSpec& block_spec = flat.spec;
+  const BlockSpec& block_spec = *flat.spec;
   const BlockRegistry::Entry* entry = registry.find(block_spec.type);
   if (entry == nullptr) {
     std::vector<std::string> types{"subsystem"};
@@ -35,9 +35,8 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       const SourceLocation key_location = location_of(file, it->first);
       const bool from_file = key_location.line > 0 && block_spec.overridden.count(key) == 0;
       errors.emplace_back(from_file ? key_location : where,
-                          "block '" + block_spec.name + "' (" + block_spec.type +
-                              ") has no parameter '" + key + "'" +
-                              did_you_mean(key, declaration.parameter_names()));
+                          "block '" + flat.name + "' (" + block_spec.type + ") has no parameter '" +
+                              key + "'" + did_you_mean(key, declaration.parameter_names()));
       continue;
     }
     try {
@@ -50,13 +49,13 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       unresolved.insert(key);
     }
   }
-  const Parameters given(block_spec.name, values, locations, block_spec.location);
+  const Parameters given(flat.name, values, locations, block_spec.location);
   for (const auto& error : given.errors_against(declaration, unresolved)) errors.push_back(error);
   if (!errors.empty()) throw DiagramError(errors);
   const Parameters parameters = given.declared_by(declaration);
 
   CompiledBlock compiled;
-  compiled.name = block_spec.name;
+  compiled.name = flat.name;
   compiled.type = block_spec.type;
   compiled.location = block_spec.location;
   try {
@@ -65,10 +64,10 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
     throw;
   } catch (const std::exception& e) {
     throw DiagramError(block_spec.location,
-                       "block '" + block_spec.name + "' (" + block_spec.type + "): " + e.what());
+                       "block '" + flat.name + "' (" + block_spec.type + "): " + e.what());
   } catch (...) {
     // A plugin's constructor may throw anything (`throw 42`): not a reason to terminate.
-    throw DiagramError(block_spec.location, "block '" + block_spec.name + "' (" + block_spec.type +
+    throw DiagramError(block_spec.location, "block '" + flat.name + "' (" + block_spec.type +
                                                 "): its constructor threw something that is "
                                                 "not a std::exception");
   }
@@ -90,7 +89,7 @@ void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiag
       out.blocks.push_back(build_block(block, registry));
       out.block_index.emplace(out.blocks.back().name, static_cast<int>(out.blocks.size()) - 1);
     } catch (const DiagramError& e) {
-      diagnostics.broken_blocks.insert(block.spec.name);
+      diagnostics.broken_blocks.insert(block.name);
       if (block.trail.empty()) {
         diagnostics.add(e);
       } else {

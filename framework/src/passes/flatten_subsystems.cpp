@@ -16,8 +16,7 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
              const std::string& trail, FlatDiagram& flat, Diagnostics& diagnostics) {
   for (const auto& block : spec.blocks) {
     if (block.subsystem.empty()) {
-      flat.blocks.push_back({block, scope, trail});
-      flat.blocks.back().spec.name = prefix + block.name;
+      flat.blocks.push_back({&block, prefix + block.name, scope, trail});
       continue;
     }
     const DiagramSpec& inner = block.subsystem.front();

@@ -1,5 +1,7 @@
 // Lookups of blocks and ports by name, shared by the compiler's passes.
 
+#include <set>
+
 #include "../yaml_location.hpp"
 #include "passes.hpp"
 #include "tandem/suggest.hpp"
@@ -89,6 +91,83 @@ Endpoint resolve_signal_path(const DiagramSpec& spec, const std::string& block,
     rest = rest.substr(dot + 1);
   }
   return resolve_output(*level, prefix, rest, port, where);
+}
+
+namespace {
+
+/// How many of the diagram's blocks come from its files: those added for its metrics come
+/// last, one per entry of `metrics:`.
+std::size_t file_block_count(const CompiledDiagram& diagram) {
+  const std::size_t metrics = diagram.spec.metrics.size();
+  return diagram.blocks.size() > metrics ? diagram.blocks.size() - metrics : 0;
+}
+
+/// Whether `name` is a block of the diagram's files.
+bool is_file_block(const CompiledDiagram& diagram, const std::string& name) {
+  const int index = diagram.find_block(name);
+  return index >= 0 && static_cast<std::size_t>(index) < file_block_count(diagram);
+}
+
+/// The names of the blocks of one level (`prefix`) of a compiled diagram, in file order: a
+/// subsystem's name where its first block is.
+std::vector<std::string> level_names(const CompiledDiagram& diagram, const DiagramSpec& level,
+                                     const std::string& prefix) {
+  std::vector<std::string> names;
+  std::set<std::string> seen;
+  for (std::size_t b = 0; b < file_block_count(diagram); ++b) {
+    const std::string& name = diagram.blocks[b].name;
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string first =
+        name.substr(prefix.size(), name.find('.', prefix.size()) - prefix.size());
+    if (seen.insert(first).second) names.push_back(first);
+  }
+  for (const auto& subsystem : level.blocks)  // a subsystem without blocks
+    if (seen.insert(subsystem.name).second) names.push_back(subsystem.name);
+  return names;
+}
+
+[[noreturn]] void unknown_block(const CompiledDiagram& diagram, const DiagramSpec& level,
+                                const std::string& prefix, const std::string& name,
+                                const SourceLocation& where) {
+  throw DiagramError(where, "unknown block '" + prefix + name + "'" +
+                                did_you_mean(name, level_names(diagram, level, prefix)));
+}
+
+/// resolve_output() on a compiled diagram: `level` is an outline of one level.
+Endpoint compiled_output(const CompiledDiagram& diagram, const DiagramSpec& level,
+                         const std::string& prefix, const std::string& name,
+                         const std::string& port, const SourceLocation& where) {
+  const auto it = level.block_index.find(name);
+  if (it == level.block_index.end()) {
+    if (!is_file_block(diagram, prefix + name)) unknown_block(diagram, level, prefix, name, where);
+    return {prefix + name, port, where};
+  }
+  const DiagramSpec& inner = level.blocks[it->second].subsystem.front();
+  const ExposedPortSpec& out = exposed(inner.outputs, prefix + name, inner, port, "output", where);
+  const auto& [inner_block, inner_port] = out.targets.front();
+  return compiled_output(diagram, inner, prefix + name + ".", inner_block, inner_port,
+                         out.location);
+}
+
+}  // namespace
+
+Endpoint resolve_compiled_signal_path(const CompiledDiagram& diagram, const std::string& block,
+                                      const std::string& port, const SourceLocation& where) {
+  const DiagramSpec* level = &diagram.spec;
+  std::string prefix, rest = block;
+  for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
+    const std::string first = rest.substr(0, dot);
+    const auto it = level->block_index.find(first);
+    if (it == level->block_index.end()) {
+      if (!is_file_block(diagram, prefix + first))
+        unknown_block(diagram, *level, prefix, first, where);
+      break;  // a block, not a subsystem: the rest names no block of it
+    }
+    prefix += first + ".";
+    level = &level->blocks[it->second].subsystem.front();
+    rest = rest.substr(dot + 1);
+  }
+  return compiled_output(diagram, *level, prefix, rest, port, where);
 }
 
 int find_block(const CompiledDiagram& diagram, const std::string& name,

@@ -11,6 +11,7 @@
 ///   sort_blocks             Connections          -> CompiledDiagram::order (no algebraic loop)
 ///   lay_out_signals         Connections          -> offsets into the signal and state buffers
 ///   resolve_logged_signals  DiagramSpec's log:   -> CompiledDiagram::logged
+///   outline_spec            DiagramSpec          -> CompiledDiagram::spec (no blocks' YAML)
 ///
 /// The first four collect the independent errors they find in a Diagnostics; compile() stops
 /// after a pass that found any. The later ones throw DiagramError at the first.
@@ -52,22 +53,24 @@ struct PortRef {
   int port = -1;
 };
 
-/// A block of the flattened diagram: its spec (with its full name, `role.sharing`), the
-/// parameters its `$name` references resolve against, and the subsystems it sits in (for
-/// messages).
+/// A block of the flattened diagram: its spec (in the DiagramSpec, or in FlatDiagram::added),
+/// its full name (`role.sharing`), the parameters its `$name` references resolve against, and
+/// the subsystems it sits in (for messages).
 struct FlatBlock {
-  BlockSpec spec;
+  const BlockSpec* spec = nullptr;
+  std::string name;
   ParameterScope* scope = nullptr;
   std::string trail;
 };
 
 /// A diagram with its subsystems replaced by their blocks and their exposed ports by the inner
 /// ports. `scopes` holds the diagram's parameters (first) and those of each subsystem
-/// instance, which blocks point into.
+/// instance, which blocks point into; `added` the specs of blocks the compiler adds (metrics).
 struct FlatDiagram {
   std::vector<FlatBlock> blocks;
   std::vector<WireSpec> wires;
   std::deque<ParameterScope> scopes;
+  std::deque<BlockSpec> added;
 };
 
 /// For each input port of each block: the output that drives it and the index of the wire
@@ -123,6 +126,11 @@ void lay_out_signals(const Connections& connections, CompiledDiagram& diagram);
 /// the signal buffer.
 void resolve_logged_signals(const DiagramSpec& spec, CompiledDiagram& diagram);
 
+/// What CompiledDiagram::spec keeps of `spec`: its settings, parameters (their values copied),
+/// metrics, log, plugins and exposed ports, and of its blocks only the subsystems (each
+/// outlined in turn), with no node of the YAML document.
+DiagramSpec outline_spec(const DiagramSpec& spec);
+
 // --- lookups shared by the passes ------------------------------------------------------------
 
 /// A port of the flattened diagram, and where it was named (a wire, or the `inputs:` or
@@ -147,6 +155,11 @@ std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string&
 /// exposed output `port` is then meant.
 Endpoint resolve_signal_path(const DiagramSpec& spec, const std::string& block,
                              const std::string& port, const SourceLocation& where);
+/// The flat output a signal path `a.b.port` names in a compiled diagram, found as
+/// resolve_signal_path() finds it in the full spec, with the same errors: through the
+/// subsystems of `diagram.spec` (an outline_spec()), every other name a block of `diagram`.
+Endpoint resolve_compiled_signal_path(const CompiledDiagram& diagram, const std::string& block,
+                                      const std::string& port, const SourceLocation& where);
 /// Index of built block `name`; DiagramError at `where` with a suggestion if there is none.
 int find_block(const CompiledDiagram& diagram, const std::string& name,
                const SourceLocation& where);

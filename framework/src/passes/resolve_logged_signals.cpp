@@ -43,7 +43,7 @@ LoggedSignal find_signal(const CompiledDiagram& diagram, const std::string& name
   if (dot == std::string::npos || dot == 0 || dot + 1 == signal.size()) throw malformed();
   const LogSignalSpec spec{signal.substr(0, dot), signal.substr(dot + 1), where};
   const passes::Endpoint flat =
-      passes::resolve_signal_path(diagram.spec, spec.block, spec.port, spec.location);
+      passes::resolve_compiled_signal_path(diagram, spec.block, spec.port, spec.location);
   const int b = passes::find_block(diagram, flat.block, where);
   const CompiledBlock& block = diagram.blocks[b];
   const int port = passes::find_port(block, block.block->outputs(), flat.port, "output", where);

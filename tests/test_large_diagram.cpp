@@ -1,0 +1,78 @@
+// A large generated diagram (tools/bench/chain_diagram.hpp, the scaling benchmark's chains)
+// compiles and runs to its analytic value; what the compiled diagram keeps of its spec (an
+// outline without the blocks' YAML) still finds signals and draws the wires.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../tools/bench/chain_diagram.hpp"
+#include "tandem/compiler.hpp"
+#include "tandem/graph_writer.hpp"
+#include "tandem/loader.hpp"
+#include "tandem/simulator.hpp"
+
+namespace tandem {
+namespace {
+
+/// y_n = u (k^(n+1) - 1) / (k - 1): the last sum of a chain of n stages fed u = 1.
+double chain_value(int stages, double k) { return (std::pow(k, stages + 1) - 1.0) / (k - 1.0); }
+
+TEST(LargeDiagram, TenThousandBlockChainRunsToItsAnalyticValue) {
+  constexpr int kStages = 5000;  // 10,001 blocks, 15,000 wires
+  constexpr double kGain = 0.9999;
+  CompiledDiagram compiled =
+      compile(load_diagram_text(bench::chain_diagram_yaml(kStages, kGain, 0.01), "chain.yaml"));
+  ASSERT_EQ(compiled.blocks.size(), 10001u);
+  EXPECT_EQ(compiled.wires.size(), 15000u);
+  // Each gain runs before the sum it feeds, each sum before the next gain.
+  std::vector<int> position(compiled.blocks.size());
+  for (std::size_t i = 0; i < compiled.order.size(); ++i)
+    position[static_cast<std::size_t>(compiled.order[i])] = static_cast<int>(i);
+  for (int stage = 1; stage <= kStages; ++stage) {
+    const int gain = compiled.find_block("g" + std::to_string(stage));
+    const int sum = compiled.find_block("s" + std::to_string(stage));
+    ASSERT_LT(position[gain], position[sum]) << stage;
+    if (stage > 1) {
+      const int previous = compiled.find_block("s" + std::to_string(stage - 1));
+      ASSERT_LT(position[previous], position[gain]) << stage;
+    }
+  }
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator simulator(std::move(compiled), options);
+  simulator.run();
+  EXPECT_EQ(simulator.tick(), 10);
+  // About 10^4 roundings of a value near 4000: far inside 1e-10 relative.
+  const double expected = chain_value(kStages, kGain);
+  EXPECT_NEAR(simulator.signal("s5000.y")(0), expected, 1e-10 * expected);
+  EXPECT_NEAR(simulator.signal("s1.y")(0), 1.0 + kGain, 1e-15);
+  EXPECT_NEAR(simulator.signal("g2.y")(0), kGain * (1.0 + kGain), 1e-15);
+}
+
+TEST(LargeDiagram, TheCompiledOutlineFindsSignalsAndWiresLikeTheSpec) {
+  const CompiledDiagram compiled =
+      compile(load_diagram_text(bench::chain_diagram_yaml(2, 0.5), "chain.yaml"));
+  // The outline keeps no leaf blocks, yet signals of every block are found by name ...
+  EXPECT_TRUE(compiled.spec.blocks.empty());
+  const SourceLocation here{"--scope-signals", 0, 0};
+  EXPECT_EQ(find_signal(compiled, "s2.y", here).offset,
+            compiled.blocks[static_cast<std::size_t>(compiled.find_block("s2"))].output_offsets[0]);
+  // ... and a name that is no block is refused as before, with the closest name suggested.
+  try {
+    find_signal(compiled, "s3.y", here);
+    FAIL() << "s3.y was found";
+  } catch (const DiagramError& e) {
+    EXPECT_STREQ(e.what(), "--scope-signals: error: unknown block 's3' (did you mean 's1'?)");
+  }
+  // The wires, in file order, as the graph draws them.
+  const std::string dot = to_dot(compiled);
+  const auto first = dot.find("\"source\":\"out_y\" -> \"g1\":\"in_u\";");
+  const auto last = dot.find("\"source\":\"out_y\" -> \"s2\":\"in_u2\";");
+  ASSERT_NE(first, std::string::npos) << dot;
+  ASSERT_NE(last, std::string::npos) << dot;
+  EXPECT_LT(first, last);
+}
+
+}  // namespace
+}  // namespace tandem
