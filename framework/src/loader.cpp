@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <unordered_set>
 
 #include "tandem/phase_clock.hpp"
 #include "tandem/suggest.hpp"
@@ -270,14 +271,17 @@ class Reader {
   std::vector<BlockSpec> read_blocks(const YAML::Node& node) const {
     if (!node.IsMap()) fail(node, "'blocks' must be a map of block names to {type: ...}");
     std::vector<BlockSpec> blocks;
-    std::set<std::string> names;
+    blocks.reserve(node.size());
+    std::unordered_set<std::string> names;
+    names.reserve(node.size());
     for (auto it = node.begin(); it != node.end(); ++it) {
       collect([&] { blocks.push_back(read_block(it, names)); });
     }
     return blocks;
   }
 
-  BlockSpec read_block(const YAML::const_iterator& it, std::set<std::string>& names) const {
+  BlockSpec read_block(const YAML::const_iterator& it,
+                       std::unordered_set<std::string>& names) const {
     {
       BlockSpec block;
       block.name = it->first.as<std::string>();
@@ -288,10 +292,11 @@ class Reader {
       if (!names.insert(block.name).second)
         fail(it->first, "block '" + block.name + "' is defined twice");
       const YAML::Node body = it->second;
-      if (!body.IsMap() || !body["type"])
+      const YAML::Node type = body.IsMap() ? body["type"] : YAML::Node();
+      if (!body.IsMap() || !type)
         fail(body.IsNull() ? it->first : body, "block '" + block.name + "' needs a 'type:'");
-      block.type = scalar(body["type"], "type");
-      block.type_location = location_of(file_, body["type"]);
+      block.type = scalar(type, "type");
+      block.type_location = location_of(file_, type);
       block.parameters = body;  // keeps source marks; `type` is skipped by the compiler
       if (block.type == "subsystem") block.subsystem.push_back(read_subsystem(block, body));
       return block;
@@ -389,6 +394,7 @@ class Reader {
   std::vector<WireSpec> read_wires(const YAML::Node& node) const {
     if (!node.IsSequence()) fail(node, "'wires' must be a list of \"block.port -> block.port\"");
     std::vector<WireSpec> wires;
+    wires.reserve(node.size());
     for (const auto& entry : node) collect([&] { wires.push_back(read_wire(entry)); });
     return wires;
   }

@@ -10,45 +10,68 @@
 
 namespace tandem {
 
+namespace {
+
+Parameters::Values pairs_of(const YAML::Node& map) {
+  Parameters::Values values;
+  if (!map.IsMap()) return values;
+  values.reserve(map.size());
+  for (auto it = map.begin(); it != map.end(); ++it)
+    values.emplace_back(it->first.IsScalar() ? it->first.Scalar() : std::string(), it->second);
+  return values;
+}
+
+}  // namespace
+
+Parameters::Parameters() : given_(std::make_shared<Given>()) {}
+
 Parameters::Parameters(std::string block_name, YAML::Node values,
                        std::map<std::string, SourceLocation> locations,
                        SourceLocation block_location)
-    : block_name_(std::move(block_name)),
-      values_(std::move(values)),
-      locations_(std::move(locations)),
-      block_location_(std::move(block_location)) {}
+    : Parameters(std::move(block_name), pairs_of(values), std::move(locations),
+                 std::move(block_location)) {}
+
+Parameters::Parameters(std::string block_name, Values values,
+                       std::map<std::string, SourceLocation> locations,
+                       SourceLocation block_location)
+    : given_(std::make_shared<Given>(Given{std::move(block_name), std::move(values),
+                                           std::move(locations), std::move(block_location)})) {}
+
+const YAML::Node* Parameters::find(const std::string& name) const {
+  for (const auto& [key, value] : given_->values)
+    if (key == name) return &value;
+  return nullptr;
+}
 
 std::vector<DiagramError> Parameters::errors_against(
     const BlockDeclaration& declaration, const std::set<std::string>& unresolved) const {
   std::vector<DiagramError> errors;
-  if (values_.IsMap()) {
-    for (auto it = values_.begin(); it != values_.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (key == "type") continue;
-      const ParameterDeclaration* declared = declaration.find(key);
-      if (declared == nullptr) {
-        errors.emplace_back(location(key), "block '" + block_name_ + "' (" +
-                                               declaration.type_name() + ") has no parameter '" +
-                                               key + "'" +
-                                               did_you_mean(key, declaration.parameter_names()));
-        continue;
-      }
-      if (it->second.IsNull()) continue;
-      const std::string error = declared->check(it->second);
-      if (!error.empty())
-        errors.emplace_back(location(key),
-                            "block '" + block_name_ + "', parameter '" + key + "': " + error);
+  const std::string& block_name = given_->block_name;
+  for (const auto& [key, value] : given_->values) {
+    if (key == "type") continue;
+    const ParameterDeclaration* declared = declaration.find(key);
+    if (declared == nullptr) {
+      errors.emplace_back(location(key), "block '" + block_name + "' (" + declaration.type_name() +
+                                             ") has no parameter '" + key + "'" +
+                                             did_you_mean(key, declaration.parameter_names()));
+      continue;
     }
+    if (value.IsNull()) continue;
+    const std::string error = declared->check(value);
+    if (!error.empty())
+      errors.emplace_back(location(key),
+                          "block '" + block_name + "', parameter '" + key + "': " + error);
   }
   for (const auto& parameter : declaration.parameters())
     if (parameter.required() && !has(parameter.name()) && unresolved.count(parameter.name()) == 0)
       errors.emplace_back(
-          block_location_,
-          "block '" + block_name_ + "' is missing required parameter '" + parameter.name() + "'");
+          given_->block_location,
+          "block '" + block_name + "' is missing required parameter '" + parameter.name() + "'");
   return errors;
 }
 
 Parameters Parameters::declared_by(const BlockDeclaration& declaration) const {
+  if (declaration_ == &declaration) return *this;  // checked already
   const std::vector<DiagramError> errors = errors_against(declaration);
   if (errors.size() == 1) throw errors.front();
   if (!errors.empty()) throw DiagramError(errors);
@@ -58,7 +81,8 @@ Parameters Parameters::declared_by(const BlockDeclaration& declaration) const {
 }
 
 bool Parameters::has(const std::string& name) const {
-  return values_.IsMap() && values_[name].IsDefined() && !values_[name].IsNull();
+  const YAML::Node* value = find(name);
+  return value != nullptr && value->IsDefined() && !value->IsNull();
 }
 
 bool Parameters::absent_optional(const std::string& name) const {
@@ -69,18 +93,18 @@ bool Parameters::absent_optional(const std::string& name) const {
 }
 
 SourceLocation Parameters::location(const std::string& name) const {
-  const auto it = locations_.find(name);
-  return it == locations_.end() ? block_location_ : it->second;
+  const auto it = given_->locations.find(name);
+  return it == given_->locations.end() ? given_->block_location : it->second;
 }
 
 void Parameters::fail(const std::string& name, const std::string& message) const {
   throw DiagramError(location(name),
-                     "block '" + block_name_ + "', parameter '" + name + "': " + message);
+                     "block '" + given_->block_name + "', parameter '" + name + "': " + message);
 }
 
 YAML::Node Parameters::value(const std::string& name, ParameterKind wanted) const {
   if (declaration_ == nullptr)
-    throw std::logic_error("block '" + block_name_ + "' reads parameter '" + name +
+    throw std::logic_error("block '" + given_->block_name + "' reads parameter '" + name +
                            "' from parameters not checked against its type's declaration");
   const ParameterDeclaration* declared = declaration_->find(name);
   if (declared == nullptr)
@@ -94,18 +118,13 @@ YAML::Node Parameters::value(const std::string& name, ParameterKind wanted) cons
     throw std::logic_error("block type '" + declaration_->type_name() + "' reads " +
                            parameter_kind_name(declared->kind()) + " parameter '" + name +
                            "' as a " + parameter_kind_name(wanted));
-  if (has(name)) {
-    // Checked once in declared_by(); checked again here for values read before that (tests
-    // that build Parameters by hand).
-    const YAML::Node given = values_[name];
-    const std::string error = declared->check(given);
-    if (!error.empty()) fail(name, error);
-    return given;
-  }
+  // Given values were checked by declared_by(), the only way to a declaration.
+  if (has(name)) return *find(name);
   if (declared->default_node()) return *declared->default_node();
   if (declared->required())
-    throw DiagramError(block_location_,
-                       "block '" + block_name_ + "' is missing required parameter '" + name + "'");
+    throw DiagramError(
+        given_->block_location,
+        "block '" + given_->block_name + "' is missing required parameter '" + name + "'");
   throw std::logic_error("block type '" + declaration_->type_name() +
                          "' reads optional parameter '" + name +
                          "' without a default although it is absent (check has() first)");
@@ -166,7 +185,7 @@ Eigen::MatrixXd Parameters::matrix(const std::string& name) const {
 
 void Parameters::configure_block(Block& block, void* self, std::type_index type) const {
   if (declaration_ == nullptr)
-    throw std::logic_error("block '" + block_name_ +
+    throw std::logic_error("block '" + given_->block_name +
                            "' configured from parameters without its type's declaration");
   block.adopt(*declaration_);
   declaration_->assign(self, type, *this);

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -74,7 +75,10 @@ int check(const DiagramOptions& options) {
   fmt::print("{}: {} blocks, {} continuous states, {} discrete states, base step {} s, solver {}\n",
              diagram.spec.name, diagram.blocks.size(), diagram.state_size,
              diagram.discrete_state_size, diagram.step, diagram.spec.solver.method);
-  fmt::print("{:>5}  {:<24} {:<20} {}\n", "order", "block", "type", "sample time");
+  // One write for the whole table: a diagram may have 10^5 blocks.
+  fmt::memory_buffer table;
+  fmt::format_to(std::back_inserter(table), "{:>5}  {:<24} {:<20} {}\n", "order", "block", "type",
+                 "sample time");
   int position = 1;
   for (int b : diagram.order) {
     const auto& block = diagram.blocks[b];
@@ -83,8 +87,10 @@ int check(const DiagramOptions& options) {
       rate +=
           fmt::format(" {} s (every {} ticks)",
                       diagram.step * static_cast<double>(block.period_ticks), block.period_ticks);
-    fmt::print("{:>5}  {:<24} {:<20} {}\n", position++, block.name, block.type, rate);
+    fmt::format_to(std::back_inserter(table), "{:>5}  {:<24} {:<20} {}\n", position++, block.name,
+                   block.type, rate);
   }
+  std::fwrite(table.data(), 1, table.size(), stdout);
   return 0;
 }
 

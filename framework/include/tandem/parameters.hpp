@@ -7,9 +7,11 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <typeindex>
+#include <utility>
 #include <vector>
 
 #include "tandem/error.hpp"
@@ -26,14 +28,23 @@ class BlockDeclaration;
 /// value the declaration does not allow is a DiagramError located at it.
 class Parameters {
  public:
-  Parameters() = default;
+  /// The (name, value) pairs given, in the order written.
+  using Values = std::vector<std::pair<std::string, YAML::Node>>;
+
+  Parameters();
   /// `values` maps parameter names to resolved nodes; `locations` maps them to where they
   /// were written; `block_location` is the block's own entry (used for missing parameters).
   Parameters(std::string block_name, YAML::Node values,
              std::map<std::string, SourceLocation> locations, SourceLocation block_location);
+  /// The same from (name, value) pairs: the values are referred to, not copied into a map of
+  /// their own (which would merge the memory of the documents they come from).
+  Parameters(std::string block_name, Values values, std::map<std::string, SourceLocation> locations,
+             SourceLocation block_location);
 
   /// These parameters checked against `declaration` (which must outlive them): every value
-  /// given must be declared and allowed. Throws DiagramError at the first that is not.
+  /// given must be declared and allowed. Throws DiagramError at the first that is not (all of
+  /// them when there are several). Parameters already checked against `declaration` are not
+  /// checked again. A copy shares the values (they are never changed).
   Parameters declared_by(const BlockDeclaration& declaration) const;
   /// Every value given that `declaration` does not declare or allow, and every required
   /// parameter that is missing, each as a located error (empty when all is well).
@@ -42,7 +53,7 @@ class Parameters {
   std::vector<DiagramError> errors_against(const BlockDeclaration& declaration,
                                            const std::set<std::string>& unresolved = {}) const;
 
-  const std::string& block_name() const { return block_name_; }
+  const std::string& block_name() const { return given_->block_name; }
   /// Whether the diagram gives parameter `name`.
   bool has(const std::string& name) const;
   /// Whether parameter `name` is absent and declared optional without a default (so there is
@@ -71,7 +82,7 @@ class Parameters {
 
   /// Where parameter `name` was written (the block's location if it was not).
   SourceLocation location(const std::string& name) const;
-  const SourceLocation& block_location() const { return block_location_; }
+  const SourceLocation& block_location() const { return given_->block_location; }
   /// Throws a DiagramError located at parameter `name`.
   [[noreturn]] void fail(const std::string& name, const std::string& message) const;
 
@@ -81,11 +92,18 @@ class Parameters {
   YAML::Node value(const std::string& name, ParameterKind kind) const;
   double to_number(const std::string& name, const YAML::Node& node) const;
 
-  std::string block_name_;
-  YAML::Node values_;
-  std::map<std::string, SourceLocation> locations_;
-  SourceLocation block_location_;
-  const BlockDeclaration* declaration_ = nullptr;
+  /// The given value of `name`, or nullptr.
+  const YAML::Node* find(const std::string& name) const;
+
+  /// What the diagram gave, shared by the copies.
+  struct Given {
+    std::string block_name;
+    Values values;
+    std::map<std::string, SourceLocation> locations;
+    SourceLocation block_location;
+  };
+  std::shared_ptr<const Given> given_;
+  const BlockDeclaration* declaration_ = nullptr;  ///< set by declared_by(), after the checks
 };
 
 }  // namespace tandem

@@ -22,7 +22,7 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   const BlockDeclaration& declaration = entry->declaration;
 
   const std::string& file = block_spec.location.file;
-  YAML::Node values(YAML::NodeType::Map);
+  Parameters::Values values;
   std::map<std::string, SourceLocation> locations;
   std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
   std::set<std::string> unresolved;
@@ -40,18 +40,22 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       continue;
     }
     try {
-      // A copy of its own: assigning the document's node would merge the whole document's
-      // node memory into this block's parameters (quadratic in the number of blocks).
-      values[key] = YAML::Clone(flat.scope->resolve(it->second, where));
+      // Referred to, not assigned into a map node of the block's own: that would merge the
+      // whole document's node memory into it (quadratic in the number of blocks). Keys are
+      // unique (the document's are checked; a --set replaces the value in its map).
+      values.emplace_back(key, flat.scope->resolve(it->second, where));
       locations[key] = where;
     } catch (const DiagramError& e) {
       errors.push_back(e);
       unresolved.insert(key);
     }
   }
-  const Parameters given(flat.name, values, locations, block_spec.location);
-  for (const auto& error : given.errors_against(declaration, unresolved)) errors.push_back(error);
-  if (!errors.empty()) throw DiagramError(errors);
+  const Parameters given(flat.name, std::move(values), std::move(locations), block_spec.location);
+  if (!errors.empty()) {
+    for (const auto& error : given.errors_against(declaration, unresolved)) errors.push_back(error);
+    throw DiagramError(errors);
+  }
+  // The one check of the values (the block's factory does not check them again).
   const Parameters parameters = given.declared_by(declaration);
 
   CompiledBlock compiled;
