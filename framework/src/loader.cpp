@@ -97,6 +97,7 @@ class Reader {
     collect([&] {
       if (!root["blocks"]) fail(root, "the diagram has no 'blocks:' section");
       spec.blocks = read_blocks(root["blocks"]);
+      spec.block_index.reserve(spec.blocks.size());
       for (std::size_t b = 0; b < spec.blocks.size(); ++b)
         spec.block_index.emplace(spec.blocks[b].name, b);
     });

@@ -7,6 +7,7 @@
 #include <future>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include "tandem/error.hpp"
@@ -143,9 +144,32 @@ class DocumentChecker : public YAML::EventHandler {
     bool expect_key = true;
     YAML::anchor_t anchor = 0;
     std::size_t size = 1;  ///< nodes below and including this one, aliases expanded
-    std::map<std::string, YAML::Mark> keys;
+    /// The keys seen so far and where: searched in turn while few (most maps of a diagram
+    /// have one to four keys), through an index once there are many (`blocks:`).
+    std::vector<std::pair<std::string, YAML::Mark>> keys;
+    std::unordered_map<std::string, std::size_t> key_index;
     std::string last_key;  ///< the key whose value comes next (maps)
     std::string name;      ///< the key this collection is the value of
+
+    /// Where key `text` was first seen in this map, or nullptr.
+    const YAML::Mark* seen(const std::string& text) const {
+      if (!key_index.empty()) {
+        const auto it = key_index.find(text);
+        return it == key_index.end() ? nullptr : &keys[it->second].second;
+      }
+      for (const auto& [key, where] : keys)
+        if (key == text) return &where;
+      return nullptr;
+    }
+    void add_key(const std::string& text, const YAML::Mark& mark) {
+      keys.emplace_back(text, mark);
+      if (keys.size() == kIndexFrom) {
+        for (std::size_t k = 0; k < keys.size(); ++k) key_index.emplace(keys[k].first, k);
+      } else if (keys.size() > kIndexFrom) {
+        key_index.emplace(text, keys.size() - 1);
+      }
+    }
+    static constexpr std::size_t kIndexFrom = 16;
   };
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
@@ -168,14 +192,19 @@ class DocumentChecker : public YAML::EventHandler {
   void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string& text,
             std::size_t size) {
     if (!stack_.empty() && stack_.back().map && stack_.back().expect_key) {
-      auto [it, fresh] = stack_.back().keys.emplace(text, mark);
-      const std::string first = " (first at line " + std::to_string(it->second.line + 1) +
-                                ", column " + std::to_string(it->second.column + 1) + ")";
-      // A block defined twice is said so; any other key twice is a duplicate key.
-      if (!fresh && text != "*alias" && stack_.size() == 2 && stack_.back().name == "blocks")
-        fail(mark, "block '" + text + "' is defined twice" + first);
-      if (!fresh && text != "*alias") fail(mark, "duplicate key '" + text + "'" + first);
-      stack_.back().last_key = text;
+      Frame& frame = stack_.back();
+      const YAML::Mark* seen = frame.seen(text);
+      if (seen == nullptr) {
+        frame.add_key(text, mark);
+      } else if (text != "*alias") {
+        const std::string first = " (first at line " + std::to_string(seen->line + 1) +
+                                  ", column " + std::to_string(seen->column + 1) + ")";
+        // A block defined twice is said so; any other key twice is a duplicate key.
+        if (stack_.size() == 2 && frame.name == "blocks")
+          fail(mark, "block '" + text + "' is defined twice" + first);
+        fail(mark, "duplicate key '" + text + "'" + first);
+      }
+      frame.last_key = text;
     }
     if (anchor != 0) sizes_[anchor] = size;
     add(mark, size);

@@ -83,11 +83,13 @@ void measure_in_child(const std::string& path, int blocks, FILE* out) {
   {
     const auto start = std::chrono::steady_clock::now();
     std::optional<tandem::CompiledDiagram> compiled;
-    {
-      const tandem::DiagramSpec spec = tandem::load_diagram_file(path, &load_clock);
-      compile_clock.restart();
-      compiled.emplace(tandem::compile(spec, tandem::BlockRegistry::instance(), &compile_clock));
-    }  // the DiagramSpec, and with it the YAML document, is gone here
+    std::optional<tandem::DiagramSpec> spec;
+    spec.emplace(tandem::load_diagram_file(path, &load_clock));
+    compile_clock.restart();
+    compiled.emplace(tandem::compile(*spec, tandem::BlockRegistry::instance(), &compile_clock));
+    compile_clock.restart();
+    spec.reset();  // the DiagramSpec, and with it the YAML document
+    compile_clock.lap("free the spec and its YAML");
     total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (static_cast<int>(compiled->blocks.size()) != blocks) {
       std::fprintf(stderr, "compiled %zu blocks, expected %d\n", compiled->blocks.size(), blocks);
@@ -99,7 +101,8 @@ void measure_in_child(const std::string& path, int blocks, FILE* out) {
     for (const auto& [name, seconds] : load_clock.phases())
       std::fprintf(out, "load: %s\t%.9g\n", name.c_str(), seconds);
     for (const auto& [name, seconds] : compile_clock.phases())
-      std::fprintf(out, "compile: %s\t%.9g\n", name.c_str(), seconds);
+      std::fprintf(out, "%s%s\t%.9g\n", name.rfind("free", 0) == 0 ? "" : "compile: ", name.c_str(),
+                   seconds);
     std::fprintf(out, "load + compile\t%.9g\n", total);
     std::fprintf(out, "memory:heap_kept\t%.9g\n", heap_kept);
     std::fprintf(out, "memory:rss_kept\t%.9g\n", rss_kept);
@@ -217,8 +220,8 @@ int main(int argc, char** argv) {
   for (int size : sizes) {
     const int stages = stages_for(size);
     blocks.push_back(blocks_of(stages));
-    const std::string path = write_chain(folder / ("chain_" + std::to_string(size) + ".yaml"),
-                                         stages);
+    const std::string path =
+        write_chain(folder / ("chain_" + std::to_string(size) + ".yaml"), stages);
     std::map<std::string, double> best;
     for (int r = 0; r < repeat; ++r) {
       auto one = measure(path, blocks.back());
@@ -242,18 +245,34 @@ int main(int argc, char** argv) {
     if (name.rfind("memory:", 0) != 0) ordered.push_back(name);
   ordered.push_back("tandem check (process)");
   const std::size_t n = sizes.size();
-  std::printf("tandem_scale_bench: chains of a step source and gain/sum stages; times in ms,\n"
-              "the minimum of %d runs; ratio = time at the largest size / the one before\n\n",
-              repeat);
-  std::printf("%-34s", "phase \\ blocks");
+  std::printf(
+      "tandem_scale_bench: chains of a step source and gain/sum stages; times in ms,\n"
+      "the minimum of %d runs; ratio = time at the largest size / the one before\n\n",
+      repeat);
+  std::printf("%-46s", "phase \\ blocks");
   for (int b : blocks) std::printf(" %11d", b);
   std::printf(" %7s %10s\n", "ratio", "us/block");
   for (const auto& row : ordered) {
-    std::printf("%-34s", row.c_str());
-    for (std::size_t s = 0; s < n; ++s) std::printf(" %11.3f", figures[s][row] * 1e3);
-    const double ratio =
-        n >= 2 && figures[n - 2][row] > 0 ? figures[n - 1][row] / figures[n - 2][row] : 0.0;
-    std::printf(" %7.1f %10.3f\n", ratio, figures[n - 1][row] * 1e6 / blocks[n - 1]);
+    std::printf("%-46s", row.c_str());
+    // A phase a size does not have (the YAML passes run one after the other on a small
+    // document, at once on a large one) is shown as "-".
+    for (std::size_t s = 0; s < n; ++s) {
+      if (figures[s].count(row) > 0) {
+        std::printf(" %11.3f", figures[s][row] * 1e3);
+      } else {
+        std::printf(" %11s", "-");
+      }
+    }
+    if (n >= 2 && figures[n - 2].count(row) > 0 && figures[n - 1].count(row) > 0) {
+      std::printf(" %7.1f", figures[n - 1][row] / figures[n - 2][row]);
+    } else {
+      std::printf(" %7s", "-");
+    }
+    if (figures[n - 1].count(row) > 0) {
+      std::printf(" %10.3f\n", figures[n - 1][row] * 1e6 / blocks[n - 1]);
+    } else {
+      std::printf(" %10s\n", "-");
+    }
   }
   std::printf("\nmemory per block (bytes)\n");
   const std::vector<std::pair<std::string, std::string>> memory = {
@@ -261,11 +280,11 @@ int main(int argc, char** argv) {
       {"memory:rss_kept", "RSS kept after compile, spec freed"},
       {"memory:peak_rss", "peak RSS of load + compile"}};
   for (const auto& [key, label] : memory) {
-    std::printf("%-34s", label.c_str());
+    std::printf("%-46s", label.c_str());
     for (std::size_t s = 0; s < n; ++s) std::printf(" %11.0f", figures[s][key] / blocks[s]);
     std::printf("\n");
   }
-  std::printf("%-34s", "peak RSS of `tandem check`, MB");
+  std::printf("%-46s", "peak RSS of `tandem check`, MB");
   for (std::size_t s = 0; s < n; ++s)
     std::printf(" %11.1f", figures[s]["memory:check_peak_rss"] / 1e6);
   std::printf("\n");

@@ -88,6 +88,9 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
 
 void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out,
                   Diagnostics& diagnostics) {
+  // Exactly as many as there are: a vector grown by doubling keeps up to twice the memory.
+  out.blocks.reserve(flat.blocks.size());
+  out.block_index.reserve(flat.blocks.size());
   for (const auto& block : flat.blocks) {
     try {
       out.blocks.push_back(build_block(block, registry));

@@ -75,6 +75,8 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
 
 FlatDiagram flatten_subsystems(const DiagramSpec& spec, Diagnostics& diagnostics) {
   FlatDiagram flat;
+  flat.blocks.reserve(spec.blocks.size() + spec.metrics.size());
+  flat.wires.reserve(spec.wires.size() + spec.metrics.size());
   flat.scopes.emplace_back(spec.parameters);
   flatten(spec, "", &flat.scopes.front(), "", flat, diagnostics);
   return flat;
