@@ -74,5 +74,40 @@ TEST(LargeDiagram, TheCompiledOutlineFindsSignalsAndWiresLikeTheSpec) {
   EXPECT_LT(first, last);
 }
 
+/// The message (without location) that compiling `spec` with `name` in its `log:` gives: the
+/// lookup in the full spec.
+std::string spec_lookup_message(DiagramSpec spec, const std::string& name) {
+  const auto dot = name.rfind('.');
+  spec.log.signals = {{name.substr(0, dot), name.substr(dot + 1), {"log", 1, 1}}};
+  try {
+    compile(spec);
+  } catch (const DiagramError& e) {
+    return e.message();
+  }
+  return "";
+}
+
+TEST(LargeDiagram, SignalPathsThroughSubsystemsFailInTheOutlineAsInTheSpec) {
+  const DiagramSpec spec =
+      load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_wpra.yaml");
+  const CompiledDiagram compiled = compile(spec);
+  const SourceLocation here{"--scope-signals", 0, 0};
+  // A block inside the subsystem and one of its exposed outputs are found ...
+  EXPECT_EQ(find_signal(compiled, "role.sharing.robot", here).offset,
+            find_signal(compiled, "role.robot", here).offset);
+  // ... and each bad path is refused with the message the full spec gives.
+  for (const std::string name : {"role.sharnig.robot", "rle.alpha", "role.alpah", "table.x.pose",
+                                 "metrics.y", "role.sharing.nope"}) {
+    const std::string expected = spec_lookup_message(spec, name);
+    ASSERT_FALSE(expected.empty()) << name;
+    try {
+      find_signal(compiled, name, here);
+      ADD_FAILURE() << name << " was found";
+    } catch (const DiagramError& e) {
+      EXPECT_EQ(e.message(), expected) << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tandem

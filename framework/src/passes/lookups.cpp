@@ -122,7 +122,8 @@ std::vector<std::string> level_names(const CompiledDiagram& diagram, const Diagr
     if (seen.insert(first).second) names.push_back(first);
   }
   for (const auto& subsystem : level.blocks)  // a subsystem without blocks
-    if (seen.insert(subsystem.name).second) names.push_back(subsystem.name);
+    if (!subsystem.subsystem.empty() && seen.insert(subsystem.name).second)
+      names.push_back(subsystem.name);
   return names;
 }
 
@@ -133,16 +134,24 @@ std::vector<std::string> level_names(const CompiledDiagram& diagram, const Diagr
                                 did_you_mean(name, level_names(diagram, level, prefix)));
 }
 
+/// The subsystem `name` of one level of an outline, or nullptr.
+const DiagramSpec* subsystem_of(const DiagramSpec& level, const std::string& name) {
+  const auto it = level.block_index.find(name);
+  if (it == level.block_index.end() || it->second >= level.blocks.size()) return nullptr;
+  const BlockSpec& block = level.blocks[it->second];
+  return block.subsystem.empty() ? nullptr : &block.subsystem.front();
+}
+
 /// resolve_output() on a compiled diagram: `level` is an outline of one level.
 Endpoint compiled_output(const CompiledDiagram& diagram, const DiagramSpec& level,
                          const std::string& prefix, const std::string& name,
                          const std::string& port, const SourceLocation& where) {
-  const auto it = level.block_index.find(name);
-  if (it == level.block_index.end()) {
+  const DiagramSpec* subsystem = subsystem_of(level, name);
+  if (subsystem == nullptr) {
     if (!is_file_block(diagram, prefix + name)) unknown_block(diagram, level, prefix, name, where);
     return {prefix + name, port, where};
   }
-  const DiagramSpec& inner = level.blocks[it->second].subsystem.front();
+  const DiagramSpec& inner = *subsystem;
   const ExposedPortSpec& out = exposed(inner.outputs, prefix + name, inner, port, "output", where);
   const auto& [inner_block, inner_port] = out.targets.front();
   return compiled_output(diagram, inner, prefix + name + ".", inner_block, inner_port,
@@ -157,14 +166,14 @@ Endpoint resolve_compiled_signal_path(const CompiledDiagram& diagram, const std:
   std::string prefix, rest = block;
   for (auto dot = rest.find('.'); dot != std::string::npos; dot = rest.find('.')) {
     const std::string first = rest.substr(0, dot);
-    const auto it = level->block_index.find(first);
-    if (it == level->block_index.end()) {
+    const DiagramSpec* subsystem = subsystem_of(*level, first);
+    if (subsystem == nullptr) {
       if (!is_file_block(diagram, prefix + first))
         unknown_block(diagram, *level, prefix, first, where);
       break;  // a block, not a subsystem: the rest names no block of it
     }
     prefix += first + ".";
-    level = &level->blocks[it->second].subsystem.front();
+    level = subsystem;
     rest = rest.substr(dot + 1);
   }
   return compiled_output(diagram, *level, prefix, rest, port, where);
