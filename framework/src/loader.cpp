@@ -8,7 +8,9 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <unordered_set>
 
+#include "tandem/phase_clock.hpp"
 #include "tandem/suggest.hpp"
 #include "yaml_document.hpp"
 #include "yaml_location.hpp"
@@ -41,7 +43,8 @@ std::string trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
-DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain);
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
+                       PhaseClock* clock = nullptr);
 
 /// Reads a diagram section by section; each reader knows the file name for locations.
 class Reader {
@@ -95,6 +98,7 @@ class Reader {
     collect([&] {
       if (!root["blocks"]) fail(root, "the diagram has no 'blocks:' section");
       spec.blocks = read_blocks(root["blocks"]);
+      spec.block_index.reserve(spec.blocks.size());
       for (std::size_t b = 0; b < spec.blocks.size(); ++b)
         spec.block_index.emplace(spec.blocks[b].name, b);
     });
@@ -274,14 +278,17 @@ class Reader {
   std::vector<BlockSpec> read_blocks(const YAML::Node& node) const {
     if (!node.IsMap()) fail(node, "'blocks' must be a map of block names to {type: ...}");
     std::vector<BlockSpec> blocks;
-    std::set<std::string> names;
+    blocks.reserve(node.size());
+    std::unordered_set<std::string> names;
+    names.reserve(node.size());
     for (auto it = node.begin(); it != node.end(); ++it) {
       collect([&] { blocks.push_back(read_block(it, names)); });
     }
     return blocks;
   }
 
-  BlockSpec read_block(const YAML::const_iterator& it, std::set<std::string>& names) const {
+  BlockSpec read_block(const YAML::const_iterator& it,
+                       std::unordered_set<std::string>& names) const {
     {
       BlockSpec block;
       block.name = it->first.as<std::string>();
@@ -292,10 +299,11 @@ class Reader {
       if (!names.insert(block.name).second)
         fail(it->first, "block '" + block.name + "' is defined twice");
       const YAML::Node body = it->second;
-      if (!body.IsMap() || !body["type"])
+      const YAML::Node type = body.IsMap() ? body["type"] : YAML::Node();
+      if (!body.IsMap() || !type)
         fail(body.IsNull() ? it->first : body, "block '" + block.name + "' needs a 'type:'");
-      block.type = scalar(body["type"], "type");
-      block.type_location = location_of(file_, body["type"]);
+      block.type = scalar(type, "type");
+      block.type_location = location_of(file_, type);
       block.parameters = body;  // keeps source marks; `type` is skipped by the compiler
       if (block.type == "subsystem") block.subsystem.push_back(read_subsystem(block, body));
       return block;
@@ -393,6 +401,7 @@ class Reader {
   std::vector<WireSpec> read_wires(const YAML::Node& node) const {
     if (!node.IsSequence()) fail(node, "'wires' must be a list of \"block.port -> block.port\"");
     std::vector<WireSpec> wires;
+    wires.reserve(node.size());
     for (const auto& entry : node) collect([&] { wires.push_back(read_wire(entry)); });
     return wires;
   }
@@ -509,18 +518,21 @@ std::vector<MetricSpec> read_metrics_section(const YAML::Node& node, const std::
 namespace {
 
 DiagramSpec parse(const std::string& text, const std::string& file_name,
-                  std::vector<std::string> chain) {
-  const YAML::Node root = load_yaml_document(text, file_name);
+                  std::vector<std::string> chain, PhaseClock* clock = nullptr) {
+  const YAML::Node root = load_yaml_document(text, file_name, {}, clock);
   chain.push_back(file_name);
   try {
-    return Reader(file_name, std::move(chain)).read(root);
+    DiagramSpec spec = Reader(file_name, std::move(chain)).read(root);
+    lap(clock, "spec: sections read");
+    return spec;
   } catch (const YAML::Exception& e) {
     // e.g. a key that is a list where a name is expected
     throw DiagramError(location_of(file_name, e.mark), "unexpected YAML here: " + e.msg);
   }
 }
 
-DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain) {
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
+                       PhaseClock* clock) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
   // Read no further than the size a diagram may have: `extends: /dev/zero` was read until
@@ -535,7 +547,8 @@ DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& 
   if (text.size() > limit)
     throw DiagramError({path, 0, 0}, "the file has more than the " + std::to_string(limit) +
                                          " bytes a diagram or sweep may have");
-  return parse(text, path, chain);
+  lap(clock, "read the file");
+  return parse(text, path, chain, clock);
 }
 
 }  // namespace
@@ -544,8 +557,8 @@ DiagramSpec load_diagram_text(const std::string& text, const std::string& file_n
   return parse(text, file_name, {});
 }
 
-DiagramSpec load_diagram_file(const std::string& path) {
-  return load_chain(std::filesystem::path(path).lexically_normal().string(), {});
+DiagramSpec load_diagram_file(const std::string& path, PhaseClock* clock) {
+  return load_chain(std::filesystem::path(path).lexically_normal().string(), {}, clock);
 }
 
 namespace {

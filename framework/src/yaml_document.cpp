@@ -3,8 +3,11 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
+#include <exception>
+#include <future>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 #include <vector>
 
 #include "tandem/error.hpp"
@@ -141,9 +144,32 @@ class DocumentChecker : public YAML::EventHandler {
     bool expect_key = true;
     YAML::anchor_t anchor = 0;
     std::size_t size = 1;  ///< nodes below and including this one, aliases expanded
-    std::map<std::string, YAML::Mark> keys;
+    /// The keys seen so far and where: searched in turn while few (most maps of a diagram
+    /// have one to four keys), through an index once there are many (`blocks:`).
+    std::vector<std::pair<std::string, YAML::Mark>> keys;
+    std::unordered_map<std::string, std::size_t> key_index;
     std::string last_key;  ///< the key whose value comes next (maps)
     std::string name;      ///< the key this collection is the value of
+
+    /// Where key `text` was first seen in this map, or nullptr.
+    const YAML::Mark* seen(const std::string& text) const {
+      if (!key_index.empty()) {
+        const auto it = key_index.find(text);
+        return it == key_index.end() ? nullptr : &keys[it->second].second;
+      }
+      for (const auto& [key, where] : keys)
+        if (key == text) return &where;
+      return nullptr;
+    }
+    void add_key(const std::string& text, const YAML::Mark& mark) {
+      keys.emplace_back(text, mark);
+      if (keys.size() == kIndexFrom) {
+        for (std::size_t k = 0; k < keys.size(); ++k) key_index.emplace(keys[k].first, k);
+      } else if (keys.size() > kIndexFrom) {
+        key_index.emplace(text, keys.size() - 1);
+      }
+    }
+    static constexpr std::size_t kIndexFrom = 16;
   };
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
@@ -166,14 +192,19 @@ class DocumentChecker : public YAML::EventHandler {
   void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string& text,
             std::size_t size) {
     if (!stack_.empty() && stack_.back().map && stack_.back().expect_key) {
-      auto [it, fresh] = stack_.back().keys.emplace(text, mark);
-      const std::string first = " (first at line " + std::to_string(it->second.line + 1) +
-                                ", column " + std::to_string(it->second.column + 1) + ")";
-      // A block defined twice is said so; any other key twice is a duplicate key.
-      if (!fresh && text != "*alias" && stack_.size() == 2 && stack_.back().name == "blocks")
-        fail(mark, "block '" + text + "' is defined twice" + first);
-      if (!fresh && text != "*alias") fail(mark, "duplicate key '" + text + "'" + first);
-      stack_.back().last_key = text;
+      Frame& frame = stack_.back();
+      const YAML::Mark* seen = frame.seen(text);
+      if (seen == nullptr) {
+        frame.add_key(text, mark);
+      } else if (text != "*alias") {
+        const std::string first = " (first at line " + std::to_string(seen->line + 1) +
+                                  ", column " + std::to_string(seen->column + 1) + ")";
+        // A block defined twice is said so; any other key twice is a duplicate key.
+        if (stack_.size() == 2 && frame.name == "blocks")
+          fail(mark, "block '" + text + "' is defined twice" + first);
+        fail(mark, "duplicate key '" + text + "'" + first);
+      }
+      frame.last_key = text;
     }
     if (anchor != 0) sizes_[anchor] = size;
     add(mark, size);
@@ -209,10 +240,44 @@ class DocumentChecker : public YAML::EventHandler {
   int last_start_ = 0;  ///< where the last one started (byte offset)
 };
 
+/// An upper bound on the nodes of `text`, its aliases not expanded: every node but the first
+/// begins after a separator, an opening bracket, a key indicator, a block entry ("- ") or a
+/// line break; one character starts at most two nodes (a collection and its first entry, as
+/// in `[a` or `- a: b`, or an implicit map in a flow sequence and its key, `[a: b, c: d]`),
+/// and a key's value (after ':') or a line's first key (after the line break) one.
+std::size_t node_bound(const std::string& text) {
+  std::size_t bound = 2;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
+    if (ch == '[' || ch == '{' || ch == ',' || ch == '?') {
+      bound += 2;
+    } else if (ch == '-') {
+      const char next = i + 1 < text.size() ? text[i + 1] : '\n';
+      if (next == ' ' || next == '\t' || next == '\n' || next == '\r' || next == '-') bound += 2;
+    } else if (ch == ':' || ch == '\n') {
+      bound += 1;
+    }
+  }
+  return bound;
+}
+
+/// The event pass: every document of `text` through DocumentChecker.
+void check_events(const std::string& text, const std::string& file, const YamlLimits& limits) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentChecker checker(file, limits);
+  while (parser.HandleNextDocument(checker)) {
+  }
+}
+
+/// Documents from this size on are checked and parsed at once, on two threads: each pass is a
+/// full scan by yaml-cpp, and for a small document a thread costs more than it saves.
+constexpr std::size_t kConcurrentFrom = 256u << 10;
+
 }  // namespace
 
 YAML::Node load_yaml_document(const std::string& text, const std::string& file,
-                              const YamlLimits& limits) {
+                              const YamlLimits& limits, PhaseClock* clock) {
   if (text.size() > limits.max_bytes)
     throw DiagramError({file, 0, 0},
                        "the file has " + std::to_string(text.size()) + " bytes, more than the " +
@@ -228,13 +293,32 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file,
     throw DiagramError(
         position(file, text, deep),
         "maps and lists nest more than " + std::to_string(limits.max_depth) + " levels deep");
+  lap(clock, "yaml: size, UTF-8, flow depth");
   try {
-    std::istringstream in(text);
-    YAML::Parser parser(in);
-    DocumentChecker checker(file, limits);
-    while (parser.HandleNextDocument(checker)) {
+    // yaml-cpp builds its nodes only after the event pass has accepted the text, unless the
+    // text is large and has so few nodes, even counted generously, that building them costs
+    // at most twice what an accepted document may: then both run at once (yaml-cpp's parse
+    // does not expand aliases, and its own depth guard bounds its nesting). The outcome is
+    // the sequential one: the event pass's error first, then the parser's.
+    if (text.size() >= kConcurrentFrom && node_bound(text) <= 2 * limits.max_expanded_nodes) {
+      auto checked = std::async(std::launch::async, [&] { check_events(text, file, limits); });
+      YAML::Node root;
+      std::exception_ptr parse_error;
+      try {
+        root = YAML::Load(text);
+      } catch (...) {
+        parse_error = std::current_exception();
+      }
+      checked.get();  // rethrows the event pass's error
+      lap(clock, "yaml: event pass and node tree, at once");
+      if (parse_error) std::rethrow_exception(parse_error);
+      return root;
     }
-    return YAML::Load(text);
+    check_events(text, file, limits);
+    lap(clock, "yaml: event pass (checks)");
+    YAML::Node root = YAML::Load(text);
+    lap(clock, "yaml: node tree (YAML::Load)");
+    return root;
   } catch (const YAML::ParserException& e) {
     throw DiagramError(location_of(file, e.mark), "malformed YAML: " + e.msg);
   }

@@ -11,7 +11,7 @@ namespace {
 
 CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) {
   // `flat.scope` is shared by the blocks of one level; resolving marks parameters used.
-  const BlockSpec& block_spec = flat.spec;
+  const BlockSpec& block_spec = *flat.spec;
   const BlockRegistry::Entry* entry = registry.find(block_spec.type);
   if (entry == nullptr) {
     std::vector<std::string> types{"subsystem"};
@@ -22,7 +22,7 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   const BlockDeclaration& declaration = entry->declaration;
 
   const std::string& file = block_spec.location.file;
-  YAML::Node values(YAML::NodeType::Map);
+  Parameters::Values values;
   std::map<std::string, SourceLocation> locations;
   std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
   std::set<std::string> unresolved;
@@ -35,28 +35,31 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       const SourceLocation key_location = location_of(file, it->first);
       const bool from_file = key_location.line > 0 && block_spec.overridden.count(key) == 0;
       errors.emplace_back(from_file ? key_location : where,
-                          "block '" + block_spec.name + "' (" + block_spec.type +
-                              ") has no parameter '" + key + "'" +
-                              did_you_mean(key, declaration.parameter_names()));
+                          "block '" + flat.name + "' (" + block_spec.type + ") has no parameter '" +
+                              key + "'" + did_you_mean(key, declaration.parameter_names()));
       continue;
     }
     try {
-      // A copy of its own: assigning the document's node would merge the whole document's
-      // node memory into this block's parameters (quadratic in the number of blocks).
-      values[key] = YAML::Clone(flat.scope->resolve(it->second, where));
+      // Referred to, not assigned into a map node of the block's own: that would merge the
+      // whole document's node memory into it (quadratic in the number of blocks). Keys are
+      // unique (the document's are checked; a --set replaces the value in its map).
+      values.emplace_back(key, flat.scope->resolve(it->second, where));
       locations[key] = where;
     } catch (const DiagramError& e) {
       errors.push_back(e);
       unresolved.insert(key);
     }
   }
-  const Parameters given(block_spec.name, values, locations, block_spec.location);
-  for (const auto& error : given.errors_against(declaration, unresolved)) errors.push_back(error);
-  if (!errors.empty()) throw DiagramError(errors);
+  const Parameters given(flat.name, std::move(values), std::move(locations), block_spec.location);
+  if (!errors.empty()) {
+    for (const auto& error : given.errors_against(declaration, unresolved)) errors.push_back(error);
+    throw DiagramError(errors);
+  }
+  // The one check of the values (the block's factory does not check them again).
   const Parameters parameters = given.declared_by(declaration);
 
   CompiledBlock compiled;
-  compiled.name = block_spec.name;
+  compiled.name = flat.name;
   compiled.type = block_spec.type;
   compiled.location = block_spec.location;
   try {
@@ -65,10 +68,10 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
     throw;
   } catch (const std::exception& e) {
     throw DiagramError(block_spec.location,
-                       "block '" + block_spec.name + "' (" + block_spec.type + "): " + e.what());
+                       "block '" + flat.name + "' (" + block_spec.type + "): " + e.what());
   } catch (...) {
     // A plugin's constructor may throw anything (`throw 42`): not a reason to terminate.
-    throw DiagramError(block_spec.location, "block '" + block_spec.name + "' (" + block_spec.type +
+    throw DiagramError(block_spec.location, "block '" + flat.name + "' (" + block_spec.type +
                                                 "): its constructor threw something that is "
                                                 "not a std::exception");
   }
@@ -85,12 +88,15 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
 
 void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out,
                   Diagnostics& diagnostics) {
+  // Exactly as many as there are: a vector grown by doubling keeps up to twice the memory.
+  out.blocks.reserve(flat.blocks.size());
+  out.block_index.reserve(flat.blocks.size());
   for (const auto& block : flat.blocks) {
     try {
       out.blocks.push_back(build_block(block, registry));
       out.block_index.emplace(out.blocks.back().name, static_cast<int>(out.blocks.size()) - 1);
     } catch (const DiagramError& e) {
-      diagnostics.broken_blocks.insert(block.spec.name);
+      diagnostics.broken_blocks.insert(block.name);
       if (block.trail.empty()) {
         diagnostics.add(e);
       } else {

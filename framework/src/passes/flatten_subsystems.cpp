@@ -16,8 +16,7 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
              const std::string& trail, FlatDiagram& flat, Diagnostics& diagnostics) {
   for (const auto& block : spec.blocks) {
     if (block.subsystem.empty()) {
-      flat.blocks.push_back({block, scope, trail});
-      flat.blocks.back().spec.name = prefix + block.name;
+      flat.blocks.push_back({&block, prefix + block.name, scope, trail});
       continue;
     }
     const DiagramSpec& inner = block.subsystem.front();
@@ -76,6 +75,8 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
 
 FlatDiagram flatten_subsystems(const DiagramSpec& spec, Diagnostics& diagnostics) {
   FlatDiagram flat;
+  flat.blocks.reserve(spec.blocks.size() + spec.metrics.size());
+  flat.wires.reserve(spec.wires.size() + spec.metrics.size());
   flat.scopes.emplace_back(spec.parameters);
   flatten(spec, "", &flat.scopes.front(), "", flat, diagnostics);
   return flat;
