@@ -43,9 +43,10 @@ class Gain final : public Block {
     }
   }
 
-  Eigen::MatrixXd k_;
-  bool scalar_ = true;
+  // The step loop's members first, next to the vtable pointer (one cache line).
   double k0_ = 0.0;  ///< k when it is a scalar
+  bool scalar_ = true;
+  Eigen::MatrixXd k_;
 };
 
 TANDEM_REGISTER_BLOCK(Gain)

@@ -61,10 +61,11 @@ class Sum final : public Block {
     }
   }
 
-  std::vector<double> signs_;  ///< +1 or -1 per input
-  /// The first signs again, inside the block: a chain of sums then reads no other memory.
+  // The step loop's members first, next to the vtable pointer (one cache line).
+  /// The first signs, inside the block: a chain of sums then reads no other memory.
   std::array<double, kInlineSigns> inline_signs_{};
   std::size_t count_ = 0;
+  std::vector<double> signs_;  ///< +1 or -1 per input
 };
 
 TANDEM_REGISTER_BLOCK(Sum)

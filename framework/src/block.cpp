@@ -7,11 +7,11 @@
 namespace tandem {
 
 void Block::adopt(const BlockDeclaration& declaration) {
-  if (declaration_ != nullptr)
+  if (shape_->declaration != nullptr)
     throw std::logic_error("block type '" + declaration.type_name() + "' is configured twice");
-  declaration_ = &declaration;
-  inputs_ = declaration.shared_inputs();
-  outputs_ = declaration.shared_outputs();
+  shape_->declaration = &declaration;
+  shape_->inputs = declaration.shared_inputs();
+  shape_->outputs = declaration.shared_outputs();
 }
 
 const std::vector<PortDeclaration>& Block::no_ports() {
@@ -30,15 +30,15 @@ std::vector<PortDeclaration>& Block::own(std::shared_ptr<const std::vector<PortD
 }
 
 void Block::set_input_width(int port, int width) {
-  own(inputs_, own_inputs_).at(static_cast<std::size_t>(port)).width = width;
+  own(shape_->inputs, shape_->own_inputs).at(static_cast<std::size_t>(port)).width = width;
 }
 
 void Block::set_output_width(int port, int width) {
-  own(outputs_, own_outputs_).at(static_cast<std::size_t>(port)).width = width;
+  own(shape_->outputs, shape_->own_outputs).at(static_cast<std::size_t>(port)).width = width;
 }
 
 void Block::set_input_feedthrough(int port, bool direct_feedthrough) {
-  own(inputs_, own_inputs_).at(static_cast<std::size_t>(port)).direct_feedthrough =
+  own(shape_->inputs, shape_->own_inputs).at(static_cast<std::size_t>(port)).direct_feedthrough =
       direct_feedthrough;
 }
 
@@ -59,26 +59,32 @@ void add_family(std::vector<PortDeclaration>& ports, const PortDeclaration* fami
 }  // namespace
 
 void Block::declare_input_family(int count, int width) {
-  if (declaration_ == nullptr) throw std::logic_error("declare_input_family before configure");
+  if (shape_->declaration == nullptr)
+    throw std::logic_error("declare_input_family before configure");
   // Still the declared ports: the shared list with the family's members.
-  if (own_inputs_ == nullptr && inputs_->size() == declaration_->input_ports().size()) {
-    if (declaration_->input_family() == nullptr)
+  if (shape_->own_inputs == nullptr &&
+      shape_->inputs->size() == shape_->declaration->input_ports().size()) {
+    if (shape_->declaration->input_family() == nullptr)
       throw std::logic_error("the block type declares no input family");
-    inputs_ = declaration_->shared_inputs(count, width);
+    shape_->inputs = shape_->declaration->shared_inputs(count, width);
     return;
   }
-  add_family(own(inputs_, own_inputs_), declaration_->input_family(), count, width, "input");
+  add_family(own(shape_->inputs, shape_->own_inputs), shape_->declaration->input_family(), count,
+             width, "input");
 }
 
 void Block::declare_output_family(int count, int width) {
-  if (declaration_ == nullptr) throw std::logic_error("declare_output_family before configure");
-  if (own_outputs_ == nullptr && outputs_->size() == declaration_->output_ports().size()) {
-    if (declaration_->output_family() == nullptr)
+  if (shape_->declaration == nullptr)
+    throw std::logic_error("declare_output_family before configure");
+  if (shape_->own_outputs == nullptr &&
+      shape_->outputs->size() == shape_->declaration->output_ports().size()) {
+    if (shape_->declaration->output_family() == nullptr)
       throw std::logic_error("the block type declares no output family");
-    outputs_ = declaration_->shared_outputs(count, width);
+    shape_->outputs = shape_->declaration->shared_outputs(count, width);
     return;
   }
-  add_family(own(outputs_, own_outputs_), declaration_->output_family(), count, width, "output");
+  add_family(own(shape_->outputs, shape_->own_outputs), shape_->declaration->output_family(), count,
+             width, "output");
 }
 
 bool Block::infer_widths(std::span<int> inputs, std::span<int> outputs) const {

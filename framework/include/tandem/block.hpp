@@ -67,18 +67,22 @@ class Block {
   /// right for element-wise blocks. Returns false if the known widths contradict the block.
   virtual bool infer_widths(std::span<int> inputs, std::span<int> outputs) const;
 
-  const std::vector<PortDeclaration>& inputs() const { return inputs_ ? *inputs_ : no_ports(); }
-  const std::vector<PortDeclaration>& outputs() const { return outputs_ ? *outputs_ : no_ports(); }
-  int continuous_state_size() const { return continuous_state_size_; }
-  int discrete_state_size() const { return discrete_state_size_; }
-  SampleTime sample_time() const { return sample_time_; }
+  const std::vector<PortDeclaration>& inputs() const {
+    return shape_->inputs ? *shape_->inputs : no_ports();
+  }
+  const std::vector<PortDeclaration>& outputs() const {
+    return shape_->outputs ? *shape_->outputs : no_ports();
+  }
+  int continuous_state_size() const { return shape_->continuous_state_size; }
+  int discrete_state_size() const { return shape_->discrete_state_size; }
+  SampleTime sample_time() const { return shape_->sample_time; }
   /// Whether the constructor configured the block from its declaration.
-  bool configured() const { return declaration_ != nullptr; }
+  bool configured() const { return shape_->declaration != nullptr; }
   /// Whether update() may do something: false when the class registered with register_block
   /// inherits Block's empty update(), so that the simulator does not call it.
-  bool has_update() const { return has_update_; }
+  bool has_update() const { return shape_->has_update; }
   /// Overrides the declared sample time (the common `period:` parameter).
-  void set_sample_time(SampleTime sample_time) { sample_time_ = sample_time; }
+  void set_sample_time(SampleTime sample_time) { shape_->sample_time = sample_time; }
 
  protected:
   /// Sets the width of declared input `port` (an index into inputs()).
@@ -90,8 +94,8 @@ class Block {
   /// Adds `count` members to the declared input family (`u1`..`u<count>`) of width `width`.
   void declare_input_family(int count, int width = kInheritedWidth);
   void declare_output_family(int count, int width = kInheritedWidth);
-  void declare_continuous_state(int size) { continuous_state_size_ = size; }
-  void declare_discrete_state(int size) { discrete_state_size_ = size; }
+  void declare_continuous_state(int size) { shape_->continuous_state_size = size; }
+  void declare_discrete_state(int size) { shape_->discrete_state_size = size; }
 
  private:
   friend class Parameters;
@@ -104,19 +108,25 @@ class Block {
       std::shared_ptr<const std::vector<PortDeclaration>>& ports,
       std::shared_ptr<std::vector<PortDeclaration>>& owned);
 
-  const BlockDeclaration* declaration_ = nullptr;
-  // The ports: while they are as declared (with a port family's members), a list shared by the
-  // blocks of the type (BlockDeclaration::shared_inputs()); `own_*` holds a block's own copy
-  // once it changed a width or a feed-through, and `*_` then points at it.
-  std::shared_ptr<const std::vector<PortDeclaration>> inputs_, outputs_;
-  std::shared_ptr<std::vector<PortDeclaration>> own_inputs_, own_outputs_;
-  int continuous_state_size_ = 0;
-  int discrete_state_size_ = 0;
-  SampleTime sample_time_ = SampleTime::inherited();
-  bool has_update_ = true;
+  /// What the compiler asks of a block, kept apart from it: the step loop touches only the
+  /// object's first bytes (its vtable pointer and the derived class's members), so in a large
+  /// diagram each block costs one cache line instead of four.
+  struct Shape {
+    const BlockDeclaration* declaration = nullptr;
+    // The ports: while they are as declared (with a port family's members), a list shared by
+    // the blocks of the type (BlockDeclaration::shared_inputs()); `own_*` holds a block's own
+    // copy once it changed a width or a feed-through, and `inputs`/`outputs` then point at it.
+    std::shared_ptr<const std::vector<PortDeclaration>> inputs, outputs;
+    std::shared_ptr<std::vector<PortDeclaration>> own_inputs, own_outputs;
+    int continuous_state_size = 0;
+    int discrete_state_size = 0;
+    SampleTime sample_time = SampleTime::inherited();
+    bool has_update = true;
+  };
+  std::unique_ptr<Shape> shape_ = std::make_unique<Shape>();
 };
 
 /// Records that `block`'s update() is Block's empty one (register_block does, from the class).
-inline void mark_update_empty(Block& block) { block.has_update_ = false; }
+inline void mark_update_empty(Block& block) { block.shape_->has_update = false; }
 
 }  // namespace tandem

@@ -21,7 +21,7 @@
 /// functions of Block, Context, Parameters, BlockDeclaration, ParameterDeclaration and
 /// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()). tandem
 /// refuses a plugin that reports another version. Raised whenever one of those changes.
-#define TANDEM_PLUGIN_API_VERSION 2
+#define TANDEM_PLUGIN_API_VERSION 3
 
 namespace tandem {
 
