@@ -11,6 +11,9 @@ target_link_libraries(tandem_tests PRIVATE SUNDIALS::arkode_shared SUNDIALS::nve
 target_compile_definitions(tandem_tests PRIVATE
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(tandem_tests tandem)
+# test_figure8_direct.cpp compares the hand-written Figure 8 loop of the benchmarks with a run.
+target_sources(tandem_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/figure8_direct.cpp)
+target_include_directories(tandem_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
 gtest_discover_tests(tandem_tests DISCOVERY_TIMEOUT 60)
 
 # Counts heap allocations while diagrams step; interposes malloc, so it is a program of its own,

@@ -1,6 +1,7 @@
 /// admittance: the robot's admittance-type force control (eq. 21),
 /// M_r x_2'' + D_r x_2' = u_2 - u_2,m, integrated to the commanded grasp pose.
 
+#include "admittance_control.hpp"
 #include "control_parameters.hpp"
 #include "tandem/registry.hpp"
 
@@ -32,7 +33,7 @@ class Admittance final : public Block {
   }
 
   explicit Admittance(const Parameters& p)
-      : mass_(read_robot_mass(p)), damping_(read_robot_damping(p)), x0_(fixed_vector<3>(p, "x0")) {
+      : control_{read_robot_mass(p), read_robot_damping(p)}, x0_(fixed_vector<3>(p, "x0")) {
     p.configure(*this);
     declare_discrete_state(6);
     set_sample_time(SampleTime::discrete());
@@ -52,20 +53,15 @@ class Admittance final : public Block {
 
   void update(const Context& c) const override {
     auto state = c.discrete_state();
-    const double h = c.period();
-    Vector3 force = -c.input(1);
-    force.tail<2>() += c.input(0);
-    const Vector3 velocity = state.tail<3>();
-    const Vector3 next =
-        velocity + h * (force - damping_.cwiseProduct(velocity)).cwiseQuotient(mass_);
-    state.tail<3>() = next;
-    state.head<3>() += h * next;
+    Vector3 pose = state.head<3>(), velocity = state.tail<3>();
+    control_.step(c.period(), c.input(0), c.input(1), pose, velocity);
+    state.head<3>() = pose;
+    state.tail<3>() = velocity;
   }
 
  private:
-  Vector3 mass_;     ///< diagonal of M_r
-  Vector3 damping_;  ///< diagonal of D_r
-  Vector3 x0_;       ///< initial grasp pose
+  AdmittanceControl control_;
+  Vector3 x0_;  ///< initial grasp pose
 };
 
 TANDEM_REGISTER_BLOCK(Admittance)

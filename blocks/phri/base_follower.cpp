@@ -1,8 +1,8 @@
 /// base_follower: the mobile base's three P-controllers of eq. 22 (paper section 4.2, Fig. 10).
 
-#include <algorithm>
 #include <vector>
 
+#include "base_follower_law.hpp"
 #include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
 
@@ -54,26 +54,19 @@ class BaseFollower final : public Block {
   explicit BaseFollower(const Parameters& p)
       : gains_(fixed_vector<3>(p, "gains")), reach_(fixed_vector<2>(p, "reach")) {
     p.configure(*this);
+    law_ = {gains_, reach_, heading_, max_speed_, max_rate_};
     set_sample_time(SampleTime::discrete());
   }
 
   void output(const Context& c) const override {
-    const Vector3 base = c.input(0);
-    const Vector3 gripper = c.input(1);
-    const Vector2 measured = rotation(base(0)).transpose() * (gripper.tail<2>() - base.tail<2>());
-    Vector3 error;
-    error << wrap_angle(gripper(0) - base(0) - heading_), measured - reach_;
-    Vector3 command = gains_.cwiseProduct(error);
-    command(0) = std::clamp(command(0), -max_rate_, max_rate_);
-    const double speed = command.tail<2>().norm();
-    if (speed > max_speed_) command.tail<2>() *= max_speed_ / speed;
-    c.output(0) = command;
+    c.output(0) = law_.command(c.input(0), c.input(1));
   }
 
  private:
   Vector3 gains_;
   Vector2 reach_;
-  double heading_, max_speed_, max_rate_;
+  double heading_, max_speed_, max_rate_;  ///< bound to the parameters, copied into law_
+  BaseFollowerLaw law_{};
 };
 
 TANDEM_REGISTER_BLOCK(BaseFollower)

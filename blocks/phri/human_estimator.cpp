@@ -1,9 +1,8 @@
 /// human_estimator: the human's applied force from the table's motion and the robot's measured
 /// wrench (eq. 20), u_1,est = G_1^+ (u_c - G_2 u_2,m) with u_c from eq. 1.
 
-#include <Eigen/Cholesky>
-
 #include "control_parameters.hpp"
+#include "human_force_estimator.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::phri {
@@ -37,35 +36,21 @@ class HumanEstimator final : public Block {
   }
 
   explicit HumanEstimator(const Parameters& p)
-      : mass_(read_table_mass(p)),
-        friction_(read_table_friction(p)),
-        grasp_human_(read_grasp_human(p)),
-        grasp_robot_(read_grasp_robot(p)) {
+      : estimator_{read_table_mass(p), read_table_friction(p), read_grasp_human(p),
+                   read_grasp_robot(p)} {
     p.configure(*this);
     set_sample_time(SampleTime::discrete());
   }
 
   void output(const Context& c) const override {
-    const Vector3 pose = c.input(0);
-    const Vector3 velocity = c.input(1);
-    const Vector3 acceleration = c.input(2);
-    const Vector3 robot = c.input(3);
-    const double phi = pose(0);
-    const Vector3 external = mass_.cwiseProduct(acceleration) + friction_.wrench(velocity);
-    const Vector3 human_share = external - full_grasp_matrix(phi, grasp_robot_) * robot;
-    const Matrix32 g1 = partial_grasp_matrix(phi, grasp_human_);
-    // G_1^T G_1 = [1 + a^2, -ab; -ab, 1 + b^2] is positive definite for any grasp.
-    const Matrix2 normal = g1.transpose() * g1;
-    const Vector2 human = normal.llt().solve(g1.transpose() * human_share);
-    c.output(0) = human;
-    c.output(1)(0) = (rotation(phi).transpose() * human)(1);
+    const HumanForceEstimate e =
+        estimator_.estimate(c.input(0), c.input(1), c.input(2), c.input(3));
+    c.output(0) = e.force;
+    c.output(1)(0) = e.along_y;
   }
 
  private:
-  Vector3 mass_;  ///< diagonal of M_c
-  TableFriction friction_;
-  Vector2 grasp_human_;  ///< r_1c, m
-  Vector2 grasp_robot_;  ///< r_2c, m
+  HumanForceEstimator estimator_;
 };
 
 TANDEM_REGISTER_BLOCK(HumanEstimator)

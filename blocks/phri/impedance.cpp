@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "impedance_control.hpp"
 #include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
 
@@ -45,9 +46,8 @@ class Impedance final : public Block {
   }
 
   void output(const Context& c) const override {
-    Vector3 error = c.input(0) - c.input(2);
-    error(0) = wrap_angle(error(0));
-    c.output(0) = stiffness_.cwiseProduct(error) + damping_.cwiseProduct(c.input(1) - c.input(3));
+    c.output(0) =
+        impedance_wrench(stiffness_, damping_, c.input(0), c.input(1), c.input(2), c.input(3));
   }
 
  private:

@@ -2,6 +2,7 @@
 /// (eq. 1) together with the robot's rendered admittance (eq. 21) seen through a rigid grasp.
 
 #include "control_parameters.hpp"
+#include "coupled_inverse_dynamics.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::phri {
@@ -35,35 +36,18 @@ class InverseDynamics final : public Block {
   }
 
   explicit InverseDynamics(const Parameters& p)
-      : mass_(read_table_mass(p)),
-        friction_(read_table_friction(p)),
-        grasp_robot_(read_grasp_robot(p)),
-        robot_mass_(read_robot_mass(p)),
-        robot_damping_(read_robot_damping(p)) {
+      : dynamics_{read_table_mass(p), read_table_friction(p), read_grasp_robot(p),
+                  read_robot_mass(p), read_robot_damping(p)} {
     p.configure(*this);
     set_sample_time(SampleTime::discrete());
   }
 
   void output(const Context& c) const override {
-    const Vector3 pose = c.input(0);
-    const Vector3 velocity = c.input(1);
-    const Vector3 acceleration = c.input(2);
-    const Matrix3 g = full_grasp_matrix(pose(0), grasp_robot_);
-    const Vector3 bias = grasp_acceleration_bias(pose, velocity, grasp_robot_);
-    const Vector3 grasp_velocity = g.transpose() * velocity;
-    const Vector3 grasp_acceleration = g.transpose() * acceleration + bias;
-    // M x'' + f = M_c x'' + f_c + G_2 (M_r (G_2^T x'' + b) + D_r G_2^T x').
-    const Vector3 robot =
-        robot_mass_.cwiseProduct(grasp_acceleration) + robot_damping_.cwiseProduct(grasp_velocity);
-    c.output(0) = mass_.cwiseProduct(acceleration) + friction_.wrench(velocity) + g * robot;
+    c.output(0) = dynamics_.wrench(c.input(0), c.input(1), c.input(2));
   }
 
  private:
-  Vector3 mass_;  ///< diagonal of M_c
-  TableFriction friction_;
-  Vector2 grasp_robot_;    ///< r_2c, m
-  Vector3 robot_mass_;     ///< diagonal of M_r
-  Vector3 robot_damping_;  ///< diagonal of D_r
+  CoupledInverseDynamics dynamics_;
 };
 
 TANDEM_REGISTER_BLOCK(InverseDynamics)

@@ -1,9 +1,9 @@
 /// mobile_manipulator: the robot plant, an omnidirectional base under velocity control
 /// carrying an arm that is a stiff position servo of its gripper (paper section 5.1, Fig. 9).
 
-#include <algorithm>
 #include <vector>
 
+#include "mobile_manipulator_model.hpp"
 #include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
 
@@ -67,9 +67,9 @@ class MobileManipulator final : public Block {
     p.configure(*this);
     if (workspace_(0) >= workspace_(1) || workspace_(2) >= workspace_(3))
       p.fail("workspace", "expected x_min < x_max and y_min < y_max");
-    const double omega = 2.0 * M_PI * p.number("servo_frequency");
-    servo_stiffness_ = gripper_mass_ * omega * omega;
-    servo_damping_ = gripper_mass_ * (2.0 * p.number("servo_damping") * omega);
+    model_ = MobileManipulatorModel::with_servo(gripper_mass_, p.number("servo_frequency"),
+                                                p.number("servo_damping"), base_time_constant_,
+                                                workspace_);
     declare_continuous_state(12);  // base pose, base velocity (inertial), gripper pose, velocity
     set_sample_time(SampleTime::continuous());
   }
@@ -86,45 +86,19 @@ class MobileManipulator final : public Block {
     c.output(0) = x.segment<3>(6);
     c.output(1) = x.segment<3>(9);
     c.output(2) = x.segment<3>(0);
-    c.output(3) = reach(x.segment<3>(0), x.segment<2>(7));
+    c.output(3) = MobileManipulatorModel::reach(x.segment<3>(0), x.segment<2>(7));
   }
 
   void derivatives(const Context& c) const override {
-    const auto x = c.continuous_state();
-    const Vector3 base = x.segment<3>(0);
-    const Vector3 base_velocity = x.segment<3>(3);
-    const Vector3 gripper = x.segment<3>(6);
-    const Vector3 gripper_velocity = x.segment<3>(9);
-    // Base: the command is in the robot frame; the state is inertial.
-    Vector3 commanded = c.input(2);
-    commanded.tail<2>() = rotation(base(0)) * commanded.tail<2>();
-    // Arm: clamp the commanded gripper position to the workspace box of the base frame.
-    Vector3 target = c.input(0);
-    const Vector2 local = reach(base, target.tail<2>());
-    const Vector2 clamped(std::clamp(local(0), workspace_(0), workspace_(1)),
-                          std::clamp(local(1), workspace_(2), workspace_(3)));
-    target.tail<2>() = base.tail<2>() + rotation(base(0)) * clamped;
-    Vector3 error = target - gripper;
-    error(0) = wrap_angle(error(0));
-    const Vector3 force = servo_stiffness_.cwiseProduct(error) +
-                          servo_damping_.cwiseProduct(Vector3(c.input(1)) - gripper_velocity) -
-                          Vector3(c.input(3));
-    auto xdot = c.derivative();
-    xdot.segment<3>(0) = base_velocity;
-    xdot.segment<3>(3) = (commanded - base_velocity) / base_time_constant_;
-    xdot.segment<3>(6) = gripper_velocity;
-    xdot.segment<3>(9) = force.cwiseQuotient(gripper_mass_);
+    c.derivative() =
+        model_.derivative(c.continuous_state(), c.input(0), c.input(1), c.input(2), c.input(3));
   }
 
  private:
-  static Vector2 reach(const Vector3& base, const Vector2& position) {
-    return rotation(base(0)).transpose() * (position - base.tail<2>());
-  }
-
   Vector3 base_x0_, gripper_x0_, gripper_mass_;
   Eigen::Vector4d workspace_;
-  Vector3 servo_stiffness_, servo_damping_;
   double base_time_constant_ = 0.1;
+  MobileManipulatorModel model_{};
 };
 
 TANDEM_REGISTER_BLOCK(MobileManipulator)

@@ -1,10 +1,7 @@
 /// role_weighted: weighted proactive role allocation (WPRA, paper section 3.4.2, eq. 18, 19).
 
-#include <algorithm>
-#include <cmath>
-
-#include "effort_sharing_strategy.hpp"
 #include "tandem/registry.hpp"
+#include "weighted_role_allocation.hpp"
 
 namespace tandem::phri {
 
@@ -52,22 +49,19 @@ class RoleWeighted final : public Block {
 
   explicit RoleWeighted(const Parameters& p) {
     p.configure(*this);
+    law_ = {tau_plus_, tau_minus_, threshold_};
     declare_discrete_state(1);
     set_sample_time(SampleTime::discrete());
   }
 
   /// alpha' of eq. 18 for the human force `human` and the expected force `expected` (1/s).
-  double rate(double human, double expected) const {
-    const double magnitude = std::abs(human);
-    if (agreement_indicator(human, expected) == 0) return tau_minus_ * magnitude;
-    return tau_plus_ * std::max(magnitude, threshold_);
-  }
+  double rate(double human, double expected) const { return law_.rate(human, expected); }
 
   void initialize(const Context& c) const override { c.discrete_state()(0) = alpha0_; }
   void output(const Context& c) const override { c.output(0)(0) = c.discrete_state()(0); }
   void update(const Context& c) const override {
     auto alpha = c.discrete_state();
-    alpha(0) = std::clamp(alpha(0) + c.period() * rate(c.input(0)(0), c.input(1)(0)), -1.0, 1.0);
+    alpha(0) = law_.next(alpha(0), c.period(), c.input(0)(0), c.input(1)(0));
   }
 
  private:
@@ -75,6 +69,7 @@ class RoleWeighted final : public Block {
   double tau_minus_;
   double threshold_;
   double alpha0_;
+  WeightedRoleAllocation law_{};  ///< from the three rate parameters above
 };
 
 TANDEM_REGISTER_BLOCK(RoleWeighted)

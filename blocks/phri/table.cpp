@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "control_parameters.hpp"
+#include "table_dynamics.hpp"
 #include "tandem/registry.hpp"
 
 namespace tandem::phri {
@@ -35,10 +36,8 @@ class Table final : public Block {
   }
 
   explicit Table(const Parameters& p)
-      : mass_(read_table_mass(p)),
-        grasp_human_(read_grasp_human(p)),
-        grasp_robot_(read_grasp_robot(p)),
-        friction_(read_table_friction(p)),
+      : dynamics_{read_table_mass(p), read_grasp_human(p), read_grasp_robot(p),
+                  read_table_friction(p)},
         x0_(fixed_vector<3>(p, "x0")),
         v0_(fixed_vector<3>(p, "v0")) {
     p.configure(*this);
@@ -62,19 +61,13 @@ class Table final : public Block {
     const auto x = c.continuous_state();
     const Vector3 pose = x.head<3>();
     const Vector3 velocity = x.tail<3>();
-    const Vector2 human = c.input(0);
-    const Vector3 robot = c.input(1);
-    const Vector3 external = partial_grasp_matrix(pose(0), grasp_human_) * human +
-                             full_grasp_matrix(pose(0), grasp_robot_) * robot;
     auto xdot = c.derivative();
     xdot.head<3>() = velocity;
-    xdot.tail<3>() = (external - friction_.wrench(velocity)).cwiseQuotient(mass_);
+    xdot.tail<3>() = dynamics_.acceleration(pose, velocity, c.input(0), c.input(1));
   }
 
  private:
-  Vector3 mass_;
-  Vector2 grasp_human_, grasp_robot_;
-  TableFriction friction_;
+  TableDynamics dynamics_;
   Vector3 x0_, v0_;
 };
 

@@ -5,6 +5,7 @@
 
 #include "phri_parameters.hpp"
 #include "tandem/registry.hpp"
+#include "wrist_sensor_model.hpp"
 
 namespace tandem::phri {
 
@@ -39,25 +40,17 @@ class WristSensor final : public Block {
   }
 
   explicit WristSensor(const Parameters& p)
-      : stiffness_(fixed_vector<3>(p, "stiffness")),
-        damping_(fixed_vector<3>(p, "damping")),
-        grasp_(read_grasp_robot(p)) {
+      : model_{fixed_vector<3>(p, "stiffness"), fixed_vector<3>(p, "damping"),
+               read_grasp_robot(p)} {
     p.configure(*this);
   }
 
   void output(const Context& c) const override {
-    const Vector3 table_pose = c.input(2);
-    const Vector3 grasp = grasp_pose(table_pose, grasp_);
-    const Vector3 grasp_rate = grasp_velocity(table_pose, c.input(3), grasp_);
-    Vector3 stretch = Vector3(c.input(0)) - grasp;
-    stretch(0) = wrap_angle(stretch(0));
-    c.output(0) =
-        stiffness_.cwiseProduct(stretch) + damping_.cwiseProduct(Vector3(c.input(1)) - grasp_rate);
+    c.output(0) = model_.wrench(c.input(0), c.input(1), c.input(2), c.input(3));
   }
 
  private:
-  Vector3 stiffness_, damping_;
-  Vector2 grasp_;
+  WristSensorModel model_;
 };
 
 TANDEM_REGISTER_BLOCK(WristSensor)

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "figure8_direct.hpp"
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/scope_buffer.hpp"
@@ -269,6 +270,63 @@ BENCHMARK(BM_ScalarChain)->Arg(10000)->Unit(benchmark::kMicrosecond);
 /// The same chain with each gain replaced by `expression: "0.5*u1"` (muParser's bytecode).
 void BM_ScalarChainWithExpressions(benchmark::State& state) { run_chain(state, true); }
 BENCHMARK(BM_ScalarChainWithExpressions)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// --- The limit: Figure 8 by hand (figure8_direct.hpp) against the framework's ode4 run -------
+
+/// Figure 8 (WPRA) with ode4 as the framework runs it but with the same equations as the
+/// hand-written loop: without effort_metrics (a measurement nothing reads) and with the DPRA
+/// branch of the role subsystem made a constant (under WPRA the switch discards it). Compare
+/// with BM_Figure8Direct: what is left is the framework's own cost.
+tandem::DiagramSpec figure8_same_equations() {
+  tandem::DiagramSpec spec =
+      tandem::load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_wpra.yaml");
+  spec.solver = tandem::load_diagram_text("blocks: {}\nsolver: {method: ode4}", "solver").solver;
+  std::erase_if(spec.blocks, [](const tandem::BlockSpec& b) { return b.name == "metrics"; });
+  std::erase_if(spec.wires, [](const tandem::WireSpec& w) { return w.to_block == "metrics"; });
+  spec.block_index.clear();  // stale after the erase; lookups then scan
+  for (auto& block : spec.blocks)
+    if (block.name == "role")
+      for (auto& inner : block.subsystem.at(0).blocks)
+        if (inner.name == "dpra") {
+          inner.type = "role_constant";
+          inner.parameters = YAML::Load("{alpha: 0.0}");
+        }
+  return spec;
+}
+
+void BM_Figure8Ode4SameEquations(benchmark::State& state) {
+  const tandem::DiagramSpec spec = figure8_same_equations();
+  tandem::SimulatorOptions options;
+  options.write_log = false;
+  for (auto _ : state) {
+    state.PauseTiming();
+    tandem::Simulator sim(tandem::compile(spec), options);
+    sim.initialize();
+    state.ResumeTiming();
+    for (int i = 0; i < kSteps; ++i) sim.step();
+    benchmark::DoNotOptimize(sim.signal("table.pose")(1));
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+BENCHMARK(BM_Figure8Ode4SameEquations)->Unit(benchmark::kMillisecond);
+
+/// The Figure 8 loop by hand: the blocks' helper functions called directly, the same RK4 at
+/// the same step, 10 s from the same start as BM_Figure8Ode4 (the same trajectory to rounding:
+/// tests/test_figure8_direct.cpp).
+void BM_Figure8Direct(benchmark::State& state) {
+  tandem::DiagramSpec spec =
+      tandem::load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_wpra.yaml");
+  tandem::bench::Figure8Direct direct(spec);
+  for (auto _ : state) {
+    state.PauseTiming();
+    direct.initialize();
+    state.ResumeTiming();
+    for (int i = 0; i < kSteps; ++i) direct.step();
+    benchmark::DoNotOptimize(direct.table_pose()(1));
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+BENCHMARK(BM_Figure8Direct)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
