@@ -23,6 +23,8 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   target_link_libraries(tandem_no_allocation_tests PRIVATE tandem_blocks_whole GTest::gtest_main
                                                            tandem_matio)
   target_compile_definitions(tandem_no_allocation_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_sources(tandem_no_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/figure8_direct.cpp)
+  target_include_directories(tandem_no_allocation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
   gtest_discover_tests(tandem_no_allocation_tests DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "figure8_direct.hpp"
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
 #include "tandem/mat_logger.hpp"
@@ -329,6 +330,20 @@ TEST(NoAllocation, TheCounterSeesAnAllocation) {
   g_counting = false;
   std::free(p);
   EXPECT_EQ(g_allocations.load(), 1);
+}
+
+/// The hand-written Figure 8 loop of the benchmarks (tools/bench/figure8_direct.hpp), the floor
+/// the framework is measured against: a floor that allocated would not be one.
+TEST(NoAllocation, Figure8ByHandDoesNotAllocate) {
+  bench::Figure8Direct direct(
+      load_diagram_file(std::string(TANDEM_SOURCE_DIR) + "/diagrams/figure8_wpra.yaml"));
+  direct.step();
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 3000; ++i) direct.step();
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(direct.time(), 3.0);
 }
 
 }  // namespace
