@@ -1,5 +1,6 @@
 #include "figure8_direct.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "tandem/compiler.hpp"

@@ -13,6 +13,7 @@
 /// - the `stop` block: done() says when the course is complete, the caller decides.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "phri/base_follower_law.hpp"
 #include "phri/coupled_inverse_dynamics.hpp"
 #include "phri/course_progress.hpp"
+#include "phri/effort_sharing_strategy.hpp"
 #include "phri/human_force_estimator.hpp"
 #include "phri/impedance_control.hpp"
 #include "phri/mobile_manipulator_model.hpp"
