@@ -265,11 +265,11 @@ void run_chain(benchmark::State& state, bool expressions) {
 
 /// Gains and sums: the per-block cost of the step loop (dispatch, spans, the block's work).
 void BM_ScalarChain(benchmark::State& state) { run_chain(state, false); }
-BENCHMARK(BM_ScalarChain)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScalarChain)->Arg(100)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 /// The same chain with each gain replaced by `expression: "0.5*u1"` (muParser's bytecode).
 void BM_ScalarChainWithExpressions(benchmark::State& state) { run_chain(state, true); }
-BENCHMARK(BM_ScalarChainWithExpressions)->Arg(10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScalarChainWithExpressions)->Arg(100)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 // --- The limit: Figure 8 by hand (figure8_direct.hpp) against the framework's ode4 run -------
 
