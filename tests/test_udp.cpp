@@ -345,6 +345,14 @@ TEST(UdpBlocks, BadAddressesWidthsAndInitialValuesAreLocatedErrors) {
                                               {}))
                 .find("parameter 'widths': add up to 200 values; a packet holds at most 179"),
             std::string::npos);
+  // Widths near INT_MAX are summed without overflow and refused (a fuzzing concern).
+  EXPECT_NE(tandem::testing::compile_error(
+                tandem::testing::diagram_text({"rx: {type: udp_receive, port: 5000, widths: "
+                                               "[2147483647, 2147483647]}"},
+                                              {}))
+                .find("parameter 'widths': add up to 4294967294 values; a packet holds at most "
+                      "179"),
+            std::string::npos);
   EXPECT_NE(tandem::testing::compile_error(
                 tandem::testing::diagram_text({"rx: {type: udp_receive, port: 5000, widths: "
                                                "[2], initial: [1, 2, 3]}"},

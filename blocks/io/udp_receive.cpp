@@ -4,12 +4,12 @@
 
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 #include <vector>
 
 #include "../parameter_helpers.hpp"
 #include "lockstep_resend.hpp"
+#include "packet_widths.hpp"
 #include "tandem/latency_histogram.hpp"
 #include "tandem/registry.hpp"
 #include "udp_packet.hpp"
@@ -96,10 +96,7 @@ class UdpReceive final : public Block {
     p.configure(*this);
     if (!io::is_ipv4_address(address_))
       p.fail("address", "'" + address_ + "' is not a dotted IPv4 address");
-    count_ = std::accumulate(widths_.begin(), widths_.end(), 0);
-    if (count_ > io::kUdpMaxValues)
-      p.fail("widths", "add up to " + std::to_string(count_) + " values; a packet holds at most " +
-                           std::to_string(io::kUdpMaxValues));
+    count_ = io::packet_value_count(p, widths_);
     const Eigen::VectorXd initial = p.vector("initial");
     if (initial.size() != 1 && initial.size() != count_)
       p.fail("initial", "has " + std::to_string(initial.size()) +

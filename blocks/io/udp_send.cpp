@@ -2,11 +2,11 @@
 
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <vector>
 
 #include "../parameter_helpers.hpp"
 #include "lockstep_resend.hpp"
+#include "packet_widths.hpp"
 #include "tandem/registry.hpp"
 #include "udp_packet.hpp"
 #include "udp_socket.hpp"
@@ -44,10 +44,7 @@ class UdpSend final : public Block, public io::Resender {
     p.configure(*this);
     if (!io::is_ipv4_address(address_))
       p.fail("address", "'" + address_ + "' is not a dotted IPv4 address");
-    count_ = std::accumulate(widths_.begin(), widths_.end(), 0);
-    if (count_ > io::kUdpMaxValues)
-      p.fail("widths", "add up to " + std::to_string(count_) + " values; a packet holds at most " +
-                           std::to_string(io::kUdpMaxValues));
+    count_ = io::packet_value_count(p, widths_);
     declare_input_family(static_cast<int>(widths_.size()));
     for (std::size_t i = 0; i < widths_.size(); ++i)
       set_input_width(static_cast<int>(i), widths_[i]);
