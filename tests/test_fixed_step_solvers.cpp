@@ -13,6 +13,7 @@
 #include "erk_integrator.hpp"
 #include "fixed_step_integrator.hpp"
 #include "harness.hpp"
+#include "tandem/error.hpp"
 
 namespace tandem {
 namespace {
@@ -156,6 +157,46 @@ TEST(FixedStepSolver, NeverRestartsAndMatchesCvodeOnTheExample) {
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("solver ode4 (2 continuous states, 0 restarts"), std::string::npos)
       << run.out;
+}
+
+TEST(FixedStepSolver, DivergenceOnAStiffPlantNamesTheBlockAndSuggestsAnImplicitSolver) {
+  // x' = -1e5 (x - 1): h lambda = -100 at 1 ms, far outside RK4's stability region.
+  const std::string stiff = R"(
+rate: 1000
+duration: 1
+solver: {method: ode4}
+blocks:
+  one: {type: constant, value: 1}
+  error: {type: sum, signs: "+-"}
+  rate: {type: gain, k: -1.0e5}
+  x: {type: integrator, x0: 0}
+wires:
+  - x.y -> error.u1
+  - one.y -> error.u2
+  - error.y -> rate.u
+  - rate.y -> x.u
+)";
+  auto sim = testing::simulate(stiff);
+  try {
+    sim->run();
+    FAIL() << "ode4 should diverge";
+  } catch (const RuntimeFailure& failure) {
+    const std::string message = failure.what();
+    // Found at a stage (a derivative) or at the tick (a signal), whichever is first.
+    EXPECT_TRUE(message.find("block 'x' produced a non-finite derivative; ode4 failed at t = ") !=
+                    std::string::npos ||
+                message.find("non-finite signal ") != std::string::npos)
+        << message;
+    EXPECT_NE(message.find("give more substeps, or use arkode-esdirk or cvode-bdf"),
+              std::string::npos)
+        << message;
+  }
+  // The same plant with the implicit solver settles on x = 1.
+  std::string implicit = stiff;
+  implicit.replace(implicit.find("ode4"), 4, "arkode-esdirk");
+  auto settled = testing::simulate(implicit);
+  settled->run();
+  EXPECT_NEAR(settled->signal("x.y")(0), 1.0, 1e-9);
 }
 
 TEST(FixedStepSolver, UnknownMethodListsTheFixedStepOnes) {

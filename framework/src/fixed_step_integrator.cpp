@@ -53,10 +53,12 @@ void FixedStepIntegrator::advance(double t_next) {
       }
       if (!system_.evaluate_derivatives(t0 + table_.c[static_cast<std::size_t>(i)] * h, stage_x,
                                         k + i * n)) {
-        char text[200];
+        char text[400];
         std::snprintf(text, sizeof text,
-                      "%.*s failed at t = %.9g s: a derivative is not finite (stage %d)",
-                      static_cast<int>(table_.name.size()), table_.name.data(), t0, i + 1);
+                      "%.*s failed at t = %.9g s: a derivative is not finite "
+                      "(stage %d); %s",
+                      static_cast<int>(table_.name.size()), table_.name.data(), t0, i + 1,
+                      divergence_hint());
         throw RuntimeFailure(text);
       }
     }

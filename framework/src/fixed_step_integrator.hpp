@@ -20,6 +20,12 @@ class FixedStepIntegrator final : public Integrator {
   void reset(double t) override { t_ = t; }
   void advance(double t_next) override;
   bool needs_restart_at_input_changes() const override { return false; }
+  /// An explicit method diverges when the step is too long for the plant's fastest mode, and
+  /// the numbers alone do not say so.
+  const char* divergence_hint() const override {
+    return "if the plant is stiff, the step is too long for an explicit method: give more "
+           "substeps, or use arkode-esdirk or cvode-bdf";
+  }
   SolverStatistics statistics() const override { return {steps_, steps_ * table_.stages, 0, 0, 0}; }
 
  private:

@@ -148,10 +148,14 @@ void Simulator::check_finite() const {
   }
   if (!bad) return;
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(signals_[i]))
-      throw RuntimeFailure("non-finite signal " + diagram_.signal_name(static_cast<int>(i)) +
-                           " = " + std::to_string(signals_[i]) +
-                           " at t = " + std::to_string(point_.time) + " s");
+    if (!std::isfinite(signals_[i])) {
+      std::string message = "non-finite signal " + diagram_.signal_name(static_cast<int>(i)) +
+                            " = " + std::to_string(signals_[i]) +
+                            " at t = " + std::to_string(point_.time) + " s";
+      if (integrator_ && integrator_->divergence_hint() != nullptr)
+        message += std::string("; ") + integrator_->divergence_hint();
+      throw RuntimeFailure(message);
+    }
   }
 }
 

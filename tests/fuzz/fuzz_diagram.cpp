@@ -34,7 +34,18 @@ void drop_plugins(tandem::DiagramSpec& spec) {
 /// second.
 constexpr int kMaxSteps = 50;
 
+/// Whether the diagram talks to the network (the UDP blocks). Such a diagram is compiled, so
+/// that its parameters are fuzzed, but not run: a lockstep receiver waits seconds for a peer by
+/// design, and a fuzzed address and port would send packets to anyone. The blocks' run-time
+/// behaviour has its own tests (test_udp.cpp).
+bool uses_network(const tandem::CompiledDiagram& compiled) {
+  return std::any_of(compiled.blocks.begin(), compiled.blocks.end(), [](const auto& block) {
+    return block.type == "udp_send" || block.type == "udp_receive";
+  });
+}
+
 void run_briefly(tandem::CompiledDiagram compiled) {
+  if (uses_network(compiled)) return;
   // A long run is what the diagram asks for, not a bug: the solvers' work per step is bounded
   // here so that -timeout reports real hangs only.
   auto& solver = compiled.spec.solver;

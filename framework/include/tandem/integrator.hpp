@@ -39,6 +39,9 @@ class Integrator {
   /// for methods that keep a history (CVODE's BDF). When false, the simulator does not even
   /// compare the held inputs between ticks.
   virtual bool needs_restart_at_input_changes() const { return true; }
+  /// What to add to a message about a non-finite value when this method may be the cause (an
+  /// explicit method diverging on a stiff plant), or nullptr.
+  virtual const char* divergence_hint() const { return nullptr; }
   /// The counts since construction.
   virtual SolverStatistics statistics() const = 0;
 
