@@ -122,6 +122,33 @@ wires:
   EXPECT_NEAR(sim->signal("count.y")(0), 0.06, 1e-12);
 }
 
+TEST(MultiRate, CoprimePeriodsBeyondThePerTickListsAreTestedPerCall) {
+  // 997 and 991 ticks: their least common multiple (988,027 ticks) is too many per-tick lists,
+  // so the schedule keeps one list whose entries test their period; the hits are the same.
+  auto sim = testing::simulate(R"(
+duration: 2
+blocks:
+  clock: {type: clock}
+  a: {type: zero_order_hold, period: 0.997}
+  b: {type: zero_order_hold, period: 0.991}
+wires:
+  - clock.y -> a.u
+  - clock.y -> b.u
+)");
+  sim->advance_to(0.990);
+  EXPECT_EQ(sim->signal("a.y")(0), 0.0);
+  EXPECT_EQ(sim->signal("b.y")(0), 0.0);
+  sim->advance_to(0.991);
+  EXPECT_NEAR(sim->signal("b.y")(0), 0.991, 1e-12);
+  EXPECT_EQ(sim->signal("a.y")(0), 0.0);
+  sim->advance_to(1.5);
+  EXPECT_NEAR(sim->signal("a.y")(0), 0.997, 1e-12);
+  EXPECT_NEAR(sim->signal("b.y")(0), 0.991, 1e-12);
+  sim->advance_to(1.994);
+  EXPECT_NEAR(sim->signal("a.y")(0), 1.994, 1e-12);
+  EXPECT_NEAR(sim->signal("b.y")(0), 1.982, 1e-12);
+}
+
 TEST(MultiRate, InheritedRateOfMixedDriversIsTheirGcd) {
   auto sim = testing::simulate(R"(
 blocks:

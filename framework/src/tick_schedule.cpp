@@ -6,7 +6,7 @@ namespace tandem {
 
 namespace {
 /// At most this many calls in all the per-tick lists together; beyond, periods are tested.
-constexpr std::int64_t kMaxScheduledCalls = std::int64_t{1} << 22;
+constexpr std::int64_t kMaxScheduledCalls = std::int64_t{1} << 18;  // 6 MiB of calls
 }  // namespace
 
 TickSchedule::TickSchedule(const CompiledDiagram& diagram, const std::vector<Context>& contexts) {
