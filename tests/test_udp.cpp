@@ -11,6 +11,7 @@
 #include <cstring>
 #include <vector>
 
+#include "free_udp_port.hpp"
 #include "harness.hpp"
 #include "io/udp_packet.hpp"
 #include "io/udp_socket.hpp"
@@ -20,19 +21,6 @@ namespace {
 
 using tandem::io::UdpPacketCheck;
 using tandem::io::UdpPacketHeader;
-
-/// A UDP port no socket has now (the kernel picks it); the test binds it right after.
-int free_udp_port() {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  socklen_t size = sizeof address;
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size);
-  close(fd);
-  return ntohs(address.sin_port);
-}
 
 /// The test's end of the link: sends raw datagrams to a port, or receives on its own.
 class Peer {
@@ -174,7 +162,7 @@ TEST(UdpPacket, EachKindOfBadPacketIsRefusedWithoutTouchingTheValues) {
 
 TEST(UdpReceive, DropsAndCountsMalformedShortOldVersionOutOfOrderLateAndLost) {
   const Peer peer;
-  const int port = free_udp_port();
+  const int port = tandem::testing::free_udp_port();
   auto sim = tandem::testing::simulate(receiver(port, ", initial: [7, 8]"));
   EXPECT_EQ(output(*sim), (std::vector<double>{7, 8}));  // before the first packet
 
@@ -222,7 +210,7 @@ TEST(UdpReceive, DropsAndCountsMalformedShortOldVersionOutOfOrderLateAndLost) {
 TEST(UdpReceive, HoldKeepsZeroClearsTheLastValuesWhenATickHasNoPacket) {
   const Peer peer;
   for (const std::string policy : {"hold", "zero"}) {
-    const int port = free_udp_port();
+    const int port = tandem::testing::free_udp_port();
     auto sim = tandem::testing::simulate(receiver(port, ", on_missing: " + policy));
     peer.send(port, 0, {1.5, -2.5});
     usleep(2000);
@@ -238,7 +226,7 @@ TEST(UdpReceive, HoldKeepsZeroClearsTheLastValuesWhenATickHasNoPacket) {
 }
 
 TEST(UdpReceive, FailEndsTheRunAfterFailAfterMissingTicksNamingBlockPortAndTime) {
-  const int port = free_udp_port();
+  const int port = tandem::testing::free_udp_port();
   auto sim = tandem::testing::simulate(receiver(port, ", on_missing: fail, fail_after: 3"));
   sim->step();
   sim->step();
@@ -256,7 +244,7 @@ TEST(UdpReceive, FailEndsTheRunAfterFailAfterMissingTicksNamingBlockPortAndTime)
 
 TEST(UdpReceive, LockstepIsAnExactOneTickDelayOverLoopback) {
   // The block's own packets come back: y[k] = u[k - 1], like unit_delay, for every tick.
-  const int port = free_udp_port();
+  const int port = tandem::testing::free_udp_port();
   auto sim = tandem::testing::simulate(tandem::testing::diagram_text(
       {"wave: {type: sine, amplitude: 2, frequency: 3}", "ramp: {type: ramp, slope: 1}",
        "tx: {type: udp_send, port: " + std::to_string(port) + ", widths: [1, 1], lockstep: true}",
@@ -276,7 +264,7 @@ TEST(UdpReceive, LockstepIsAnExactOneTickDelayOverLoopback) {
 
 TEST(UdpReceive, LockstepTakesExactlyThePreviousTicksPacketKeepsTheNextDropsRepeats) {
   const Peer peer;
-  const int port = free_udp_port();
+  const int port = tandem::testing::free_udp_port();
   auto sim = tandem::testing::simulate(receiver(port, ", lockstep: true, timeout: 1"));
   peer.send(port, 1, {1, 1});  // one tick ahead: kept for tick 2
   peer.send(port, 0, {0.5, 0.5});
@@ -295,7 +283,7 @@ TEST(UdpReceive, LockstepTakesExactlyThePreviousTicksPacketKeepsTheNextDropsRepe
 }
 
 TEST(UdpReceive, LockstepTimesOutNamingTheTickAndPort) {
-  const int port = free_udp_port();
+  const int port = tandem::testing::free_udp_port();
   auto sim = tandem::testing::simulate(
       receiver(port, ", lockstep: true, timeout: 0.05, first_timeout: 0.05"));
   try {
@@ -362,7 +350,7 @@ TEST(UdpBlocks, BadAddressesWidthsAndInitialValuesAreLocatedErrors) {
 }
 
 TEST(UdpBlocks, APortInUseFailsTheRunAtInitialize) {
-  const int port = free_udp_port();
+  const int port = tandem::testing::free_udp_port();
   auto first = tandem::testing::simulate(receiver(port));
   try {
     tandem::testing::simulate(receiver(port));

@@ -8,17 +8,7 @@ set -uo pipefail
 tandem=$1 source=$2 scratch=$3
 rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 2
 msd=$source/diagrams/examples/mass_spring_damper.yaml
-failures=0
-check() {  # check WHAT CONDITION...
-  local what=$1; shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; failures=$((failures + 1)); fi
-}
-# Every line of a CSV has as many fields as its header and ends with a newline.
-whole_rows() {
-  local file=$1
-  [ -s "$file" ] && [ "$(tail -c 1 "$file" | od -An -c | tr -d ' ')" = '\n' ] &&
-    awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$file"
-}
+source "$source/tests/faults/lib.sh"
 
 for signal in INT TERM; do
   rm -f int.csv int.json

@@ -8,16 +8,7 @@
 set -uo pipefail
 tandem=$1 source=$2 scratch=$3 faulty=$4
 rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 2
-failures=0
-check() {  # check WHAT CONDITION...
-  local what=$1; shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; failures=$((failures + 1)); fi
-}
-whole_rows() {
-  local file=$1
-  [ -s "$file" ] && [ "$(tail -c 1 "$file" | od -An -c | tr -d ' ')" = '\n' ] &&
-    awk -F, 'NR == 1 { n = NF } NF != n { bad = 1 } END { exit bad }' "$file"
-}
+source "$source/tests/faults/lib.sh"
 rows() { echo $(($(wc -l < "$1") - 1)); }
 # Waits until FILE has at least N lines (at most 20 s).
 wait_lines() {

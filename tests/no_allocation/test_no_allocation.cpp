@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../free_udp_port.hpp"
 #include "figure8_direct.hpp"
 #include "tandem/compiler.hpp"
 #include "tandem/loader.hpp"
@@ -285,24 +286,11 @@ TEST(NoAllocation, Figure8WithAFullScopeBufferDropsWithoutAllocating) {
   EXPECT_EQ(run.dropped, 2002u);
 }
 
-/// A UDP port no socket has now (the kernel picks it).
-int free_udp_port() {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-  socklen_t size = sizeof address;
-  getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size);
-  close(fd);
-  return ntohs(address.sin_port);
-}
-
 TEST(NoAllocation, UdpSendAndReceiveInBothModesDoNotAllocate) {
   // A lockstep pair looped back to itself (each tick waits for, and takes, the packet of the
   // tick before) and a pair in latest mode, every tick sending and receiving.
-  const std::string lockstep = std::to_string(free_udp_port());
-  const std::string latest = std::to_string(free_udp_port());
+  const std::string lockstep = std::to_string(tandem::testing::free_udp_port());
+  const std::string latest = std::to_string(tandem::testing::free_udp_port());
   const std::string yaml = R"(
 duration: 3
 blocks:
