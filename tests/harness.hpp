@@ -30,6 +30,20 @@ std::string write_scratch_file(const std::string& name, const std::string& text)
 /// The whole content of a file, byte for byte ("" if it cannot be read).
 std::string read_file(const std::string& path);
 
+/// A 0.5 s diagram whose expression sqrt(limit - t) turns non-finite at t = `limit` (a
+/// diagram parameter, default 1): a run that fails when a sweep sets limit below 0.5.
+inline constexpr const char* kFailsAtLimitDiagram = R"Y(duration: 0.5
+parameters: {limit: 1.0}
+blocks:
+  clock: {type: clock}
+  lim: {type: constant, value: $limit}
+  e: {type: expression, expr: "sqrt(u2 - u1)", inputs: 2}
+wires:
+  - clock.y -> e.u1
+  - lim.y -> e.u2
+log: {file: blow.csv, signals: [e.y]}
+)Y";
+
 /// What a run of the tandem program printed and its exit code.
 struct CommandResult {
   int code = -1;

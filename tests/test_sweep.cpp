@@ -314,17 +314,7 @@ runs:
 }
 
 TEST(Sweep, ProgressLinesCountTheFailedRuns) {
-  testing::write_scratch_file("blow.yaml", R"Y(duration: 0.5
-parameters: {limit: 1.0}
-blocks:
-  clock: {type: clock}
-  lim: {type: constant, value: $limit}
-  e: {type: expression, expr: "sqrt(u2 - u1)", inputs: 2}
-wires:
-  - clock.y -> e.u1
-  - lim.y -> e.u2
-log: {file: blow.csv, signals: [e.y]}
-)Y");
+  testing::write_scratch_file("blow.yaml", testing::kFailsAtLimitDiagram);
   const std::string path = testing::write_scratch_file(
       "blow_sweep.yaml", "diagram: blow.yaml\ngrid: {limit: [1.0, 0.25, 2.0]}\n");
   const Cli r = tandem_command("sweep " + path + " --out blow.csv --jobs 1 --log-dir blow_logs");
