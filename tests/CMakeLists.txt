@@ -167,3 +167,22 @@ add_test(NAME Realtime.compare_latency_short_run
                  $<TARGET_FILE:tandem> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/latency_scratch)
 set_tests_properties(Realtime.compare_latency_short_run PROPERTIES
   TIMEOUT 60 LABELS realtime RUN_SERIAL TRUE)
+
+# --- docs (issue 18): README.md and docs/**/*.md against the code (tests/docs/run_doc_blocks.py,
+# Python's standard library only). docs_runnable_blocks runs every ```sh runnable block, each in
+# an empty temporary folder with build/bin on PATH and TANDEM_SOURCE set; docs_plugin_walkthrough
+# checks that every block after `<!-- file: PATH -->` (the plugin walk-through of docs/plugins.md
+# among them) equals that file byte for byte; docs_links that every relative link leads to a file
+# and heading that exist. `ctest -L docs` runs the three.
+add_test(NAME docs_runnable_blocks
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_blocks.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME docs_plugin_walkthrough
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_blocks.py --quoted-files
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_links
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_blocks.py --links
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_runnable_blocks docs_plugin_walkthrough docs_links PROPERTIES
+  TIMEOUT 120 LABELS docs)
+# --- end of docs

@@ -361,7 +361,7 @@ wires:
 namespace tandem {
 namespace {
 
-// DESIGN.md, "Coupling": with a stiff wrist sensor, the table pushed through the robot's
+// docs/design.md, "Coupling": with a stiff wrist sensor, the table pushed through the robot's
 // admittance (eq. 21) behaves as if the robot's rendered mass and damping were rigidly added
 // to it. Pushed along y^C (the grasps' axis) at phi = 0 with no commanded robot force:
 // (m_c + m_r) v' = F - F_coulomb - d_r v, so v(t) = (F - F_c) / d_r (1 - exp(-d_r t / (m_c +

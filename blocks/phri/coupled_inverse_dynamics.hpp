@@ -8,7 +8,7 @@
 
 namespace tandem::phri {
 
-/// Eq. 24 for the combined robot-table system (DESIGN "Coupling"). With a rigid grasp the
+/// Eq. 24 for the combined robot-table system (docs/design.md, "Coupling"). With a rigid grasp the
 /// robot's grasp pose follows the table, x_2' = G_2^T x_c' and x_2'' = G_2^T x_c'' + b
 /// (eq. 4-5), and the admittance of eq. 21 makes the robot push on the table with
 /// u_2 - M_r x_2'' - D_r x_2'. Adding that to eq. 1 gives

@@ -3,7 +3,7 @@
 /// parking configuration, and whether the course is complete. Four doubles that live in the
 /// discrete state of the block that tracks them (path_plan, simulated_human).
 ///
-/// Progress follows the table (DESIGN.md, "Progress"): the reference is the course point
+/// Progress follows the table (docs/design.md, "Progress"): the reference is the course point
 /// closest to the table, moving at the planned speed of that point, so that a partner who
 /// speeds up or slows down the table changes the completion time.
 

@@ -19,7 +19,7 @@ namespace tandem::phri {
 ///
 /// `expected` is the human's balanced share along y^C, [0 1 0 0] u~_bal^C: not the alpha-scaled
 /// share, which vanishes at alpha = 1. Its sign is the expected direction of eq. 19 that the
-/// role allocation compares the estimated human force with (DESIGN, "Expected direction").
+/// role allocation compares the estimated human force with (docs/design.md, "Expected direction").
 ///
 /// Eq. 12 is the null space of G only if both grasp points lie on one line parallel to y^C
 /// (r_1c,x = r_2c,x, r_1c,y != r_2c,y); other grasps are rejected when the block is built.

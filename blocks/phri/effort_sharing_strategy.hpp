@@ -127,7 +127,8 @@ inline Vector4 dyad_null_space(double phi) {
 inline constexpr double kGraspLineTolerance = 1.0e-9;
 
 /// True if the dyad's grasps make eq. 12 the null space of G: the grasp points differ along
-/// y^C and lie on one line parallel to it (the table's long axis, DESIGN "Table geometry").
+/// y^C and lie on one line parallel to it (the table's long axis, docs/design.md,
+/// "Table geometry").
 inline bool dyad_grasps_valid(const Vector2& r1c, const Vector2& r2c) {
   return std::abs(r1c.x() - r2c.x()) <= kGraspLineTolerance &&
          std::abs(r1c.y() - r2c.y()) > kGraspLineTolerance;

@@ -7,7 +7,7 @@
 
 namespace tandem::phri {
 
-/// The inverse dynamics of the combined robot-table system (eq. 24, DESIGN "Coupling").
+/// The inverse dynamics of the combined robot-table system (eq. 24, docs/design.md, "Coupling").
 ///
 /// With a rigid grasp the robot's grasp pose follows the table, x_2' = G_2^T x_c' and
 /// x_2'' = G_2^T x_c'' + b (eq. 4-5), and the admittance of eq. 21 makes the robot push on the

@@ -8,7 +8,7 @@
 namespace tandem::phri {
 
 /// The plan as a reference for inverse dynamics (eq. 24) and impedance (eq. 25): the course
-/// point closest to the table, with the planned speed profile applied there (DESIGN.md,
+/// point closest to the table, with the planned speed profile applied there (docs/design.md,
 /// "Progress"). Each leg ends in a parking configuration where the plan waits `dwell` s.
 /// The input feeds through (the reference depends on where the table is). Discrete at the
 /// base rate; the progress along the course is discrete state (CourseProgress).

@@ -26,8 +26,8 @@ Eigen::Matrix<double, N, 1> fixed_vector(const Parameters& p, const char* name) 
 }
 
 /// The grasps r_ic (m, object frame C, from the grasp point to the object's origin). Their
-/// defaults are the two short ends of a 1.7 m table (DESIGN "Table geometry"); y^C points from
-/// human to robot.
+/// defaults are the two short ends of a 1.7 m table (docs/design.md, "Table geometry"); y^C
+/// points from human to robot.
 inline void declare_grasp_human(BlockDeclaration& d) {
   d.vector("grasp_human")
       .default_value(std::vector<double>{0.0, 0.9})

@@ -25,7 +25,7 @@ namespace tandem::phri {
 ///    when alpha^ > zeta + 0.5 + h/2 and down when alpha^ < zeta - 0.5 - h/2 (repeated, so a
 ///    long period may cross two levels). The paper asks for a chattering-free quantisation
 ///    with hysteresis but gives no thresholds; this band of width h around the midpoints
-///    +-0.5 is our choice (DESIGN, "DPRA hysteresis"). With h = 0.2: -1 -> 0 above -0.4,
+///    +-0.5 is our choice (docs/design.md, "DPRA hysteresis"). With h = 0.2: -1 -> 0 above -0.4,
 ///    0 -> -1 below -0.6, 0 -> 1 above 0.6, 1 -> 0 below 0.4.
 /// 3. Output: a bang-bang ramp toward the level, alpha' = tau_blend sgn(zeta - alpha), taken
 ///    as alpha[k+1] = alpha[k] + clamp(zeta - alpha[k], -tau_blend T, tau_blend T) so that it

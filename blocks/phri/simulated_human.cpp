@@ -1,7 +1,7 @@
 /// simulated_human: the human partner of the dyad, a model that knows the shared plan, moves
 /// along it on its own minimum-jerk timing, takes up a lead the partner gives the table, and has
 /// a reaction delay, limited force bandwidth, force noise and episodes of disagreement
-/// (DESIGN.md, "The simulated human").
+/// (docs/design.md, "The simulated human").
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 /// wrist_sensor: the robot's wrist force/torque sensor and grasp flange as a stiff
-/// spring-damper between the gripper and the table's grasp point (DESIGN.md, "Coupling").
+/// spring-damper between the gripper and the table's grasp point (docs/design.md, "Coupling").
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The robot's wrist force/torque sensor and grasp flange as a stiff spring-damper between the
-/// gripper and the table's grasp point (DESIGN.md, "Coupling"). Called by the wrist_sensor
+/// gripper and the table's grasp point (docs/design.md, "Coupling"). Called by the wrist_sensor
 /// block and by the hand-written Figure 8 loop of tools/bench.
 
 #include "planar_kinematics.hpp"
