@@ -64,8 +64,8 @@ target_include_directories(tandem_framework PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(tandem_framework PUBLIC cxx_std_20)
 target_link_libraries(tandem_framework
-  PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE nlohmann_json::nlohmann_json muparser::muparser tandem_matio SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json muparser::muparser tandem_matio SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared ${CMAKE_DL_LIBS})
 # Calls inside the library need not go through the PLT: nothing is meant to interpose them.
 target_compile_options(tandem_framework PRIVATE -fno-semantic-interposition)

@@ -25,9 +25,8 @@ std::vector<Box> obstacles() {
   std::vector<Box> boxes;
   for (const auto& parameter : spec.parameters)
     if (parameter.name == "obstacles")
-      for (const auto& row : parameter.value)
-        boxes.push_back(
-            {row[0].as<double>(), row[1].as<double>(), row[2].as<double>(), row[3].as<double>()});
+      for (const auto& row : parameter.value.elements())
+        boxes.push_back({row[0].number(), row[1].number(), row[2].number(), row[3].number()});
   return boxes;
 }
 

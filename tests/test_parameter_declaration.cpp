@@ -6,6 +6,7 @@
 
 #include <stdexcept>
 
+#include "tandem/loader.hpp"
 #include "tandem/registry.hpp"
 
 namespace {
@@ -76,10 +77,10 @@ BlockRegistry& registry() {
 
 std::unique_ptr<Block> build(const std::string& type, const std::string& yaml) {
   std::map<std::string, tandem::SourceLocation> locations;
-  const YAML::Node values = YAML::Load(yaml);
+  const tandem::Value values = tandem::load_value_text(yaml, "test");
   int column = 1;
-  for (auto it = values.begin(); it != values.end(); ++it)
-    locations[it->first.Scalar()] = {"probe.yaml", 4, column++};
+  for (const auto& entry : values.entries())
+    locations[entry.key.text()] = {"probe.yaml", 4, column++};
   return registry().find(type)->build(Parameters("p", values, locations, {"probe.yaml", 3, 3}));
 }
 

@@ -5,7 +5,6 @@
 // Context built by hand.
 
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -21,6 +20,7 @@
 #include "harness.hpp"
 #include "phri/planar_kinematics.hpp"
 #include "phri/table_friction.hpp"
+#include "tandem/loader.hpp"
 #include "tandem/registry.hpp"
 
 namespace {
@@ -61,7 +61,8 @@ class Rig {
   Rig(const std::string& type, const std::string& parameters, double period = 1.0e-3) {
     const auto* entry = tandem::BlockRegistry::instance().find(type);
     if (entry == nullptr) throw std::runtime_error("no block type " + type);
-    block_ = entry->build(tandem::Parameters(type, YAML::Load(parameters), {}, {}));
+    block_ =
+        entry->build(tandem::Parameters(type, tandem::load_value_text(parameters, "test"), {}, {}));
     for (const auto& port : block_->inputs())
       inputs_.emplace_back(static_cast<std::size_t>(port.width), 0.0);
     for (const auto& port : block_->outputs())

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "yaml_json.hpp"
+#include "value_json.hpp"
 
 namespace tandem {
 namespace {
@@ -121,7 +121,7 @@ std::string block_catalog_json(const BlockRegistry& registry) {
       nlohmann::ordered_json parameter = {
           {"name", p.name()}, {"type", parameter_kind_name(p.kind())}, {"required", p.required()}};
       if (p.default_node()) {
-        parameter["default"] = yaml_to_json(*p.default_node());
+        parameter["default"] = value_to_json(*p.default_node());
       } else if (!p.required()) {
         parameter["default"] = p.default_text();
       }

@@ -11,7 +11,7 @@
 
 #include "tandem/block_catalog.hpp"
 #include "tandem/diagram_spec.hpp"
-#include "yaml_json.hpp"
+#include "value_json.hpp"
 
 namespace tandem {
 namespace {
@@ -118,7 +118,7 @@ Json parameter_schema(const ParameterDeclaration& parameter) {
     schema["$ref"] = std::string("#/$defs/") + kind;
   }
   schema["description"] = parameter_summary(parameter);
-  if (parameter.default_node()) schema["default"] = yaml_to_json(*parameter.default_node());
+  if (parameter.default_node()) schema["default"] = value_to_json(*parameter.default_node());
   return schema;
 }
 

@@ -13,7 +13,6 @@
 #include "tandem/phase_clock.hpp"
 #include "tandem/suggest.hpp"
 #include "yaml_document.hpp"
-#include "yaml_location.hpp"
 
 namespace tandem {
 namespace {
@@ -29,6 +28,16 @@ const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
 const std::vector<std::string> kSolverMethods = {
     "cvode-bdf", "arkode-erk", "arkode-esdirk", "ode1", "ode2", "ode3", "ode4", "ode5"};
 
+/// The value of `key` in map `node`, or a null value.
+const Value& at(const Value& node, std::string_view key) {
+  static const Value null;
+  const Value* value = node.find(key);
+  return value ? *value : null;
+}
+
+/// Whether map `node` has `key`.
+bool has(const Value& node, std::string_view key) { return node.find(key) != nullptr; }
+
 bool is_identifier(const std::string& s) {
   if (s.empty()) return false;
   for (char ch : s)
@@ -43,8 +52,14 @@ std::string trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
+/// Where a file is included from: the including file's source and the `file:` value.
+struct Inclusion {
+  std::shared_ptr<const ValueSource> from;
+  int line = 0, column = 0;
+};
+
 DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
-                       PhaseClock* clock = nullptr);
+                       PhaseClock* clock = nullptr, const Inclusion& inclusion = {});
 
 /// Reads a diagram section by section; each reader knows the file name for locations.
 class Reader {
@@ -52,19 +67,19 @@ class Reader {
   Reader(std::string file, std::vector<std::string> chain)
       : file_(std::move(file)), chain_(std::move(chain)) {}
 
-  DiagramSpec read(const YAML::Node& root) {
-    if (!root.IsMap()) fail(root, "a diagram must be a map with a 'blocks:' section");
-    const bool extension = static_cast<bool>(root["extends"]);
+  DiagramSpec read(const Value& root) {
+    if (!root.is_map()) fail(root, "a diagram must be a map with a 'blocks:' section");
+    const bool extension = root.find("extends") != nullptr;
     const auto& allowed = extension ? kExtensionKeys : kTopLevelKeys;
-    for (auto it = root.begin(); it != root.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+    for (const auto& entry : root.entries()) {
+      const std::string& key = entry.key.text();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
       collect([&] {
         if (extension &&
             std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end())
-          fail(it->first, "a diagram that extends another cannot have '" + key +
+          fail(entry.key, "a diagram that extends another cannot have '" + key +
                               "'; it may set only name, duration, solver, parameters and log");
-        fail(it->first, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
+        fail(entry.key, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
       });
     }
     if (extension) {
@@ -76,49 +91,49 @@ class Reader {
     DiagramSpec spec;
     spec.file = file_;
     // Each section is read on its own, so that the mistakes of several are reported together.
-    collect([&] { spec.name = root["name"] ? scalar(root["name"], "name") : "diagram"; });
+    collect([&] { spec.name = has(root, "name") ? scalar(at(root, "name"), "name") : "diagram"; });
     collect([&] {
-      if (!root["rate"]) return;
-      spec.rate = positive(root["rate"], "rate");
+      if (!has(root, "rate")) return;
+      spec.rate = positive(at(root, "rate"), "rate");
       const double step = 1.0 / spec.rate;
-      if (!std::isfinite(step)) fail(root["rate"], "rate must be a positive number of Hz");
+      if (!std::isfinite(step)) fail(at(root, "rate"), "rate must be a positive number of Hz");
     });
     collect([&] {
-      if (!root["duration"]) return;
-      spec.duration = number(root["duration"], "duration");
-      spec.duration_location = location_of(file_, root["duration"]);
-      if (spec.duration < 0) fail(root["duration"], "duration must not be negative");
+      if (!has(root, "duration")) return;
+      spec.duration = number(at(root, "duration"), "duration");
+      spec.duration_location = located(at(root, "duration"));
+      if (spec.duration < 0) fail(at(root, "duration"), "duration must not be negative");
     });
     collect([&] {
-      if (root["solver"]) spec.solver = read_solver(root["solver"]);
+      if (has(root, "solver")) spec.solver = read_solver(at(root, "solver"));
     });
     collect([&] {
-      if (root["parameters"]) spec.parameters = read_parameters(root["parameters"]);
+      if (has(root, "parameters")) spec.parameters = read_parameters(at(root, "parameters"));
     });
     collect([&] {
-      if (!root["blocks"]) fail(root, "the diagram has no 'blocks:' section");
-      spec.blocks = read_blocks(root["blocks"]);
+      if (!has(root, "blocks")) fail(root, "the diagram has no 'blocks:' section");
+      spec.blocks = read_blocks(at(root, "blocks"));
       spec.block_index.reserve(spec.blocks.size());
       for (std::size_t b = 0; b < spec.blocks.size(); ++b)
         spec.block_index.emplace(spec.blocks[b].name, b);
     });
     collect([&] {
-      if (root["wires"]) spec.wires = read_wires(root["wires"]);
+      if (has(root, "wires")) spec.wires = read_wires(at(root, "wires"));
     });
     collect([&] {
-      if (root["log"]) spec.log = read_log(root["log"]);
+      if (has(root, "log")) spec.log = read_log(at(root, "log"));
     });
     collect([&] {
-      if (root["metrics"]) spec.metrics = read_metrics(root["metrics"]);
+      if (has(root, "metrics")) spec.metrics = read_metrics(at(root, "metrics"));
     });
     collect([&] {
-      if (root["plugins"]) spec.plugins = read_plugins(root["plugins"]);
+      if (has(root, "plugins")) spec.plugins = read_plugins(at(root, "plugins"));
     });
     collect([&] {
-      if (root["inputs"]) spec.inputs = read_exposed(root["inputs"], "inputs", true);
+      if (has(root, "inputs")) spec.inputs = read_exposed(at(root, "inputs"), "inputs", true);
     });
     collect([&] {
-      if (root["outputs"]) spec.outputs = read_exposed(root["outputs"], "outputs", false);
+      if (has(root, "outputs")) spec.outputs = read_exposed(at(root, "outputs"), "outputs", false);
     });
     throw_collected();
     return spec;
@@ -126,8 +141,8 @@ class Reader {
 
  private:
   /// A diagram that takes another's blocks and wires and overrides some of its settings.
-  DiagramSpec read_extension(const YAML::Node& root) {
-    const std::string base = scalar(root["extends"], "extends");
+  DiagramSpec read_extension(const Value& root) {
+    const std::string base = scalar(at(root, "extends"), "extends");
     const std::filesystem::path base_path =
         std::filesystem::path(file_).parent_path() / std::filesystem::path(base);
     const std::string base_file = base_path.lexically_normal().string();
@@ -135,27 +150,28 @@ class Reader {
       if (seen == base_file) {
         std::string cycle;
         for (const auto& link : chain_) cycle += link + " -> ";
-        fail(root["extends"], "diagrams extend each other in a cycle: " + cycle + base_file);
+        fail(at(root, "extends"), "diagrams extend each other in a cycle: " + cycle + base_file);
       }
     // The overload that does not throw: a path the system cannot look up (a name longer than
     // NAME_MAX, say) threw std::filesystem::filesystem_error past every handler (fuzzing).
     std::error_code error;
     if (!std::filesystem::exists(base_path, error))
-      fail(root["extends"], "cannot open the extended diagram '" + base_file + "'" +
-                                (error ? ": " + error.message() : ""));
+      fail(at(root, "extends"), "cannot open the extended diagram '" + base_file + "'" +
+                                    (error ? ": " + error.message() : ""));
     DiagramSpec spec = load_chain(base_file, chain_);
-    if (root["name"]) spec.name = scalar(root["name"], "name");
-    if (root["duration"]) {
-      spec.duration = number(root["duration"], "duration");
-      spec.duration_location = location_of(file_, root["duration"]);
-      if (spec.duration < 0) fail(root["duration"], "duration must not be negative");
+    if (has(root, "name")) spec.name = scalar(at(root, "name"), "name");
+    if (has(root, "duration")) {
+      spec.duration = number(at(root, "duration"), "duration");
+      spec.duration_location = located(at(root, "duration"));
+      if (spec.duration < 0) fail(at(root, "duration"), "duration must not be negative");
     }
-    if (root["solver"]) spec.solver = read_solver(root["solver"]);
-    if (root["log"]) spec.log = read_log(root["log"]);
-    if (root["metrics"])
-      for (auto& metric : read_metrics(root["metrics"])) spec.metrics.push_back(std::move(metric));
-    if (root["parameters"]) {
-      for (const auto& parameter : read_parameters(root["parameters"])) {
+    if (has(root, "solver")) spec.solver = read_solver(at(root, "solver"));
+    if (has(root, "log")) spec.log = read_log(at(root, "log"));
+    if (has(root, "metrics"))
+      for (auto& metric : read_metrics(at(root, "metrics")))
+        spec.metrics.push_back(std::move(metric));
+    if (has(root, "parameters")) {
+      for (const auto& parameter : read_parameters(at(root, "parameters"))) {
         auto it = std::find_if(spec.parameters.begin(), spec.parameters.end(),
                                [&](const auto& p) { return p.name == parameter.name; });
         if (it == spec.parameters.end()) {
@@ -178,9 +194,6 @@ class Reader {
       read();
     } catch (const DiagramError& e) {
       errors_.push_back(e);
-    } catch (const YAML::Exception& e) {
-      // e.g. a key that is a list where a name is expected
-      errors_.emplace_back(location_of(file_, e.mark), "unexpected YAML here: " + e.msg);
     }
   }
 
@@ -189,29 +202,37 @@ class Reader {
     if (!errors_.empty()) throw DiagramError(errors_);
   }
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
-    throw DiagramError(location_of(file_, node), message);
+  [[noreturn]] void fail(const Value& node, const std::string& message) const {
+    throw DiagramError(located(node), message);
   }
 
-  std::string scalar(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, "'" + what + "' must be a single value");
-    return node.Scalar();
+  /// Where `node` was written; a value without a place of its own (built in code) is placed
+  /// at the diagram's source.
+  SourceLocation located(const Value& node) const {
+    SourceLocation where = node.location();
+    if (where.file.empty()) where.file = file_;
+    return where;
   }
 
-  double number(const YAML::Node& node, const std::string& what) const {
-    double value = 0.0;
-    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-      fail(node, "'" + what + "' must be a number");
-    return value;
+  std::string scalar(const Value& node, const std::string& what) const {
+    if (!node.is_scalar()) fail(node, "'" + what + "' must be a single value");
+    return node.text();
   }
 
-  double positive(const YAML::Node& node, const std::string& what) const {
+  double number(const Value& node, const std::string& what) const {
+    std::string ignored;
+    const auto value = node.is_bool() ? std::nullopt : scalar_value(node, ignored);
+    if (!value) fail(node, "'" + what + "' must be a number");
+    return *value;
+  }
+
+  double positive(const Value& node, const std::string& what) const {
     const double value = number(node, what);
     if (value <= 0) fail(node, "'" + what + "' must be positive");
     return value;
   }
 
-  int integer(const YAML::Node& node, const std::string& what) const {
+  int integer(const Value& node, const std::string& what) const {
     const double value = number(node, what);
     if (value != std::floor(value)) fail(node, "'" + what + "' must be an integer");
     // A double outside int's range does not convert (undefined behaviour; `order: 444...4` in
@@ -223,120 +244,117 @@ class Reader {
     return static_cast<int>(value);
   }
 
-  SolverSpec read_solver(const YAML::Node& node) const {
-    if (!node.IsMap()) fail(node, "'solver' must be a map such as {method: cvode-bdf}");
+  SolverSpec read_solver(const Value& node) const {
+    if (!node.is_map()) fail(node, "'solver' must be a map such as {method: cvode-bdf}");
     SolverSpec solver;
-    solver.location = location_of(file_, node);
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+    solver.location = located(node);
+    for (const auto& entry : node.entries()) {
+      const std::string& key = entry.key.text();
       if (std::find(kSolverKeys.begin(), kSolverKeys.end(), key) == kSolverKeys.end())
-        fail(it->first, "unknown solver setting '" + key + "'" + did_you_mean(key, kSolverKeys));
+        fail(entry.key, "unknown solver setting '" + key + "'" + did_you_mean(key, kSolverKeys));
     }
-    if (node["method"]) {
-      solver.method = scalar(node["method"], "method");
+    if (has(node, "method")) {
+      solver.method = scalar(at(node, "method"), "method");
       if (std::find(kSolverMethods.begin(), kSolverMethods.end(), solver.method) ==
           kSolverMethods.end())
-        fail(node["method"], "unknown solver method '" + solver.method +
-                                 "', expected one of ode1, ode2, ode3, ode4, ode5, arkode-erk, "
-                                 "arkode-esdirk, cvode-bdf" +
-                                 did_you_mean(solver.method, kSolverMethods));
+        fail(at(node, "method"), "unknown solver method '" + solver.method +
+                                     "', expected one of ode1, ode2, ode3, ode4, ode5, arkode-erk, "
+                                     "arkode-esdirk, cvode-bdf" +
+                                     did_you_mean(solver.method, kSolverMethods));
     }
-    if (node["rtol"]) solver.rtol = positive(node["rtol"], "rtol");
-    if (node["atol"]) solver.atol = positive(node["atol"], "atol");
-    if (node["order"]) {
-      solver.order = integer(node["order"], "order");
+    if (has(node, "rtol")) solver.rtol = positive(at(node, "rtol"), "rtol");
+    if (has(node, "atol")) solver.atol = positive(at(node, "atol"), "atol");
+    if (has(node, "order")) {
+      solver.order = integer(at(node, "order"), "order");
       if (solver.method == "arkode-esdirk") {
         if (solver.order < 2 || solver.order > 5)
-          fail(node["order"], "arkode-esdirk order must be 2, 3, 4 or 5");
+          fail(at(node, "order"), "arkode-esdirk order must be 2, 3, 4 or 5");
       } else if (solver.order < 2 || solver.order > 8 || solver.order == 7) {
-        fail(node["order"], "arkode-erk order must be 2, 3, 4, 5, 6 or 8");
+        fail(at(node, "order"), "arkode-erk order must be 2, 3, 4, 5, 6 or 8");
       }
     }
-    if (node["substeps"]) {
-      solver.substeps = integer(node["substeps"], "substeps");
-      if (solver.substeps < 1) fail(node["substeps"], "'substeps' must be at least 1");
+    if (has(node, "substeps")) {
+      solver.substeps = integer(at(node, "substeps"), "substeps");
+      if (solver.substeps < 1) fail(at(node, "substeps"), "'substeps' must be at least 1");
     }
-    if (node["max_steps"]) {
-      solver.max_steps = integer(node["max_steps"], "max_steps");
-      if (solver.max_steps < 1) fail(node["max_steps"], "'max_steps' must be at least 1");
+    if (has(node, "max_steps")) {
+      solver.max_steps = integer(at(node, "max_steps"), "max_steps");
+      if (solver.max_steps < 1) fail(at(node, "max_steps"), "'max_steps' must be at least 1");
     }
     return solver;
   }
 
-  std::vector<DiagramParameter> read_parameters(const YAML::Node& node) const {
-    if (!node.IsMap()) fail(node, "'parameters' must be a map of names to values");
+  std::vector<DiagramParameter> read_parameters(const Value& node) const {
+    if (!node.is_map()) fail(node, "'parameters' must be a map of names to values");
     std::vector<DiagramParameter> parameters;
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string name = it->first.as<std::string>();
+    for (const auto& entry : node.entries()) {
+      const std::string& name = entry.key.text();
       if (!is_identifier(name))
-        fail(it->first, "parameter name '" + name + "' is not an identifier");
-      parameters.push_back({name, it->second, location_of(file_, it->first)});
+        fail(entry.key, "parameter name '" + name + "' is not an identifier");
+      parameters.push_back({name, entry.value, located(entry.key)});
     }
     return parameters;
   }
 
-  std::vector<BlockSpec> read_blocks(const YAML::Node& node) const {
-    if (!node.IsMap()) fail(node, "'blocks' must be a map of block names to {type: ...}");
+  std::vector<BlockSpec> read_blocks(const Value& node) const {
+    if (!node.is_map()) fail(node, "'blocks' must be a map of block names to {type: ...}");
     std::vector<BlockSpec> blocks;
     blocks.reserve(node.size());
     std::unordered_set<std::string> names;
     names.reserve(node.size());
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      collect([&] { blocks.push_back(read_block(it, names)); });
+    for (const auto& entry : node.entries()) {
+      collect([&] { blocks.push_back(read_block(entry, names)); });
     }
     return blocks;
   }
 
-  BlockSpec read_block(const YAML::const_iterator& it,
-                       std::unordered_set<std::string>& names) const {
+  BlockSpec read_block(const Value::Entry& entry, std::unordered_set<std::string>& names) const {
     {
       BlockSpec block;
-      block.name = it->first.as<std::string>();
-      block.location = location_of(file_, it->first);
+      block.name = entry.key.text();
+      block.location = located(entry.key);
       if (!is_identifier(block.name))
-        fail(it->first, "block name '" + block.name +
+        fail(entry.key, "block name '" + block.name +
                             "' must be an identifier (letters, digits, underscores)");
       if (!names.insert(block.name).second)
-        fail(it->first, "block '" + block.name + "' is defined twice");
-      const YAML::Node body = it->second;
-      const YAML::Node type = body.IsMap() ? body["type"] : YAML::Node();
-      if (!body.IsMap() || !type)
-        fail(body.IsNull() ? it->first : body, "block '" + block.name + "' needs a 'type:'");
+        fail(entry.key, "block '" + block.name + "' is defined twice");
+      const Value& body = entry.value;
+      if (!body.is_map() || !has(body, "type"))
+        fail(body.is_null() ? entry.key : body, "block '" + block.name + "' needs a 'type:'");
+      const Value& type = at(body, "type");
       block.type = scalar(type, "type");
-      block.type_location = location_of(file_, type);
+      block.type_location = located(type);
       block.parameters = body;  // keeps source marks; `type` is skipped by the compiler
       if (block.type == "subsystem") block.subsystem.push_back(read_subsystem(block, body));
       return block;
     }
   }
 
-  std::vector<PluginSpec> read_plugins(const YAML::Node& node) const {
-    if (!node.IsSequence()) fail(node, "'plugins' must be a list of shared-library paths");
+  std::vector<PluginSpec> read_plugins(const Value& node) const {
+    if (!node.is_list()) fail(node, "'plugins' must be a list of shared-library paths");
     std::vector<PluginSpec> plugins;
-    for (const auto& entry : node)
-      plugins.push_back({scalar(entry, "plugin"), location_of(file_, entry)});
+    for (const auto& entry : node.elements())
+      plugins.push_back({scalar(entry, "plugin"), located(entry)});
     return plugins;
   }
 
   /// `inputs:` (name -> "block.port" or a list of them) or `outputs:` (name -> "block.port").
-  std::vector<ExposedPortSpec> read_exposed(const YAML::Node& node, const std::string& section,
+  std::vector<ExposedPortSpec> read_exposed(const Value& node, const std::string& section,
                                             bool many) const {
-    if (!node.IsMap())
+    if (!node.is_map())
       fail(node, "'" + section + "' must be a map of port names to \"block.port\"" +
                      (many ? " (or lists of them)" : ""));
     std::vector<ExposedPortSpec> ports;
-    for (auto it = node.begin(); it != node.end(); ++it) {
+    for (const auto& entry : node.entries()) {
       ExposedPortSpec port;
-      port.name = it->first.as<std::string>();
-      port.location = location_of(file_, it->first);
+      port.name = entry.key.text();
+      port.location = located(entry.key);
       if (!is_identifier(port.name))
-        fail(it->first, "port name '" + port.name + "' is not an identifier");
-      // A copy of the value: the iterator's pair is a temporary, so a range-for over
-      // `it->second` would walk a node that is already gone.
-      const YAML::Node value = it->second;
-      std::vector<YAML::Node> targets;
-      if (value.IsSequence() && many) {
-        for (const auto& target : value) targets.push_back(target);
+        fail(entry.key, "port name '" + port.name + "' is not an identifier");
+      const Value& value = entry.value;
+      std::vector<Value> targets;
+      if (value.is_list() && many) {
+        targets = value.elements();
       } else {
         targets.push_back(value);
       }
@@ -353,10 +371,10 @@ class Reader {
   }
 
   /// The diagram a `type: subsystem` block includes, relative to this file.
-  DiagramSpec read_subsystem(const BlockSpec& block, const YAML::Node& body) const {
-    if (!body["file"])
+  DiagramSpec read_subsystem(const BlockSpec& block, const Value& body) const {
+    if (!has(body, "file"))
       fail(body, "subsystem '" + block.name + "' needs 'file:', the diagram it includes");
-    const std::string file = scalar(body["file"], "file");
+    const std::string file = scalar(at(body, "file"), "file");
     const std::filesystem::path path =
         (std::filesystem::path(file_).parent_path() / std::filesystem::path(file))
             .lexically_normal();
@@ -365,16 +383,19 @@ class Reader {
       if (seen == inner) {
         std::string cycle;
         for (const auto& link : chain_) cycle += link + " -> ";
-        fail(body["file"], "subsystems include each other in a cycle: " + cycle + inner);
+        fail(at(body, "file"), "subsystems include each other in a cycle: " + cycle + inner);
       }
     std::error_code error;  // not the throwing overload: see read_extension()
     if (!std::filesystem::exists(path, error))
-      fail(body["file"], "cannot open the subsystem's diagram '" + inner + "'" +
-                             (error ? ": " + error.message() : ""));
-    return load_chain(inner, chain_);
+      fail(at(body, "file"), "cannot open the subsystem's diagram '" + inner + "'" +
+                                 (error ? ": " + error.message() : ""));
+    const Value& file_value = at(body, "file");
+    return load_chain(
+        inner, chain_, nullptr,
+        {file_value.source(), file_value.location().line, file_value.location().column});
   }
 
-  WireSpec read_wire(const YAML::Node& node) const {
+  WireSpec read_wire(const Value& node) const {
     const std::string text = scalar(node, "wire");
     const auto arrow = text.find("->");
     const std::string usage = "a wire is written \"block.port -> block.port\", got '" + text + "'";
@@ -384,7 +405,7 @@ class Reader {
     const auto from_dot = from.find('.');
     const auto to_dot = to.find('.');
     if (from_dot == std::string::npos || to_dot == std::string::npos) fail(node, usage);
-    const SourceLocation where = location_of(file_, node);
+    const SourceLocation where = located(node);
     WireSpec wire{from.substr(0, from_dot),
                   from.substr(from_dot + 1),
                   to.substr(0, to_dot),
@@ -398,31 +419,31 @@ class Reader {
     return wire;
   }
 
-  std::vector<WireSpec> read_wires(const YAML::Node& node) const {
-    if (!node.IsSequence()) fail(node, "'wires' must be a list of \"block.port -> block.port\"");
+  std::vector<WireSpec> read_wires(const Value& node) const {
+    if (!node.is_list()) fail(node, "'wires' must be a list of \"block.port -> block.port\"");
     std::vector<WireSpec> wires;
     wires.reserve(node.size());
-    for (const auto& entry : node) collect([&] { wires.push_back(read_wire(entry)); });
+    for (const auto& entry : node.elements()) collect([&] { wires.push_back(read_wire(entry)); });
     return wires;
   }
 
  public:
   /// The metrics section on its own (a sweep file's).
-  std::vector<MetricSpec> read_metrics_public(const YAML::Node& node) const {
+  std::vector<MetricSpec> read_metrics_public(const Value& node) const {
     return read_metrics(node);
   }
 
  private:
   /// `metrics:` NAME: {of: block.port[i], kind: KIND, options...}; each entry on its own, so
   /// that every bad one is reported.
-  std::vector<MetricSpec> read_metrics(const YAML::Node& node) const {
-    if (!node.IsMap())
+  std::vector<MetricSpec> read_metrics(const Value& node) const {
+    if (!node.is_map())
       fail(node, "'metrics' must be a map of names to {of: block.port, kind: ...}");
     std::vector<MetricSpec> metrics;
     std::vector<DiagramError> errors;
-    for (auto it = node.begin(); it != node.end(); ++it) {
+    for (const auto& entry : node.entries()) {
       try {
-        metrics.push_back(read_metric(it));
+        metrics.push_back(read_metric(entry));
       } catch (const DiagramError& e) {
         errors.push_back(e);
       }
@@ -431,18 +452,18 @@ class Reader {
     return metrics;
   }
 
-  MetricSpec read_metric(const YAML::const_iterator& it) const {
+  MetricSpec read_metric(const Value::Entry& entry) const {
     MetricSpec metric;
-    metric.name = it->first.as<std::string>();
-    metric.location = location_of(file_, it->first);
+    metric.name = entry.key.text();
+    metric.location = located(entry.key);
     if (!is_identifier(metric.name))
-      fail(it->first, "metric name '" + metric.name + "' is not an identifier");
-    const YAML::Node body = it->second;
-    if (!body.IsMap() || !body["of"])
-      fail(body.IsMap() ? body : it->first,
+      fail(entry.key, "metric name '" + metric.name + "' is not an identifier");
+    const Value& body = entry.value;
+    if (!body.is_map() || !has(body, "of"))
+      fail(body.is_map() ? body : entry.key,
            "metric '" + metric.name + "' needs 'of:', the signal it measures (block.port)");
-    const std::string of = scalar(body["of"], "of");
-    metric.of_location = location_of(file_, body["of"]);
+    const std::string of = scalar(at(body, "of"), "of");
+    metric.of_location = located(at(body, "of"));
     std::string signal = of;
     // `x.y[1]`: element 1 of output y of block x.
     if (const auto open = of.find('['); open != std::string::npos) {
@@ -451,54 +472,54 @@ class Reader {
           of.substr(open + 1, close == std::string::npos ? 0 : close - open - 1);
       if (close != of.size() - 1 || index.empty() ||
           index.find_first_not_of("0123456789") != std::string::npos)
-        fail(body["of"],
+        fail(at(body, "of"),
              "a measured signal is written block.port or block.port[i], got '" + of + "'");
       const auto parsed =
           std::from_chars(index.data(), index.data() + index.size(), metric.element);
       if (parsed.ec != std::errc())
-        fail(body["of"], "element " + index + " of '" + signal.substr(0, open) + "' is too large");
+        fail(at(body, "of"),
+             "element " + index + " of '" + signal.substr(0, open) + "' is too large");
       signal = of.substr(0, open);
     }
     const auto dot = signal.rfind('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == signal.size())
-      fail(body["of"],
+      fail(at(body, "of"),
            "a measured signal is written block.port or block.port[i], got '" + of + "'");
     metric.block = signal.substr(0, dot);
     metric.port = signal.substr(dot + 1);
-    YAML::Node options(YAML::NodeType::Map);
-    for (auto option = body.begin(); option != body.end(); ++option) {
-      const std::string key = option->first.as<std::string>();
+    Value::Map options;
+    for (const auto& option : body.entries()) {
+      const std::string& key = option.key.text();
       if (key == "of") continue;
       if (key == "element" || key == "report_as")
-        fail(option->first, "metric '" + metric.name + "': '" + key +
-                                "' is set by the metrics section itself (write of: block.port[i])");
-      options[option->first] = option->second;  // the key node keeps its location
+        fail(option.key, "metric '" + metric.name + "': '" + key +
+                             "' is set by the metrics section itself (write of: block.port[i])");
+      options.push_back(option);  // the key keeps its location
     }
-    if (!options["kind"]) fail(it->first, "metric '" + metric.name + "' needs 'kind:'");
+    if (!has(body, "kind")) fail(entry.key, "metric '" + metric.name + "' needs 'kind:'");
     metric.options = options;
     return metric;
   }
 
-  LogSpec read_log(const YAML::Node& node) const {
-    if (!node.IsMap()) fail(node, "'log' must be a map {file: out.csv, signals: [block.port]}");
+  LogSpec read_log(const Value& node) const {
+    if (!node.is_map()) fail(node, "'log' must be a map {file: out.csv, signals: [block.port]}");
     LogSpec log;
-    log.location = location_of(file_, node);
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string key = it->first.as<std::string>();
+    log.location = located(node);
+    for (const auto& entry : node.entries()) {
+      const std::string& key = entry.key.text();
       if (key != "file" && key != "signals")
-        fail(it->first,
+        fail(entry.key,
              "unknown log setting '" + key + "'" + did_you_mean(key, {"file", "signals"}));
     }
-    if (node["file"]) log.file = scalar(node["file"], "file");
-    if (node["signals"]) {
-      if (!node["signals"].IsSequence()) fail(node["signals"], "'signals' must be a list");
-      for (const auto& entry : node["signals"]) {
+    if (has(node, "file")) log.file = scalar(at(node, "file"), "file");
+    if (has(node, "signals")) {
+      if (!at(node, "signals").is_list()) fail(at(node, "signals"), "'signals' must be a list");
+      for (const auto& entry : at(node, "signals").elements()) {
         const std::string text = scalar(entry, "signal");
         const auto dot = text.rfind('.');  // blocks in subsystems have dotted names
         if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
           fail(entry, "a logged signal is written block.port, got '" + text + "'");
-        log.signals.push_back(
-            {text.substr(0, dot), text.substr(dot + 1), location_of(file_, entry)});
+        log.signals.push_back({text.substr(0, dot), text.substr(dot + 1), located(entry)});
       }
     }
     return log;
@@ -511,28 +532,30 @@ class Reader {
 
 }  // namespace
 
-std::vector<MetricSpec> read_metrics_section(const YAML::Node& node, const std::string& file) {
+std::vector<MetricSpec> read_metrics_section(const Value& node, const std::string& file) {
   return Reader(file, {}).read_metrics_public(node);
+}
+
+DiagramSpec read_diagram(const Value& root, const std::string& file) {
+  return Reader(file, {file}).read(root);
 }
 
 namespace {
 
 DiagramSpec parse(const std::string& text, const std::string& file_name,
-                  std::vector<std::string> chain, PhaseClock* clock = nullptr) {
-  const YAML::Node root = load_yaml_document(text, file_name, {}, clock);
+                  std::vector<std::string> chain, PhaseClock* clock = nullptr,
+                  const Inclusion& inclusion = {}) {
+  const auto source = std::make_shared<const ValueSource>(
+      ValueSource{file_name, inclusion.from, inclusion.line, inclusion.column});
+  const Value root = load_yaml_document(text, source, {}, clock);
   chain.push_back(file_name);
-  try {
-    DiagramSpec spec = Reader(file_name, std::move(chain)).read(root);
-    lap(clock, "spec: sections read");
-    return spec;
-  } catch (const YAML::Exception& e) {
-    // e.g. a key that is a list where a name is expected
-    throw DiagramError(location_of(file_name, e.mark), "unexpected YAML here: " + e.msg);
-  }
+  DiagramSpec spec = Reader(file_name, std::move(chain)).read(root);
+  lap(clock, "spec: sections read");
+  return spec;
 }
 
 DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
-                       PhaseClock* clock) {
+                       PhaseClock* clock, const Inclusion& inclusion) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
   // Read no further than the size a diagram may have: `extends: /dev/zero` was read until
@@ -548,13 +571,17 @@ DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& 
     throw DiagramError({path, 0, 0}, "the file has more than the " + std::to_string(limit) +
                                          " bytes a diagram or sweep may have");
   lap(clock, "read the file");
-  return parse(text, path, chain, clock);
+  return parse(text, path, chain, clock, inclusion);
 }
 
 }  // namespace
 
 DiagramSpec load_diagram_text(const std::string& text, const std::string& file_name) {
   return parse(text, file_name, {});
+}
+
+Value load_value_text(const std::string& text, const std::string& file_name) {
+  return load_yaml_document(text, file_name);
 }
 
 DiagramSpec load_diagram_file(const std::string& path, PhaseClock* clock) {
@@ -564,7 +591,7 @@ DiagramSpec load_diagram_file(const std::string& path, PhaseClock* clock) {
 namespace {
 
 /// Sets `name` (a diagram parameter, `block.parameter`, or `subsystem.inner...`) to `value`.
-void set_value(DiagramSpec& spec, const std::string& name, const YAML::Node& value,
+void set_value(DiagramSpec& spec, const std::string& name, const Value& value,
                const SourceLocation& where) {
   const auto dot = name.find('.');
   if (dot == std::string::npos) {
@@ -593,7 +620,7 @@ void set_value(DiagramSpec& spec, const std::string& name, const YAML::Node& val
     if (!block.subsystem.empty() && rest.find('.') != std::string::npos)
       return set_value(block.subsystem.front(), rest, value, where);
     if (rest == "type") throw DiagramError(where, "a block's type cannot be overridden");
-    block.parameters[rest] = value;
+    block.parameters.set(Value(rest).at(value.source(), 0, 0), value);
     block.overridden[rest] = where;
     return;
   }
@@ -601,7 +628,45 @@ void set_value(DiagramSpec& spec, const std::string& name, const YAML::Node& val
                                 did_you_mean(block_name, names));
 }
 
+/// `value` and everything in it placed at line 0 of `source`: an override is located at its
+/// `--set`, not inside its text.
+Value placed(const Value& value, const std::shared_ptr<const ValueSource>& source) {
+  if (value.is_list()) {
+    Value::List elements;
+    elements.reserve(value.size());
+    for (const auto& element : value.elements()) elements.push_back(placed(element, source));
+    return Value(std::move(elements)).at(source, 0, 0);
+  }
+  if (value.is_map()) {
+    Value::Map entries;
+    entries.reserve(value.size());
+    for (const auto& entry : value.entries())
+      entries.push_back({placed(entry.key, source), placed(entry.value, source)});
+    return Value(std::move(entries)).at(source, 0, 0);
+  }
+  Value copy = value;
+  return std::move(copy).at(source, 0, 0);
+}
+
 }  // namespace
+
+Value parse_override_value(const std::string& text, const std::string& assignment) {
+  const SourceLocation where{"--set " + assignment, 0, 0};
+  const auto source = std::make_shared<const ValueSource>(ValueSource{where.file, {}, 0, 0});
+  try {
+    return placed(load_yaml_document(text, source), source);
+  } catch (const DiagramError& e) {
+    std::string message = e.message();
+    if (message.rfind("malformed YAML: ", 0) == 0) message = message.substr(16);
+    throw DiagramError(where, "value is not valid YAML: " + message);
+  }
+}
+
+void apply_override(DiagramSpec& spec, const std::string& name, const Value& value) {
+  SourceLocation where = value.location();
+  if (where.file.empty()) where.file = "--set " + name;
+  set_value(spec, name, value, where);
+}
 
 void apply_override(DiagramSpec& spec, const std::string& assignment) {
   const SourceLocation where{"--set " + assignment, 0, 0};
@@ -609,13 +674,7 @@ void apply_override(DiagramSpec& spec, const std::string& assignment) {
   if (equals == std::string::npos || equals == 0)
     throw DiagramError(where, "expected NAME=VALUE or BLOCK.PARAMETER=VALUE");
   const std::string name = trim(assignment.substr(0, equals));
-  YAML::Node value;
-  try {
-    value = YAML::Load(assignment.substr(equals + 1));
-  } catch (const YAML::ParserException& e) {
-    throw DiagramError(where, "value is not valid YAML: " + e.msg);
-  }
-  set_value(spec, name, value, where);
+  set_value(spec, name, parse_override_value(assignment.substr(equals + 1), assignment), where);
 }
 
 }  // namespace tandem

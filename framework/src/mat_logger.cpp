@@ -1,7 +1,6 @@
 #include "tandem/mat_logger.hpp"
 
 #include <matio.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <atomic>
@@ -120,15 +119,6 @@ std::string number_text(double value) {
   return text;
 }
 
-/// `node` with every collection in flow style, so that it prints on one line.
-void make_flow(YAML::Node node) {
-  if (node.IsSequence() || node.IsMap()) node.SetStyle(YAML::EmitterStyle::Flow);
-  if (node.IsSequence())
-    for (auto element : node) make_flow(element);
-  if (node.IsMap())
-    for (auto entry : node) make_flow(entry.second);
-}
-
 std::once_flag g_version5_note;
 
 }  // namespace
@@ -185,14 +175,10 @@ std::string parameters_description(const std::vector<DiagramParameter>& paramete
   std::string text;
   for (const auto& parameter : parameters) {
     std::string value;
-    if (parameter.value.IsScalar()) {
-      value = parameter.value.Scalar();
-    } else if (parameter.value.IsDefined() && !parameter.value.IsNull()) {
-      YAML::Node copy = YAML::Clone(parameter.value);
-      make_flow(copy);
-      YAML::Emitter out;
-      out << copy;
-      value = out.c_str();
+    if (parameter.value.is_scalar()) {
+      value = parameter.value.text();
+    } else if (!parameter.value.is_null()) {
+      value = parameter.value.flow_text();
     }
     text += (text.empty() ? "" : ";") + parameter.name + "=" + value;
   }

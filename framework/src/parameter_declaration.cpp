@@ -4,37 +4,26 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tandem/parameter_expression.hpp"
-
 namespace tandem {
 namespace {
 
-const char* node_kind(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Sequence:
+const char* node_kind(const Value& node) {
+  switch (node.kind()) {
+    case Value::Kind::kList:
       return "a list";
-    case YAML::NodeType::Map:
+    case Value::Kind::kMap:
       return "a map";
-    case YAML::NodeType::Null:
+    case Value::Kind::kNull:
       return "empty";
     default:
       return "a scalar";
   }
 }
 
-YAML::Node number_list(const std::vector<double>& values) {
-  YAML::Node node(YAML::NodeType::Sequence);
-  for (double value : values) node.push_back(value);
-  return node;
-}
-
-std::string yaml_text(const YAML::Node& node) {
-  if (node.IsScalar()) {
-    const auto number = yaml_number(node);
-    return number ? format_number(*number) : node.Scalar();
-  }
+std::string value_text(const Value& node) {
+  if (node.is_scalar()) return node.is_number() ? format_number(node.number()) : node.text();
   std::string text = "[";
-  for (std::size_t i = 0; i < node.size(); ++i) text += (i ? ", " : "") + yaml_text(node[i]);
+  for (std::size_t i = 0; i < node.size(); ++i) text += (i ? ", " : "") + value_text(node[i]);
   return text + "]";
 }
 
@@ -58,43 +47,18 @@ const char* parameter_kind_name(ParameterKind kind) {
   return "?";
 }
 
-std::optional<double> yaml_number(const YAML::Node& value) {
-  if (!value.IsScalar() || value.Scalar().empty()) return std::nullopt;
-  double number = 0.0;
-  if (!YAML::convert<double>::decode(value, number) || !std::isfinite(number)) return std::nullopt;
-  return number;
-}
-
-std::optional<double> scalar_value(const YAML::Node& value, std::string& error) {
-  if (!value.IsScalar() || value.Scalar().empty()) return std::nullopt;
-  double number = 0.0;
-  // A plain decimal number is read by from_chars (correctly rounded, as the stream yaml-cpp
-  // uses is): the same double, without a stringstream per value. Anything else (a sign '+',
-  // spaces, .inf, a formula) goes the way it always went.
-  const std::string& written = value.Scalar();
-  if (written.find_first_not_of("0123456789.eE-") == std::string::npos) {
-    const auto end = written.data() + written.size();
-    const auto parsed = std::from_chars(written.data(), end, number);
-    if (parsed.ec == std::errc() && parsed.ptr == end && std::isfinite(number)) return number;
-  }
-  if (YAML::convert<double>::decode(value, number)) {
-    if (std::isfinite(number)) return number;
-    error = "expected a finite number, got '" + value.Scalar() + "'";
-    return std::nullopt;
-  }
-  const std::string& text = value.Scalar();
-  // A bare word is a string where a number belongs, not a formula with an unknown name.
-  const bool word =
-      text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ_") ==
-      std::string::npos;
-  if (word && text != "pi" && text != "e") return std::nullopt;
-  return evaluate_parameter_expression(text, error);
-}
-
-std::string format_number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+std::optional<bool> boolean_value(const Value& value) {
+  if (value.is_bool()) return value.boolean();
+  if (!value.is_string()) return std::nullopt;
+  static const char* const kTrue[] = {"y",    "Y",    "yes", "Yes", "YES", "true",
+                                      "True", "TRUE", "on",  "On",  "ON"};
+  static const char* const kFalse[] = {"n",     "N",     "no",  "No",  "NO", "false",
+                                       "False", "FALSE", "off", "Off", "OFF"};
+  for (const char* word : kTrue)
+    if (value.text() == word) return true;
+  for (const char* word : kFalse)
+    if (value.text() == word) return false;
+  return std::nullopt;
 }
 
 ParameterDeclaration::ParameterDeclaration(std::string name, ParameterKind kind)
@@ -117,7 +81,7 @@ ParameterDeclaration& ParameterDeclaration::default_value(double value) {
                            parameter_kind_name(kind_));
   if (kind_ == ParameterKind::kInteger && value != std::floor(value))
     throw std::logic_error("parameter '" + name_ + "': integer default " + format_number(value));
-  default_ = YAML::Node(value);
+  default_ = Value(value);
   return *this;
 }
 
@@ -129,7 +93,7 @@ ParameterDeclaration& ParameterDeclaration::default_value(bool value) {
   if (kind_ != ParameterKind::kBoolean)
     throw std::logic_error("parameter '" + name_ + "': a boolean default for a " +
                            parameter_kind_name(kind_));
-  default_ = YAML::Node(value);
+  default_ = Value(value);
   return *this;
 }
 
@@ -141,7 +105,7 @@ ParameterDeclaration& ParameterDeclaration::default_value(const std::string& val
   if (kind_ != ParameterKind::kString)
     throw std::logic_error("parameter '" + name_ + "': a string default for a " +
                            parameter_kind_name(kind_));
-  default_ = YAML::Node(value);
+  default_ = Value(value);
   return *this;
 }
 
@@ -149,7 +113,7 @@ ParameterDeclaration& ParameterDeclaration::default_value(const std::vector<doub
   if (kind_ != ParameterKind::kVector && kind_ != ParameterKind::kMatrix)
     throw std::logic_error("parameter '" + name_ + "': a list default for a " +
                            parameter_kind_name(kind_));
-  default_ = number_list(value);
+  default_ = Value(value);
   return *this;
 }
 
@@ -158,9 +122,9 @@ ParameterDeclaration& ParameterDeclaration::default_value(
   if (kind_ != ParameterKind::kMatrix)
     throw std::logic_error("parameter '" + name_ + "': a matrix default for a " +
                            parameter_kind_name(kind_));
-  YAML::Node rows(YAML::NodeType::Sequence);
-  for (const auto& row : value) rows.push_back(number_list(row));
-  default_ = rows;
+  Value::List rows;
+  for (const auto& row : value) rows.emplace_back(row);
+  default_ = Value(std::move(rows));
   return *this;
 }
 
@@ -213,7 +177,7 @@ ParameterDeclaration& ParameterDeclaration::min_size(int size) {
 }
 
 std::string ParameterDeclaration::default_text() const {
-  if (default_) return yaml_text(*default_);
+  if (default_) return value_text(*default_);
   return optional_meaning_;
 }
 
@@ -250,20 +214,20 @@ std::string ParameterDeclaration::check_number(double value) const {
          format_number(value);
 }
 
-std::string ParameterDeclaration::check(const YAML::Node& value) const {
-  auto scalar_number = [&](const YAML::Node& node, const std::string& what) -> std::string {
-    if (!node.IsScalar()) return "expected " + what + ", got " + node_kind(node);
+std::string ParameterDeclaration::check(const Value& value) const {
+  auto scalar_number = [&](const Value& node, const std::string& what) -> std::string {
+    if (!node.is_scalar()) return "expected " + what + ", got " + node_kind(node);
     std::string error;
     const auto value = scalar_value(node, error);
-    if (!value) return error.empty() ? "expected " + what + ", got '" + node.Scalar() + "'" : error;
+    if (!value) return error.empty() ? "expected " + what + ", got '" + node.text() + "'" : error;
     const double number = *value;
     if (kind_ == ParameterKind::kInteger && number != std::floor(number))
-      return "expected an integer, got " + node.Scalar();
+      return "expected an integer, got " + node.text();
     return check_number(number);
   };
-  auto elements = [&](const YAML::Node& list, const std::string& where) -> std::string {
+  auto elements = [&](const Value& list, const std::string& where) -> std::string {
     for (std::size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].IsScalar())
+      if (!list[i].is_scalar())
         return where + "element " + std::to_string(i) + " is not a number (a matrix was given?)";
       std::string error = scalar_number(list[i], "a number");
       if (!error.empty()) return where + "element " + std::to_string(i) + ": " + error;
@@ -287,35 +251,33 @@ std::string ParameterDeclaration::check(const YAML::Node& value) const {
     case ParameterKind::kInteger:
       return scalar_number(value, "an integer");
     case ParameterKind::kBoolean: {
-      bool flag = false;
-      if (!value.IsScalar() || !YAML::convert<bool>::decode(value, flag))
-        return "expected true or false";
+      if (!boolean_value(value)) return "expected true or false";
       return "";
     }
     case ParameterKind::kString: {
-      if (!value.IsScalar()) return std::string("expected a string, got ") + node_kind(value);
+      if (!value.is_scalar()) return std::string("expected a string, got ") + node_kind(value);
       if (choices_.empty()) return "";
       for (const auto& choice : choices_)
-        if (value.Scalar() == choice) return "";
-      return "must be " + constraint_text() + ", got '" + value.Scalar() + "'";
+        if (value.text() == choice) return "";
+      return "must be " + constraint_text() + ", got '" + value.text() + "'";
     }
     case ParameterKind::kVector: {
-      if (value.IsScalar()) {
+      if (value.is_scalar()) {
         std::string error = scalar_number(value, "a number");
         return error.empty() ? count_check(1) : error;
       }
-      if (!value.IsSequence())
+      if (!value.is_list())
         return std::string("expected a number or a list of numbers, got ") + node_kind(value);
       std::string error = elements(value, "");
       return error.empty() ? count_check(value.size()) : error;
     }
     case ParameterKind::kMatrix: {
-      if (value.IsScalar()) return scalar_number(value, "a number");
-      if (!value.IsSequence() || value.size() == 0) return "expected a number or a list of rows";
-      if (value[0].IsScalar()) return elements(value, "");
-      const std::size_t cols = value[0].IsSequence() ? value[0].size() : 0;
+      if (value.is_scalar()) return scalar_number(value, "a number");
+      if (!value.is_list() || value.size() == 0) return "expected a number or a list of rows";
+      if (value[0].is_scalar()) return elements(value, "");
+      const std::size_t cols = value[0].is_list() ? value[0].size() : 0;
       for (std::size_t r = 0; r < value.size(); ++r) {
-        if (!value[r].IsSequence() || value[r].size() != cols)
+        if (!value[r].is_list() || value[r].size() != cols)
           return "row " + std::to_string(r) + " does not have " + std::to_string(cols) +
                  " elements like row 0";
         std::string error = elements(value[r], "row " + std::to_string(r) + ", ");

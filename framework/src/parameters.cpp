@@ -12,12 +12,10 @@ namespace tandem {
 
 namespace {
 
-Parameters::Values pairs_of(const YAML::Node& map) {
+Parameters::Values pairs_of(const Value& map) {
   Parameters::Values values;
-  if (!map.IsMap()) return values;
   values.reserve(map.size());
-  for (auto it = map.begin(); it != map.end(); ++it)
-    values.emplace_back(it->first.IsScalar() ? it->first.Scalar() : std::string(), it->second);
+  for (const auto& entry : map.entries()) values.emplace_back(entry.key.text(), entry.value);
   return values;
 }
 
@@ -25,7 +23,7 @@ Parameters::Values pairs_of(const YAML::Node& map) {
 
 Parameters::Parameters() : given_(std::make_shared<Given>()) {}
 
-Parameters::Parameters(std::string block_name, YAML::Node values,
+Parameters::Parameters(std::string block_name, const Value& values,
                        std::map<std::string, SourceLocation> locations,
                        SourceLocation block_location)
     : Parameters(std::move(block_name), pairs_of(values), std::move(locations),
@@ -37,7 +35,7 @@ Parameters::Parameters(std::string block_name, Values values,
     : given_(std::make_shared<Given>(Given{std::move(block_name), std::move(values),
                                            std::move(locations), std::move(block_location)})) {}
 
-const YAML::Node* Parameters::find(const std::string& name) const {
+const Value* Parameters::find(const std::string& name) const {
   for (const auto& [key, value] : given_->values)
     if (key == name) return &value;
   return nullptr;
@@ -56,7 +54,7 @@ std::vector<DiagramError> Parameters::errors_against(
                                              did_you_mean(key, declaration.parameter_names()));
       continue;
     }
-    if (value.IsNull()) continue;
+    if (value.is_null()) continue;
     const std::string error = declared->check(value);
     if (!error.empty())
       errors.emplace_back(location(key),
@@ -81,8 +79,8 @@ Parameters Parameters::declared_by(const BlockDeclaration& declaration) const {
 }
 
 bool Parameters::has(const std::string& name) const {
-  const YAML::Node* value = find(name);
-  return value != nullptr && value->IsDefined() && !value->IsNull();
+  const Value* value = find(name);
+  return value != nullptr && !value->is_null();
 }
 
 bool Parameters::absent_optional(const std::string& name) const {
@@ -102,7 +100,7 @@ void Parameters::fail(const std::string& name, const std::string& message) const
                      "block '" + given_->block_name + "', parameter '" + name + "': " + message);
 }
 
-YAML::Node Parameters::value(const std::string& name, ParameterKind wanted) const {
+const Value& Parameters::value(const std::string& name, ParameterKind wanted) const {
   if (declaration_ == nullptr)
     throw std::logic_error("block '" + given_->block_name + "' reads parameter '" + name +
                            "' from parameters not checked against its type's declaration");
@@ -130,7 +128,7 @@ YAML::Node Parameters::value(const std::string& name, ParameterKind wanted) cons
                          "' without a default although it is absent (check has() first)");
 }
 
-double Parameters::to_number(const std::string& name, const YAML::Node& node) const {
+double Parameters::to_number(const std::string& name, const Value& node) const {
   std::string error;
   const auto number = scalar_value(node, error);
   if (!number) fail(name, error.empty() ? "expected a number" : error);
@@ -149,16 +147,18 @@ int Parameters::integer(const std::string& name) const {
 }
 
 bool Parameters::boolean(const std::string& name) const {
-  return value(name, ParameterKind::kBoolean).as<bool>();
+  const auto flag = boolean_value(value(name, ParameterKind::kBoolean));
+  if (!flag) fail(name, "expected true or false");
+  return *flag;
 }
 
 std::string Parameters::string(const std::string& name) const {
-  return value(name, ParameterKind::kString).Scalar();
+  return value(name, ParameterKind::kString).text();
 }
 
 Eigen::VectorXd Parameters::vector(const std::string& name) const {
-  const YAML::Node node = value(name, ParameterKind::kVector);
-  if (node.IsScalar()) return Eigen::VectorXd::Constant(1, to_number(name, node));
+  const Value& node = value(name, ParameterKind::kVector);
+  if (node.is_scalar()) return Eigen::VectorXd::Constant(1, to_number(name, node));
   Eigen::VectorXd v(static_cast<Eigen::Index>(node.size()));
   for (std::size_t i = 0; i < node.size(); ++i)
     v(static_cast<Eigen::Index>(i)) = to_number(name, node[i]);
@@ -166,9 +166,9 @@ Eigen::VectorXd Parameters::vector(const std::string& name) const {
 }
 
 Eigen::MatrixXd Parameters::matrix(const std::string& name) const {
-  const YAML::Node node = value(name, ParameterKind::kMatrix);
-  if (node.IsScalar()) return Eigen::MatrixXd::Constant(1, 1, to_number(name, node));
-  if (node[0].IsScalar()) {
+  const Value& node = value(name, ParameterKind::kMatrix);
+  if (node.is_scalar()) return Eigen::MatrixXd::Constant(1, 1, to_number(name, node));
+  if (node[0].is_scalar()) {
     Eigen::MatrixXd row(1, static_cast<Eigen::Index>(node.size()));
     for (std::size_t i = 0; i < node.size(); ++i)
       row(0, static_cast<Eigen::Index>(i)) = to_number(name, node[i]);

@@ -26,7 +26,6 @@
 #include "tandem/loader.hpp"
 #include "tandem/simulator.hpp"
 #include "tandem/sweep.hpp"
-#include "yaml_document.hpp"
 
 namespace tandem {
 namespace {
@@ -90,18 +89,8 @@ std::vector<Assignment> assignments_of(const SweepSpec& sweep, const SweepRun& r
 /// The sweep file's settings on top of the diagram's: its solver keys and its `metrics:`
 /// (a name the diagram has already is an error at the sweep file's entry).
 void apply_sweep_settings(DiagramSpec& spec, const SweepSpec& sweep) {
-  // The sweep's metrics read afresh from its file: YAML nodes must not be shared between the
-  // threads of a sweep (yaml-cpp's node memory is not thread-safe), and a fresh read keeps
-  // their places in the file for messages.
-  std::vector<MetricSpec> metrics;
-  if (!sweep.metrics.empty()) {
-    std::ifstream in(sweep.file);
-    std::stringstream text;
-    text << in.rdbuf();
-    metrics =
-        read_metrics_section(load_yaml_document(text.str(), sweep.file)["metrics"], sweep.file);
-  }
-  for (const auto& metric : metrics) {
+  // Values are immutable and shared: the threads of a sweep may all refer to these.
+  for (const auto& metric : sweep.metrics) {
     for (const auto& existing : spec.metrics)
       if (existing.name == metric.name)
         throw DiagramError(metric.location, "the diagram has a metric '" + metric.name +
@@ -116,18 +105,6 @@ void apply_sweep_settings(DiagramSpec& spec, const SweepSpec& sweep) {
     if (key == "order") spec.solver.order = sweep.solver.order;
     if (key == "substeps") spec.solver.substeps = sweep.solver.substeps;
     if (key == "max_steps") spec.solver.max_steps = sweep.solver.max_steps;
-  }
-}
-
-/// Gives `spec` YAML nodes of its own. A copied DiagramSpec shares its nodes with the original,
-/// and apply_override() assigns to them, which yaml-cpp carries through to every handle of the
-/// node. (Clone() drops the nodes' marks: compiler messages stay the same, but a location the
-/// compiler takes from a node of the copy points at line 1.)
-void unshare(DiagramSpec& spec) {
-  for (auto& parameter : spec.parameters) parameter.value.reset(YAML::Clone(parameter.value));
-  for (auto& block : spec.blocks) {
-    block.parameters.reset(YAML::Clone(block.parameters));
-    for (auto& inner : block.subsystem) unshare(inner);
   }
 }
 
@@ -165,7 +142,6 @@ std::vector<LocatedMessage> check_run(const DiagramSpec& base, const SweepSpec& 
   // override that apply_override() refuses is an error and is left out from then on.
   auto build = [&](std::size_t count) {
     DiagramSpec spec = base;
-    unshare(spec);
     apply_sweep_settings(spec, sweep);
     for (std::size_t i = 0; i < count; ++i) {
       if (!active[i]) continue;

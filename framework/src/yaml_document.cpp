@@ -3,8 +3,9 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
-#include <exception>
-#include <future>
+#include <charconv>
+#include <cstdlib>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -100,11 +101,56 @@ std::size_t too_deep_flow(const std::string& text, int max_depth) {
   return std::string::npos;
 }
 
-/// Walks the parser's events once: nesting depth, expanded size, duplicate keys.
-class DocumentChecker : public YAML::EventHandler {
+/// A plain scalar's kind and number, as YAML's core schema (and yaml-cpp) read it.
+Value plain_scalar(const std::string& text) {
+  static const char* const kTrue[] = {"y",    "Y",    "yes", "Yes", "YES", "true",
+                                      "True", "TRUE", "on",  "On",  "ON"};
+  static const char* const kFalse[] = {"n",     "N",     "no",  "No",  "NO", "false",
+                                       "False", "FALSE", "off", "Off", "OFF"};
+  if (text.empty()) return Value::scalar(Value::Kind::kNull, text);
+  // A decimal number: read by from_chars (correctly rounded, as the stream yaml-cpp uses is).
+  std::string_view digits(text);
+  if (digits.front() == '+') digits.remove_prefix(1);
+  if (!digits.empty() && digits.find_first_not_of("0123456789.eE+-") == std::string_view::npos &&
+      digits.find_first_of("0123456789") != std::string_view::npos) {
+    double number = 0.0;
+    const auto end = digits.data() + digits.size();
+    const auto parsed = std::from_chars(digits.data(), end, number);
+    if (parsed.ptr == end &&
+        (parsed.ec == std::errc() || parsed.ec == std::errc::result_out_of_range)) {
+      if (parsed.ec == std::errc::result_out_of_range)
+        number = std::strtod(std::string(digits).c_str(), nullptr);  // inf or a denormal
+      return Value::scalar(Value::Kind::kNumber, text, false, number);
+    }
+  }
+  for (const char* word : {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"})
+    if (text == word)
+      return Value::scalar(Value::Kind::kNumber, text, false,
+                           std::numeric_limits<double>::infinity());
+  for (const char* word : {"-.inf", "-.Inf", "-.INF"})
+    if (text == word)
+      return Value::scalar(Value::Kind::kNumber, text, false,
+                           -std::numeric_limits<double>::infinity());
+  for (const char* word : {".nan", ".NaN", ".NAN"})
+    if (text == word)
+      return Value::scalar(Value::Kind::kNumber, text, false,
+                           std::numeric_limits<double>::quiet_NaN());
+  for (const char* word : kTrue)
+    if (text == word) return Value::scalar(Value::Kind::kBool, text, false, 1.0);
+  for (const char* word : kFalse)
+    if (text == word) return Value::scalar(Value::Kind::kBool, text, false, 0.0);
+  return Value::scalar(Value::Kind::kString, text);
+}
+
+/// Walks the parser's events once: checks the nesting depth, the expanded size and duplicate
+/// keys, and builds the first document's value tree.
+class DocumentReader : public YAML::EventHandler {
  public:
-  DocumentChecker(std::string file, const YamlLimits& limits)
-      : file_(std::move(file)), limits_(limits) {}
+  DocumentReader(std::shared_ptr<const ValueSource> source, const YamlLimits& limits)
+      : source_(std::move(source)), file_(source_->name), limits_(limits) {}
+
+  /// The first document's root (null for an empty text).
+  Value take_root() { return std::move(root_); }
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     // yaml-cpp 0.7 does not consume a ',' outside a flow collection (`, a`, or `[a],` after a
@@ -117,15 +163,19 @@ class DocumentChecker : public YAML::EventHandler {
   }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    leaf(mark, anchor, "~", 1);
+    leaf(mark, anchor, "~", 1, Value::scalar(Value::Kind::kNull, ""));
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const auto it = sizes_.find(anchor);
-    leaf(mark, 0, "*alias", it == sizes_.end() ? 1 : it->second);
+    const auto anchored = anchored_.find(anchor);
+    leaf(mark, 0, "*alias", it == sizes_.end() ? 1 : it->second,
+         anchored == anchored_.end() ? Value() : anchored->second, false);
   }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                 const std::string& value) override {
-    leaf(mark, anchor, value, 1);
+    // Tag "!" is a quoted (or explicitly non-specific) scalar: always a string.
+    leaf(mark, anchor, value, 1,
+         tag == "!" ? Value::scalar(Value::Kind::kString, value, true) : plain_scalar(value));
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
@@ -143,6 +193,7 @@ class DocumentChecker : public YAML::EventHandler {
     bool map = false;
     bool expect_key = true;
     YAML::anchor_t anchor = 0;
+    YAML::Mark mark;
     std::size_t size = 1;  ///< nodes below and including this one, aliases expanded
     /// The keys seen so far and where: searched in turn while few (most maps of a diagram
     /// have one to four keys), through an index once there are many (`blocks:`).
@@ -150,6 +201,9 @@ class DocumentChecker : public YAML::EventHandler {
     std::unordered_map<std::string, std::size_t> key_index;
     std::string last_key;  ///< the key whose value comes next (maps)
     std::string name;      ///< the key this collection is the value of
+    Value::List elements;  ///< a list's elements so far
+    Value::Map entries;    ///< a map's entries so far
+    Value key;             ///< a map's key whose value comes next
 
     /// Where key `text` was first seen in this map, or nullptr.
     const YAML::Mark* seen(const std::string& text) const {
@@ -184,13 +238,35 @@ class DocumentChecker : public YAML::EventHandler {
     if (!stack_.empty()) stack_.back().size += size;
   }
 
+  /// `value` is complete: the root, a list's element, or a map's key or value.
+  void place(Value value) {
+    if (documents_ > 1) return;  // only the first document is read
+    if (stack_.empty()) {
+      root_ = std::move(value);
+      return;
+    }
+    Frame& frame = stack_.back();
+    if (!frame.map) {
+      frame.elements.push_back(std::move(value));
+    } else if (frame.expect_key) {
+      frame.key = std::move(value);
+    } else {
+      frame.entries.push_back({std::move(frame.key), std::move(value)});
+      frame.key = Value();
+    }
+  }
+
   /// A node in the current collection is complete: in a map, a key or a value.
   void completed() {
     if (!stack_.empty() && stack_.back().map) stack_.back().expect_key = !stack_.back().expect_key;
   }
 
+  Value located(Value value, const YAML::Mark& mark) const {
+    return std::move(value).at(source_, mark.line + 1, mark.column + 1);
+  }
+
   void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string& text,
-            std::size_t size) {
+            std::size_t size, Value value, bool relocate = true) {
     if (!stack_.empty() && stack_.back().map && stack_.back().expect_key) {
       Frame& frame = stack_.back();
       const YAML::Mark* seen = frame.seen(text);
@@ -205,9 +281,17 @@ class DocumentChecker : public YAML::EventHandler {
         fail(mark, "duplicate key '" + text + "'" + first);
       }
       frame.last_key = text;
+      // A key must be a name: a list or map as a key has no text to look it up by.
+      if (!relocate && !value.is_scalar() && !value.is_null())
+        fail(mark, "a key must be a name, not an alias of a list or map");
     }
-    if (anchor != 0) sizes_[anchor] = size;
+    if (relocate) value = located(std::move(value), mark);
+    if (anchor != 0) {
+      sizes_[anchor] = size;
+      anchored_[anchor] = value;
+    }
     add(mark, size);
+    place(std::move(value));
     completed();
   }
 
@@ -215,69 +299,48 @@ class DocumentChecker : public YAML::EventHandler {
     if (static_cast<int>(stack_.size()) >= limits_.max_depth)
       fail(mark,
            "maps and lists nest more than " + std::to_string(limits_.max_depth) + " levels deep");
+    if (!stack_.empty() && stack_.back().map && stack_.back().expect_key)
+      fail(mark, "a key must be a name, not a list or map");
     Frame frame;
     frame.map = map;
     frame.anchor = anchor;
+    frame.mark = mark;
     if (!stack_.empty() && stack_.back().map) frame.name = stack_.back().last_key;
     stack_.push_back(std::move(frame));
     total_ += 1;
   }
 
   void close() {
-    const Frame done = std::move(stack_.back());
+    Frame done = std::move(stack_.back());
     stack_.pop_back();
-    if (done.anchor != 0) sizes_[done.anchor] = done.size;
+    Value value = done.map ? Value(std::move(done.entries)) : Value(std::move(done.elements));
+    value = located(std::move(value), done.mark);
+    if (done.anchor != 0) {
+      sizes_[done.anchor] = done.size;
+      anchored_[done.anchor] = value;
+    }
     if (!stack_.empty()) stack_.back().size += done.size;
+    place(std::move(value));
     completed();
   }
 
+  std::shared_ptr<const ValueSource> source_;
   std::string file_;
   YamlLimits limits_;
   std::vector<Frame> stack_;
   std::map<YAML::anchor_t, std::size_t> sizes_;
+  std::map<YAML::anchor_t, Value> anchored_;
   std::size_t total_ = 0;
   int documents_ = 0;   ///< documents started
   int last_start_ = 0;  ///< where the last one started (byte offset)
+  Value root_;
 };
-
-/// An upper bound on the nodes of `text`, its aliases not expanded: every node but the first
-/// begins after a separator, an opening bracket, a key indicator, a block entry ("- ") or a
-/// line break; one character starts at most two nodes (a collection and its first entry, as
-/// in `[a` or `- a: b`, or an implicit map in a flow sequence and its key, `[a: b, c: d]`),
-/// and a key's value (after ':') or a line's first key (after the line break) one.
-std::size_t node_bound(const std::string& text) {
-  std::size_t bound = 2;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (ch == '[' || ch == '{' || ch == ',' || ch == '?') {
-      bound += 2;
-    } else if (ch == '-') {
-      const char next = i + 1 < text.size() ? text[i + 1] : '\n';
-      if (next == ' ' || next == '\t' || next == '\n' || next == '\r' || next == '-') bound += 2;
-    } else if (ch == ':' || ch == '\n') {
-      bound += 1;
-    }
-  }
-  return bound;
-}
-
-/// The event pass: every document of `text` through DocumentChecker.
-void check_events(const std::string& text, const std::string& file, const YamlLimits& limits) {
-  std::istringstream in(text);
-  YAML::Parser parser(in);
-  DocumentChecker checker(file, limits);
-  while (parser.HandleNextDocument(checker)) {
-  }
-}
-
-/// Documents from this size on are checked and parsed at once, on two threads: each pass is a
-/// full scan by yaml-cpp, and for a small document a thread costs more than it saves.
-constexpr std::size_t kConcurrentFrom = 256u << 10;
 
 }  // namespace
 
-YAML::Node load_yaml_document(const std::string& text, const std::string& file,
-                              const YamlLimits& limits, PhaseClock* clock) {
+Value load_yaml_document(const std::string& text, std::shared_ptr<const ValueSource> source,
+                         const YamlLimits& limits, PhaseClock* clock) {
+  const std::string file = source->name;
   if (text.size() > limits.max_bytes)
     throw DiagramError({file, 0, 0},
                        "the file has " + std::to_string(text.size()) + " bytes, more than the " +
@@ -295,33 +358,23 @@ YAML::Node load_yaml_document(const std::string& text, const std::string& file,
         "maps and lists nest more than " + std::to_string(limits.max_depth) + " levels deep");
   lap(clock, "yaml: size, UTF-8, flow depth");
   try {
-    // yaml-cpp builds its nodes only after the event pass has accepted the text, unless the
-    // text is large and has so few nodes, even counted generously, that building them costs
-    // at most twice what an accepted document may: then both run at once (yaml-cpp's parse
-    // does not expand aliases, and its own depth guard bounds its nesting). The outcome is
-    // the sequential one: the event pass's error first, then the parser's.
-    if (text.size() >= kConcurrentFrom && node_bound(text) <= 2 * limits.max_expanded_nodes) {
-      auto checked = std::async(std::launch::async, [&] { check_events(text, file, limits); });
-      YAML::Node root;
-      std::exception_ptr parse_error;
-      try {
-        root = YAML::Load(text);
-      } catch (...) {
-        parse_error = std::current_exception();
-      }
-      checked.get();  // rethrows the event pass's error
-      lap(clock, "yaml: event pass and node tree, at once");
-      if (parse_error) std::rethrow_exception(parse_error);
-      return root;
+    // One scan: the parser's events are checked and built into the value tree at once.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentReader reader(std::move(source), limits);
+    while (parser.HandleNextDocument(reader)) {
     }
-    check_events(text, file, limits);
-    lap(clock, "yaml: event pass (checks)");
-    YAML::Node root = YAML::Load(text);
-    lap(clock, "yaml: node tree (YAML::Load)");
-    return root;
+    lap(clock, "yaml: one scan (checks and value tree)");
+    return reader.take_root();
   } catch (const YAML::ParserException& e) {
     throw DiagramError(location_of(file, e.mark), "malformed YAML: " + e.msg);
   }
+}
+
+Value load_yaml_document(const std::string& text, const std::string& file, const YamlLimits& limits,
+                         PhaseClock* clock) {
+  return load_yaml_document(text, std::make_shared<const ValueSource>(ValueSource{file, {}, 0, 0}),
+                            limits, clock);
 }
 
 }  // namespace tandem

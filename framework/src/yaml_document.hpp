@@ -1,14 +1,15 @@
 #pragma once
-/// A YAML document read defensively (internal to the framework): the text is checked before
-/// yaml-cpp builds its nodes, so that hostile input is refused with a located message instead
-/// of a hang, an exhausted memory or a silently resolved ambiguity.
-
-#include <yaml-cpp/yaml.h>
+/// A YAML document read defensively into tandem's value tree (internal to the loader): the text
+/// is checked as it is read, so that hostile input is refused with a located message instead of
+/// a hang, an exhausted memory or a silently resolved ambiguity. yaml-cpp is used here and in no
+/// header outside the loader.
 
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include "tandem/phase_clock.hpp"
+#include "tandem/value.hpp"
 
 namespace tandem {
 
@@ -21,12 +22,16 @@ struct YamlLimits {
   std::size_t max_expanded_nodes = 1u << 20;
 };
 
-/// Parses `text` (from `file`, for messages) into a node after checking: its size, that it is
-/// UTF-8, the nesting depth, the size with aliases expanded, and that no map has a key twice.
+/// Parses `text` (from `source`, for locations) into a value after checking: its size, that it
+/// is UTF-8, the nesting depth, the size with aliases expanded, and that no map has a key twice.
 /// Every failed check, and malformed YAML, is a DiagramError located in the text (a duplicate
-/// key at its second occurrence).
-/// `clock`, if given, gets a lap for the text checks, the event pass and the node tree.
-YAML::Node load_yaml_document(const std::string& text, const std::string& file,
-                              const YamlLimits& limits = {}, PhaseClock* clock = nullptr);
+/// key at its second occurrence). Plain scalars are typed as YAML's core schema reads them
+/// (null, boolean, number, else string); quoted ones are strings. Only the first document is
+/// read (the others are checked). `clock`, if given, gets a lap for the text checks and the scan.
+Value load_yaml_document(const std::string& text, std::shared_ptr<const ValueSource> source,
+                         const YamlLimits& limits = {}, PhaseClock* clock = nullptr);
+/// The same for a top-level file named `file`.
+Value load_yaml_document(const std::string& text, const std::string& file,
+                         const YamlLimits& limits = {}, PhaseClock* clock = nullptr);
 
 }  // namespace tandem

@@ -56,12 +56,12 @@ tandem::DiagramSpec msd_with_held_sine(double period) {
   for (auto& block : spec.blocks) {
     if (block.name != "force") continue;
     block.type = "zero_order_hold";
-    block.parameters = YAML::Load("{period: " + std::to_string(period) + "}");
+    block.parameters = tandem::load_value_text("{period: " + std::to_string(period) + "}", "test");
   }
   tandem::BlockSpec wave;
   wave.name = "wave";
   wave.type = "sine";
-  wave.parameters = YAML::Load("{amplitude: 1, frequency: 0.5}");
+  wave.parameters = tandem::load_value_text("{amplitude: 1, frequency: 0.5}", "test");
   spec.blocks.push_back(wave);
   spec.wires.push_back({"wave", "y", "force", "u", {}, {}, {}});
   return spec;
@@ -289,7 +289,7 @@ tandem::DiagramSpec figure8_same_equations() {
       for (auto& inner : block.subsystem.at(0).blocks)
         if (inner.name == "dpra") {
           inner.type = "role_constant";
-          inner.parameters = YAML::Load("{alpha: 0.0}");
+          inner.parameters = tandem::load_value_text("{alpha: 0.0}", "test");
         }
   return spec;
 }

@@ -1,7 +1,6 @@
 #pragma once
-/// A diagram as loaded from YAML, before anything is built: plain data with source locations.
-
-#include <yaml-cpp/yaml.h>
+/// A diagram as loaded (from YAML or built in code), before anything is built: plain data with
+/// source locations.
 
 #include <map>
 #include <string>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "tandem/error.hpp"
+#include "tandem/value.hpp"
 
 namespace tandem {
 
@@ -21,7 +21,7 @@ struct DiagramSpec;
 struct BlockSpec {
   std::string name;
   std::string type;
-  YAML::Node parameters;
+  Value parameters;
   SourceLocation location;       ///< the block's name
   SourceLocation type_location;  ///< its `type:` value
   std::vector<DiagramSpec> subsystem;
@@ -83,7 +83,7 @@ struct MetricSpec {
   std::string block, port;  ///< the measured output (block may be inside subsystems: a.b)
   int element = 0;          ///< which element of it
   /// The metric block's other parameters as written (kind, from, to, target, band, level).
-  YAML::Node options;
+  Value options;
   SourceLocation location;     ///< the entry's name
   SourceLocation of_location;  ///< its `of:` value
 };
@@ -91,7 +91,7 @@ struct MetricSpec {
 /// A diagram parameter of `parameters:`.
 struct DiagramParameter {
   std::string name;
-  YAML::Node value;
+  Value value;
   SourceLocation location;
 };
 

@@ -3,11 +3,11 @@
 /// documentation, written once in a block's `declare()`. Reading the value, checking it with a
 /// located error, the diagram schema, `tandem blocks` and docs/blocks.md all come from it.
 
-#include <yaml-cpp/yaml.h>
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "tandem/value.hpp"
 
 namespace tandem {
 
@@ -65,8 +65,8 @@ class ParameterDeclaration {
   const std::string& description() const { return doc_; }
   const std::string& unit_text() const { return unit_; }
   bool required() const { return !default_.has_value() && optional_meaning_.empty(); }
-  /// The default as a YAML value of the parameter's kind, if it has a fixed one.
-  const std::optional<YAML::Node>& default_node() const { return default_; }
+  /// The default as a value of the parameter's kind, if it has a fixed one.
+  const std::optional<Value>& default_node() const { return default_; }
   /// The default as written in docs: the value ("0.2", "[0, 0.9]"), the optional meaning, or
   /// "" when the parameter is required.
   std::string default_text() const;
@@ -83,7 +83,7 @@ class ParameterDeclaration {
 
   /// Why `value` is not an allowed value of this parameter ("" when it is): the message after
   /// "parameter 'name': ", e.g. "must be > 0 (s), got -1".
-  std::string check(const YAML::Node& value) const;
+  std::string check(const Value& value) const;
 
  private:
   std::string check_number(double value) const;
@@ -92,7 +92,7 @@ class ParameterDeclaration {
   ParameterKind kind_;
   std::string doc_;
   std::string unit_;
-  std::optional<YAML::Node> default_;
+  std::optional<Value> default_;
   std::string optional_meaning_;
   std::optional<double> lower_, upper_;
   bool lower_open_ = false, upper_open_ = false;
@@ -101,16 +101,8 @@ class ParameterDeclaration {
   int min_size_ = -1;
 };
 
-/// `value` as a YAML number (a scalar, or nothing if it is not a finite number).
-std::optional<double> yaml_number(const YAML::Node& value);
-
-/// The number a parameter value stands for: a YAML number, or a formula such as `2*pi` or
-/// `1/(4)` (parameter_expression.hpp). Nothing, with the reason in `error` where there is one
-/// ("" for a plain word such as `fast`), if it is neither.
-std::optional<double> scalar_value(const YAML::Node& value, std::string& error);
-
-/// A number as written in messages and docs: shortest form that reads back ("2", "1.5",
-/// "1e-06", "0.1").
-std::string format_number(double value);
+/// The boolean a parameter value stands for: a boolean, or a string that is one of YAML's
+/// words for one (true/false, yes/no, on/off, y/n, in lower, Capital or UPPER case).
+std::optional<bool> boolean_value(const Value& value);
 
 }  // namespace tandem

@@ -1,9 +1,7 @@
 #pragma once
-/// A block's parameters as read from its YAML node, checked against the block type's
-/// declaration (kinds, bounds, required ones), with the source location of each value, so that
-/// a bad value is reported where it was written.
-
-#include <yaml-cpp/yaml.h>
+/// A block's parameters as given in the diagram (a map of the value tree), checked against the
+/// block type's declaration (kinds, bounds, required ones), with the source location of each value,
+/// so that a bad value is reported where it was written.
 
 #include <Eigen/Core>
 #include <map>
@@ -16,6 +14,7 @@
 
 #include "tandem/error.hpp"
 #include "tandem/parameter_declaration.hpp"
+#include "tandem/value.hpp"
 
 namespace tandem {
 
@@ -29,15 +28,14 @@ class BlockDeclaration;
 class Parameters {
  public:
   /// The (name, value) pairs given, in the order written.
-  using Values = std::vector<std::pair<std::string, YAML::Node>>;
+  using Values = std::vector<std::pair<std::string, Value>>;
 
   Parameters();
-  /// `values` maps parameter names to resolved nodes; `locations` maps them to where they
+  /// `values` maps parameter names to resolved values; `locations` maps them to where they
   /// were written; `block_location` is the block's own entry (used for missing parameters).
-  Parameters(std::string block_name, YAML::Node values,
+  Parameters(std::string block_name, const Value& values,
              std::map<std::string, SourceLocation> locations, SourceLocation block_location);
-  /// The same from (name, value) pairs: the values are referred to, not copied into a map of
-  /// their own (which would merge the memory of the documents they come from).
+  /// The same from (name, value) pairs.
   Parameters(std::string block_name, Values values, std::map<std::string, SourceLocation> locations,
              SourceLocation block_location);
 
@@ -89,11 +87,11 @@ class Parameters {
  private:
   void configure_block(Block& block, void* self, std::type_index type) const;
   /// The value of `name` to read as `kind`: given, else the default; throws if neither.
-  YAML::Node value(const std::string& name, ParameterKind kind) const;
-  double to_number(const std::string& name, const YAML::Node& node) const;
+  const Value& value(const std::string& name, ParameterKind kind) const;
+  double to_number(const std::string& name, const Value& node) const;
 
   /// The given value of `name`, or nullptr.
-  const YAML::Node* find(const std::string& name) const;
+  const Value* find(const std::string& name) const;
 
   /// What the diagram gave, shared by the copies.
   struct Given {

@@ -19,9 +19,11 @@
 
 /// The version of the binary interface between tandem and its plugins: the layout and virtual
 /// functions of Block, Context, Parameters, BlockDeclaration, ParameterDeclaration and
-/// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()). tandem
-/// refuses a plugin that reports another version. Raised whenever one of those changes.
-#define TANDEM_PLUGIN_API_VERSION 3
+/// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()).
+/// Version 3: Block's compiler data behind one pointer. Version 4: parameters are tandem's own
+/// value tree (value.hpp), no yaml-cpp type in any header. tandem refuses a plugin that reports
+/// another version. Raised whenever one of those changes.
+#define TANDEM_PLUGIN_API_VERSION 4
 
 namespace tandem {
 

@@ -29,7 +29,8 @@ struct SweepRun {
   int index = 0;           ///< 0-based position in the sweep; rows are written in this order
   std::string name;        ///< e.g. "s03_WPRA_t2"
   std::uint64_t seed = 0;  ///< given to the diagram parameter `seed_parameter`, if any
-  std::vector<std::pair<std::string, std::string>> overrides;  ///< NAME, VALUE (YAML text)
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< NAME, VALUE (YAML flow text)
+  std::vector<Value> values;                  ///< each override's value as given (as `overrides`)
   std::vector<OverrideSource> sources;        ///< where each override comes from (as `overrides`)
   std::map<std::string, std::string> labels;  ///< study bookkeeping: subject, condition, ...
   SourceLocation location;  ///< the run's entry in `runs:`, or the `grid:` or `study:`
@@ -44,8 +45,7 @@ struct SweepSpec {
   SolverSpec solver;                     ///< solver settings given by the sweep file
   std::vector<std::string> solver_keys;  ///< which of them it gives (the rest stay the diagram's)
   std::vector<std::string> label_columns;
-  /// The sweep file's own `metrics:`, measured in every run on top of the diagram's (as read
-  /// when the sweep was loaded, to check it; each run reads them afresh from the file).
+  /// The sweep file's own `metrics:`, measured in every run on top of the diagram's.
   std::vector<MetricSpec> metrics;
   std::vector<SweepRun> runs;
 };

@@ -24,12 +24,11 @@ void add_metric_blocks(const DiagramSpec& spec, FlatDiagram& flat, Diagnostics& 
       block.type = "metric";
       block.location = metric.location;
       block.type_location = metric.location;
-      // A new map holding the entry's own nodes, which keep their places in the file.
-      block.parameters = YAML::Node(YAML::NodeType::Map);
-      for (auto it = metric.options.begin(); it != metric.options.end(); ++it)
-        block.parameters[it->first] = it->second;
-      block.parameters["element"] = metric.element;
-      block.parameters["report_as"] = metric.name;
+      // The entry's own values, which keep their places in the file.
+      Value::Map parameters = metric.options.entries();
+      parameters.push_back({Value("element"), Value(metric.element)});
+      parameters.push_back({Value("report_as"), Value(metric.name)});
+      block.parameters = Value(std::move(parameters));
       flat.added.push_back(std::move(block));
       flat.blocks.push_back({&flat.added.back(), name, &flat.scopes.front(), ""});
       flat.wires.push_back({source.block, source.port, name, "u", metric.of_location, source.where,

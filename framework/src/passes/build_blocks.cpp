@@ -1,7 +1,6 @@
 // Pass 2: every block built from its type's factory, its parameters checked against the
 // type's declaration.
 
-#include "../yaml_location.hpp"
 #include "parameter_references.hpp"
 #include "passes.hpp"
 #include "tandem/suggest.hpp"
@@ -21,18 +20,17 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   }
   const BlockDeclaration& declaration = entry->declaration;
 
-  const std::string& file = block_spec.location.file;
   Parameters::Values values;
   std::map<std::string, SourceLocation> locations;
   std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
   std::set<std::string> unresolved;
-  for (auto it = block_spec.parameters.begin(); it != block_spec.parameters.end(); ++it) {
-    const std::string key = it->first.Scalar();
+  for (const auto& entry : block_spec.parameters.entries()) {
+    const std::string& key = entry.key.text();
     if (key == "type") continue;
-    const SourceLocation where = value_location(file, it, block_spec);
+    const SourceLocation where = value_location(entry, block_spec);
     if (declaration.find(key) == nullptr) {
       // An unknown name is shown at its key in the file, or at the --set that gave it.
-      const SourceLocation key_location = location_of(file, it->first);
+      const SourceLocation key_location = entry.key.location();
       const bool from_file = key_location.line > 0 && block_spec.overridden.count(key) == 0;
       errors.emplace_back(from_file ? key_location : where,
                           "block '" + flat.name + "' (" + block_spec.type + ") has no parameter '" +
@@ -40,10 +38,8 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       continue;
     }
     try {
-      // Referred to, not assigned into a map node of the block's own: that would merge the
-      // whole document's node memory into it (quadratic in the number of blocks). Keys are
-      // unique (the document's are checked; a --set replaces the value in its map).
-      values.emplace_back(key, flat.scope->resolve(it->second, where));
+      // Keys are unique (the document's are checked; a --set replaces the value in its map).
+      values.emplace_back(key, flat.scope->resolve(entry.value, where));
       locations[key] = where;
     } catch (const DiagramError& e) {
       errors.push_back(e);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "../yaml_location.hpp"
 #include "parameter_references.hpp"
 #include "passes.hpp"
 #include "tandem/suggest.hpp"
@@ -24,20 +23,19 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
     ParameterScope inner_scope(inner.parameters);
     std::vector<std::string> names;
     for (const auto& parameter : inner.parameters) names.push_back(parameter.name);
-    for (auto it = block.parameters.begin(); it != block.parameters.end(); ++it) {
-      const std::string key = it->first.Scalar();
+    for (const auto& entry : block.parameters.entries()) {
+      const std::string& key = entry.key.text();
       if (key == "type" || key == "file") continue;
-      const SourceLocation where = value_location(spec.file, it, block);
+      const SourceLocation where = value_location(entry, block);
       auto& inner_parameters = inner_scope.parameters();
       auto target = std::find_if(inner_parameters.begin(), inner_parameters.end(),
                                  [&](const auto& p) { return p.name == key; });
       try {
         if (target == inner_parameters.end())
-          throw DiagramError(
-              block.overridden.count(key) ? where : location_of(spec.file, it->first),
-              "subsystem '" + prefix + block.name + "' (" + inner.file + ") has no parameter '" +
-                  key + "'" + did_you_mean(key, names));
-        target->value = scope->resolve(it->second, where);
+          throw DiagramError(block.overridden.count(key) ? where : entry.key.location(),
+                             "subsystem '" + prefix + block.name + "' (" + inner.file +
+                                 ") has no parameter '" + key + "'" + did_you_mean(key, names));
+        target->value = scope->resolve(entry.value, where);
         target->location = where;
       } catch (const DiagramError& e) {
         diagnostics.add(e);

@@ -2,7 +2,6 @@
 
 #include <set>
 
-#include "../yaml_location.hpp"
 #include "passes.hpp"
 #include "tandem/suggest.hpp"
 
@@ -197,12 +196,11 @@ int find_port(const CompiledBlock& block, const std::vector<PortDeclaration>& po
                                 "; its " + direction + "s are: " + port_names(ports));
 }
 
-SourceLocation value_location(const std::string& file, const YAML::const_iterator& it,
-                              const BlockSpec& spec) {
-  const auto set = spec.overridden.find(it->first.Scalar());
+SourceLocation value_location(const Value::Entry& entry, const BlockSpec& spec) {
+  const auto set = spec.overridden.find(entry.key.text());
   if (set != spec.overridden.end()) return set->second;
-  SourceLocation where = location_of(file, it->second);
-  if (where.line == 0) where = location_of(file, it->first);
+  SourceLocation where = entry.value.location();
+  if (where.line == 0) where = entry.key.location();
   if (where.line == 0) where = spec.location;
   return where;
 }

@@ -1,5 +1,5 @@
 // What a compiled diagram keeps of its spec: the settings, the diagram parameters and metrics,
-// and the subsystems, which signal paths go through (find_signal()); not the blocks' YAML, so
+// and the subsystems, which signal paths go through (find_signal()); not the blocks' values, so
 // that the document is freed once the diagram is compiled.
 
 #include "passes.hpp"
@@ -14,14 +14,9 @@ DiagramSpec outline_spec(const DiagramSpec& spec) {
   outline.duration = spec.duration;
   outline.duration_location = spec.duration_location;
   outline.solver = spec.solver;
-  // Copies of their own: a node of the document would keep the whole document's memory. (Made
-  // anew, not assigned: assigning a YAML::Node writes through to the node it refers to.)
-  for (const auto& parameter : spec.parameters)
-    outline.parameters.push_back(
-        {parameter.name, YAML::Clone(parameter.value), parameter.location});
-  for (const auto& metric : spec.metrics)
-    outline.metrics.push_back({metric.name, metric.block, metric.port, metric.element,
-                               YAML::Clone(metric.options), metric.location, metric.of_location});
+  // Values share only their own elements, never the rest of the document.
+  outline.parameters = spec.parameters;
+  outline.metrics = spec.metrics;
   outline.log = spec.log;
   outline.plugins = spec.plugins;
   outline.inputs = spec.inputs;

@@ -26,6 +26,16 @@ std::string cycle_text(const std::vector<std::string>& chain, const std::string&
   return text + "$" + name;
 }
 
+/// Whether a string anywhere in `node` holds a '$'.
+bool refers(const Value& node) {
+  if (node.is_string()) return node.text().find('$') != std::string::npos;
+  for (const auto& element : node.elements())
+    if (refers(element)) return true;
+  for (const auto& entry : node.entries())
+    if (refers(entry.value)) return true;
+  return false;
+}
+
 /// Where `parameter` was written, or `fallback` if it has no location.
 SourceLocation located(const DiagramParameter& parameter, const SourceLocation& fallback) {
   return parameter.location.line > 0 || !parameter.location.file.empty() ? parameter.location
@@ -45,34 +55,40 @@ const DiagramParameter& ParameterScope::find(const std::string& name,
                      "unknown diagram parameter '$" + name + "'" + did_you_mean(name, names));
 }
 
-YAML::Node ParameterScope::resolve(const YAML::Node& node, const SourceLocation& where) {
+Value ParameterScope::resolve(const Value& node, const SourceLocation& where) {
   std::vector<std::string> chain;
   return resolve(node, where, chain);
 }
 
-YAML::Node ParameterScope::resolve(const YAML::Node& node, const SourceLocation& where,
-                                   std::vector<std::string>& chain) {
-  if (node.IsScalar()) {
-    const std::string& text = node.Scalar();
+Value ParameterScope::resolve(const Value& node, const SourceLocation& where,
+                              std::vector<std::string>& chain) {
+  if (node.is_string()) {
+    const std::string& text = node.text();
     if (text.find('$') == std::string::npos) return node;
     // A quoted "$name" is the text $name itself, the one way to write a literal reference;
     // a quoted formula ("max($a, 1)", quoted for its comma) is still a formula.
     if (whole_reference(text)) {
-      if (node.Tag() == "!") return node;
+      if (node.quoted()) return node;
       return value_of(text.substr(1), where, chain);
     }
-    return YAML::Node(substitute(text, where, chain));
+    Value substituted(substitute(text, where, chain));
+    return std::move(substituted).at(node.source(), node.location().line, node.location().column);
   }
-  if (node.IsSequence()) {
-    YAML::Node copy(YAML::NodeType::Sequence);
-    for (const auto& element : node) copy.push_back(resolve(element, where, chain));
-    return copy;
+  if (node.is_list()) {
+    // Shared as it is unless an element refers to a parameter.
+    if (!refers(node)) return node;
+    Value::List copy;
+    copy.reserve(node.size());
+    for (const auto& element : node.elements()) copy.push_back(resolve(element, where, chain));
+    return Value(std::move(copy)).at(node.source(), node.location().line, node.location().column);
   }
-  if (node.IsMap()) {
-    YAML::Node copy(YAML::NodeType::Map);
-    for (auto it = node.begin(); it != node.end(); ++it)
-      copy[it->first.Scalar()] = resolve(it->second, where, chain);
-    return copy;
+  if (node.is_map()) {
+    if (!refers(node)) return node;
+    Value::Map copy;
+    copy.reserve(node.size());
+    for (const auto& entry : node.entries())
+      copy.push_back({entry.key, resolve(entry.value, where, chain)});
+    return Value(std::move(copy)).at(node.source(), node.location().line, node.location().column);
   }
   return node;
 }
@@ -96,8 +112,8 @@ std::string ParameterScope::substitute(const std::string& text, const SourceLoca
   return out;
 }
 
-YAML::Node ParameterScope::value_of(const std::string& name, const SourceLocation& where,
-                                    std::vector<std::string>& chain) {
+Value ParameterScope::value_of(const std::string& name, const SourceLocation& where,
+                               std::vector<std::string>& chain) {
   if (std::find(chain.begin(), chain.end(), name) != chain.end())
     throw DiagramError(
         where, "diagram parameters refer to each other in a cycle: " + cycle_text(chain, name));
@@ -106,7 +122,7 @@ YAML::Node ParameterScope::value_of(const std::string& name, const SourceLocatio
   if (const auto known = resolved_.find(name); known != resolved_.end()) return known->second;
   chain.push_back(name);
   // An error inside the parameter's own value is located at that value.
-  YAML::Node value = resolve(parameter.value, located(parameter, where), chain);
+  Value value = resolve(parameter.value, located(parameter, where), chain);
   chain.pop_back();
   resolved_.emplace(name, value);
   return value;
@@ -118,11 +134,13 @@ double ParameterScope::number(const std::string& name, const SourceLocation& whe
     used_.insert(name);
     return known->second;
   }
-  const YAML::Node value = value_of(name, where, chain);
+  const Value value = value_of(name, where, chain);
   std::string error;
   const auto number = scalar_value(value, error);
   if (!number) {
-    const std::string written = value.IsScalar() ? "'" + value.Scalar() + "'" : "a list or map";
+    const std::string written = value.is_scalar() ? "'" + value.text() + "'"
+                                : value.is_null() ? "empty"
+                                                  : "a list or map";
     throw DiagramError(where, "diagram parameter '$" + name + "' is used in a formula but is " +
                                   written + ", not a number" + (error.empty() ? "" : ": " + error));
   }

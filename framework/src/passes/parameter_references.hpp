@@ -8,8 +8,6 @@
 /// formula of numbers, evaluated where a number is read (parameter_expression.hpp). Diagram
 /// parameters may refer to each other; a cycle is an error.
 
-#include <yaml-cpp/yaml.h>
-
 #include <map>
 #include <set>
 #include <string>
@@ -27,7 +25,7 @@ class ParameterScope {
 
   /// `node` with every `$name` resolved; an unknown name, a cycle or a parameter that is not a
   /// number inside a formula is a DiagramError at `where`.
-  YAML::Node resolve(const YAML::Node& node, const SourceLocation& where);
+  Value resolve(const Value& node, const SourceLocation& where);
 
   std::vector<DiagramParameter>& parameters() { return parameters_; }
   /// The parameters no value referred to, in declaration order.
@@ -35,11 +33,11 @@ class ParameterScope {
 
  private:
   const DiagramParameter& find(const std::string& name, const SourceLocation& where) const;
-  YAML::Node resolve(const YAML::Node& node, const SourceLocation& where,
+  Value resolve(const Value& node, const SourceLocation& where,
                      std::vector<std::string>& chain);
   /// The value of parameter `name` with its own references resolved; `chain` holds the
   /// parameters being resolved, to find cycles.
-  YAML::Node value_of(const std::string& name, const SourceLocation& where,
+  Value value_of(const std::string& name, const SourceLocation& where,
                       std::vector<std::string>& chain);
   /// The value of parameter `name` as a number (its formula evaluated).
   double number(const std::string& name, const SourceLocation& where,
@@ -51,7 +49,7 @@ class ParameterScope {
   std::set<std::string> used_;
   /// Each parameter's resolved value and number once known, so that parameters referring to
   /// each other many times are resolved once each (not exponentially often).
-  std::map<std::string, YAML::Node> resolved_;
+  std::map<std::string, Value> resolved_;
   std::map<std::string, double> numbers_;
 };
 

@@ -11,7 +11,7 @@
 ///   sort_blocks             Connections          -> CompiledDiagram::order (no algebraic loop)
 ///   lay_out_signals         Connections          -> offsets into the signal and state buffers
 ///   resolve_logged_signals  DiagramSpec's log:   -> CompiledDiagram::logged
-///   outline_spec            DiagramSpec          -> CompiledDiagram::spec (no blocks' YAML)
+///   outline_spec            DiagramSpec          -> CompiledDiagram::spec (no blocks' values)
 ///
 /// The first four collect the independent errors they find in a Diagnostics; compile() stops
 /// after a pass that found any. The later ones throw DiagramError at the first.
@@ -168,7 +168,6 @@ int find_port(const CompiledBlock& block, const std::vector<PortDeclaration>& po
               const std::string& port, const char* direction, const SourceLocation& where);
 /// Where the value of parameter `it` of block `spec` (in `file`) was written: its `--set`,
 /// else the value, else the key, else the block.
-SourceLocation value_location(const std::string& file, const YAML::const_iterator& it,
-                              const BlockSpec& spec);
+SourceLocation value_location(const Value::Entry& entry, const BlockSpec& spec);
 
 }  // namespace tandem::passes
