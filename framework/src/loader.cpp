@@ -628,33 +628,13 @@ void set_value(DiagramSpec& spec, const std::string& name, const Value& value,
                                 did_you_mean(block_name, names));
 }
 
-/// `value` and everything in it placed at line 0 of `source`: an override is located at its
-/// `--set`, not inside its text.
-Value placed(const Value& value, const std::shared_ptr<const ValueSource>& source) {
-  if (value.is_list()) {
-    Value::List elements;
-    elements.reserve(value.size());
-    for (const auto& element : value.elements()) elements.push_back(placed(element, source));
-    return Value(std::move(elements)).at(source, 0, 0);
-  }
-  if (value.is_map()) {
-    Value::Map entries;
-    entries.reserve(value.size());
-    for (const auto& entry : value.entries())
-      entries.push_back({placed(entry.key, source), placed(entry.value, source)});
-    return Value(std::move(entries)).at(source, 0, 0);
-  }
-  Value copy = value;
-  return std::move(copy).at(source, 0, 0);
-}
-
 }  // namespace
 
 Value parse_override_value(const std::string& text, const std::string& assignment) {
   const SourceLocation where{"--set " + assignment, 0, 0};
   const auto source = std::make_shared<const ValueSource>(ValueSource{where.file, {}, 0, 0});
   try {
-    return placed(load_yaml_document(text, source), source);
+    return load_yaml_document(text, source).placed(source);
   } catch (const DiagramError& e) {
     std::string message = e.message();
     if (message.rfind("malformed YAML: ", 0) == 0) message = message.substr(16);

@@ -140,6 +140,24 @@ Value&& Value::at(std::shared_ptr<const ValueSource> source, int line, int colum
   return std::move(at(std::move(source), line, column));
 }
 
+Value Value::placed(const std::shared_ptr<const ValueSource>& source, int line, int column) const {
+  Value copy = *this;
+  if (kind_ == Kind::kList) {
+    List elements;
+    elements.reserve(list_->size());
+    for (const auto& element : *list_) elements.push_back(element.placed(source, line, column));
+    copy.list_ = std::make_shared<const List>(std::move(elements));
+  } else if (kind_ == Kind::kMap) {
+    Map entries;
+    entries.reserve(map_->size());
+    for (const auto& entry : *map_)
+      entries.push_back(
+          {entry.key.placed(source, line, column), entry.value.placed(source, line, column)});
+    copy.map_ = std::make_shared<const Map>(std::move(entries));
+  }
+  return std::move(copy).at(source, line, column);
+}
+
 std::vector<SourceLocation> Value::included_from() const {
   std::vector<SourceLocation> chain;
   for (const ValueSource* source = source_.get(); source && source->included_from;

@@ -99,6 +99,10 @@ class Value {
   /// The same value marked as written at `line`:`column` of `source`.
   Value& at(std::shared_ptr<const ValueSource> source, int line, int column) &;
   Value&& at(std::shared_ptr<const ValueSource> source, int line, int column) &&;
+  /// A copy of this value with it and everything in it marked as written at `line`:`column`
+  /// of `source` (an override is located at its `--set`, a built value at its builder call).
+  Value placed(const std::shared_ptr<const ValueSource>& source, int line = 0,
+               int column = 0) const;
   /// The files this value's file was included from, innermost first ("" file names skipped).
   std::vector<SourceLocation> included_from() const;
 
