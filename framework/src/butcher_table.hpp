@@ -12,7 +12,7 @@ namespace tandem {
 /// t + c[i] h with state x + h sum_{j<i} a[i][j] k_j, and the step is x + h sum_i b[i] k_i.
 struct ButcherTable {
   static constexpr int kMaxStages = 13;  ///< Fehlberg's order-8 table, ARKODE's largest
-  std::string_view name;  ///< the solver method that selects it, e.g. "ode4"
+  std::string_view name;                 ///< the solver method that selects it, e.g. "ode4"
   int stages = 0;
   int order = 0;
   std::array<std::array<double, kMaxStages>, kMaxStages> a{};

@@ -14,11 +14,12 @@ bool is_mat_log_path(const std::string& path) {
 }
 
 std::unique_ptr<LogWriter> open_log_writer(const std::string& path, const CompiledDiagram& diagram,
+                                           const DiagramSpec& settings,
                                            std::int64_t expected_rows) {
   if (is_mat_log_path(path)) {
     MatLoggerOptions options;
     options.expected_rows = expected_rows;
-    return std::make_unique<MatLogger>(path, diagram.logged, diagram.spec, options);
+    return std::make_unique<MatLogger>(path, diagram.logged, settings, options);
   }
   return std::make_unique<CsvLogger>(path, diagram.logged);
 }

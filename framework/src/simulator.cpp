@@ -6,6 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "tandem/compiler.hpp"
 #include "tandem/error.hpp"
 #include "tandem/interruption.hpp"
 #include "tandem/log_writer.hpp"
@@ -16,8 +17,34 @@
 namespace tandem {
 
 Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
-    : diagram_(std::move(diagram)), options_(std::move(options)) {
-  const auto& spec = diagram_.spec;
+    : shared_(std::make_shared<const CompiledDiagram>(std::move(diagram))),
+      diagram_(*shared_),
+      options_(std::move(options)) {
+  // The only owner: the compiler's blocks are this run's.
+  for (const auto& block : diagram_.blocks) blocks_.push_back(block.block.get());
+  settings_ = &diagram_.spec;
+  set_up();
+}
+
+Simulator::Simulator(std::shared_ptr<const CompiledDiagram> diagram, SimulatorOptions options,
+                     std::optional<RunInstance> run)
+    : shared_(std::move(diagram)), diagram_(*shared_), options_(std::move(options)) {
+  if (run) {
+    own_blocks_ = std::move(run->blocks);
+    own_settings_ = std::move(run->settings);
+    settings_ = &*own_settings_;
+  } else {
+    own_blocks_ = instantiate_blocks(diagram_);
+    settings_ = &diagram_.spec;
+  }
+  if (own_blocks_.size() != diagram_.blocks.size())
+    throw std::invalid_argument("a run needs one block per block of the diagram");
+  for (const auto& block : own_blocks_) blocks_.push_back(block.get());
+  set_up();
+}
+
+void Simulator::set_up() {
+  const auto& spec = *settings_;
   total_ticks_ = static_cast<std::int64_t>(std::llround(spec.duration * spec.rate));
   signals_.assign(static_cast<std::size_t>(diagram_.signal_size), 0.0);
   state_.assign(static_cast<std::size_t>(diagram_.state_size), 0.0);
@@ -46,11 +73,11 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
                               : diagram_.step;
     contexts_.emplace_back(
         &point_, spans_.data() + first_span[b].first, spans_.data() + first_span[b].second,
-        block.state_offset, block.block->continuous_state_size(),
-        Span{discrete_state_.data() + block.discrete_offset, block.block->discrete_state_size()},
+        block.state_offset, blocks_[b]->continuous_state_size(),
+        Span{discrete_state_.data() + block.discrete_offset, blocks_[b]->discrete_state_size()},
         period);
   }
-  schedule_ = std::make_unique<TickSchedule>(diagram_, contexts_);
+  schedule_ = std::make_unique<TickSchedule>(diagram_, blocks_, contexts_);
   for (int b : diagram_.order) {
     const auto& block = diagram_.blocks[b];
     if (block.rate != Rate::kContinuous)
@@ -68,7 +95,7 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
   if (options_.write_log && !diagram_.logged.empty()) {
     std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
     if (path.empty()) path = spec.name + ".csv";
-    logger_ = open_log_writer(path, diagram_, total_ticks_ + 1);
+    logger_ = open_log_writer(path, diagram_, spec, total_ticks_ + 1);
   }
   if (options_.realtime) pacer_ = std::make_unique<RealtimePacer>(diagram_.step, options_.overrun);
   if (options_.scope) {
@@ -185,7 +212,7 @@ void Simulator::initialize() {
   try {
     for (int b : diagram_.order) {
       current = b;
-      diagram_.blocks[b].block->initialize(contexts_[b]);
+      blocks_[b]->initialize(contexts_[b]);
     }
   } catch (...) {
     block_failed(current, "initialize");
@@ -305,7 +332,7 @@ Report Simulator::report() const {
   for (std::size_t b = 0; b < diagram_.blocks.size(); ++b) {
     Report part;
     try {
-      diagram_.blocks[b].block->report(contexts_[b], part);
+      blocks_[b]->report(contexts_[b], part);
     } catch (...) {
       block_failed(static_cast<int>(b), "report");
     }

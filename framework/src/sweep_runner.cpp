@@ -26,6 +26,7 @@
 #include "tandem/loader.hpp"
 #include "tandem/simulator.hpp"
 #include "tandem/sweep.hpp"
+#include "tandem/sweep_model.hpp"
 
 namespace tandem {
 namespace {
@@ -84,28 +85,6 @@ std::vector<Assignment> assignments_of(const SweepSpec& sweep, const SweepRun& r
     list.push_back({sweep.seed_parameter + "=" + std::to_string(run.seed),
                     {sweep.seed_parameter_location, sweep.seed_parameter_location}});
   return list;
-}
-
-/// The sweep file's settings on top of the diagram's: its solver keys and its `metrics:`
-/// (a name the diagram has already is an error at the sweep file's entry).
-void apply_sweep_settings(DiagramSpec& spec, const SweepSpec& sweep) {
-  // Values are immutable and shared: the threads of a sweep may all refer to these.
-  for (const auto& metric : sweep.metrics) {
-    for (const auto& existing : spec.metrics)
-      if (existing.name == metric.name)
-        throw DiagramError(metric.location, "the diagram has a metric '" + metric.name +
-                                                "' already (at " + existing.location.str() +
-                                                "); give this one another name");
-    spec.metrics.push_back(metric);
-  }
-  for (const auto& key : sweep.solver_keys) {
-    if (key == "method") spec.solver.method = sweep.solver.method;
-    if (key == "rtol") spec.solver.rtol = sweep.solver.rtol;
-    if (key == "atol") spec.solver.atol = sweep.solver.atol;
-    if (key == "order") spec.solver.order = sweep.solver.order;
-    if (key == "substeps") spec.solver.substeps = sweep.solver.substeps;
-    if (key == "max_steps") spec.solver.max_steps = sweep.solver.max_steps;
-  }
 }
 
 /// The bad input compiling `spec` reports, if any. Other failures are left to the run.
@@ -229,9 +208,19 @@ std::vector<DiagramError> check_sweep(const SweepSpec& sweep, const SweepOptions
   // Loaded once; compiled here first, so that a broken base diagram is reported as itself.
   const DiagramSpec base = load_diagram_file(sweep.diagram);
   compile(base);
+  // A run whose overrides leave the structure as it is needs only its blocks built (as the
+  // sweep will run it); the others, and any with an error, are checked in full by check_run().
+  const SweepModel model(sweep);
+  std::optional<CompiledDiagram> structure;
   std::vector<DiagramError> errors;
   std::set<std::string> seen;
   for (const SweepRun* run : shard_runs(sweep, options)) {
+    try {
+      const DiagramSpec spec = model.spec_of(*run);
+      if (!structure) structure = compile(spec);
+      if (instantiate(*structure, spec)) continue;
+    } catch (const std::exception&) {
+    }
     for (const auto& [where, message] : check_run(base, sweep, *run))
       if (seen.insert(where.str() + "\n" + message).second)
         errors.emplace_back(where, "run " + run->name + ": " + message);
@@ -241,36 +230,7 @@ std::vector<DiagramError> check_sweep(const SweepSpec& sweep, const SweepOptions
 
 SweepResult run_sweep_entry(const SweepSpec& sweep, const SweepRun& run,
                             const std::string& log_file) {
-  SweepResult result;
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    // Each run loads its own copy: no YAML node is shared between threads.
-    DiagramSpec spec = load_diagram_file(sweep.diagram);
-    apply_sweep_settings(spec, sweep);
-    for (const auto& assignment : assignments_of(sweep, run)) apply_override(spec, assignment.text);
-    SimulatorOptions options;
-    options.write_log = !log_file.empty();
-    options.log_file = log_file;
-    Simulator simulator(compile(spec), options);
-    simulator.run();
-    result.metrics = simulator.report();
-    result.simulated_time = simulator.time();
-    if (simulator.interrupted()) {
-      result.interrupted = true;
-      result.error = "interrupted by " +
-                     std::string(interruption_signal() == SIGTERM ? "SIGTERM" : "SIGINT") +
-                     " at t = " + number_text(simulator.time()) + " s";
-    } else {
-      result.ok = true;
-    }
-  } catch (const std::exception& e) {
-    result.error = e.what();
-  } catch (...) {
-    result.error = "unknown exception";
-  }
-  result.wall_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  return SweepModel(sweep).run(run, log_file);
 }
 
 namespace {
@@ -456,8 +416,8 @@ std::string signal_name(int signal) {
   }
 }
 
-/// run_sweep_entry() in a child process. A signal that interrupts the sweep is passed on to it.
-SweepResult run_isolated(const SweepSpec& sweep, const SweepRun& run, const std::string& log) {
+/// `model`'s run in a child process. A signal that interrupts the sweep is passed on to it.
+SweepResult run_isolated(const SweepModel& model, const SweepRun& run, const std::string& log) {
   SweepResult result;
   const auto start = std::chrono::steady_clock::now();
   int pipe_fds[2];
@@ -474,7 +434,7 @@ SweepResult run_isolated(const SweepSpec& sweep, const SweepRun& run, const std:
   }
   if (child == 0) {
     ::close(pipe_fds[0]);
-    const std::string bytes = serialized(run_sweep_entry(sweep, run, log));
+    const std::string bytes = serialized(model.run(run, log));
     const char* data = bytes.data();
     std::size_t size = bytes.size();
     while (size > 0) {
@@ -655,6 +615,8 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < mine.size(); ++i)
     if (!rows[i]) todo.push_back(i);
+  // Loaded once; compiled once per structure; shared by the threads (and the forked children).
+  const SweepModel model(sweep);
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;
   std::exception_ptr write_failure;
@@ -665,8 +627,8 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
       if (stop || interruption_signal() != 0) break;
       const std::size_t i = todo[t];
       const std::string& log = logs[static_cast<std::size_t>(mine[i] - sweep.runs.data())];
-      const SweepResult result = options.isolate ? run_isolated(sweep, *mine[i], log)
-                                                 : run_sweep_entry(sweep, *mine[i], log);
+      const SweepResult result =
+          options.isolate ? run_isolated(model, *mine[i], log) : model.run(*mine[i], log);
       std::string row = row_text(sweep, columns, *mine[i], result);
       const std::lock_guard<std::mutex> lock(report_mutex);
       ++outcome.ran;

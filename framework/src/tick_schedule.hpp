@@ -27,8 +27,10 @@ struct ScheduledCall {
 /// list whose discrete entries test their period.
 class TickSchedule {
  public:
-  /// `contexts[b]` is block b's context; both must outlive the schedule.
-  TickSchedule(const CompiledDiagram& diagram, const std::vector<Context>& contexts);
+  /// `blocks[b]` is the run's block b and `contexts[b]` its context; they must outlive the
+  /// schedule.
+  TickSchedule(const CompiledDiagram& diagram, const std::vector<const Block*>& blocks,
+               const std::vector<Context>& contexts);
 
   /// What computes outputs at t = 0: every block, constants included, in execution order.
   const std::vector<ScheduledCall>& initial_outputs() const { return initial_outputs_; }

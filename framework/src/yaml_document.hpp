@@ -16,7 +16,7 @@ namespace tandem {
 /// Limits on a document tandem reads.
 struct YamlLimits {
   std::size_t max_bytes = 32u << 20;  ///< 32 MiB: about 500,000 one-line blocks
-  int max_depth = 64;                ///< nested maps and lists
+  int max_depth = 64;                 ///< nested maps and lists
   /// Nodes of the document with every alias expanded (aliases are copied where `$name`s are
   /// resolved, so a "billion laughs" document would otherwise expand exponentially).
   std::size_t max_expanded_nodes = 1u << 20;

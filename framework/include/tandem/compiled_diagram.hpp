@@ -10,6 +10,8 @@
 
 #include "tandem/block.hpp"
 #include "tandem/diagram_spec.hpp"
+#include "tandem/parameters.hpp"
+#include "tandem/registry.hpp"
 
 namespace tandem {
 
@@ -21,7 +23,12 @@ struct CompiledBlock {
   std::string name;
   std::string type;
   SourceLocation location;
+  /// The block as the compiler built it (its prototype: runs that share the diagram build
+  /// their own from `entry` and `parameters`, see instantiate_blocks()).
   std::unique_ptr<Block> block;
+  /// The registered type it was built by, and the checked parameters it was built from.
+  const BlockRegistry::Entry* entry = nullptr;
+  Parameters parameters;
   std::vector<int> input_offsets;  ///< offset of each input's driver slice in the signal buffer
   std::vector<int> input_widths;
   std::vector<int> output_offsets;  ///< offset of each output in the signal buffer
@@ -48,7 +55,8 @@ struct CompiledWire {
   int from_block = -1, from_port = -1, to_block = -1, to_port = -1;
 };
 
-/// A diagram ready to run.
+/// A diagram ready to run. Constant once compiled: runs share it (std::shared_ptr<const
+/// CompiledDiagram>) and keep their own state (Simulator).
 struct CompiledDiagram {
   /// The diagram's settings, parameters, metrics and log as loaded, and its subsystems (for
   /// signal paths through them); not its other blocks or wires, nor any node of the YAML
@@ -74,6 +82,17 @@ struct CompiledDiagram {
   int find_block(const std::string& name) const;
   /// Block name -> index into `blocks` (filled by the compiler; find_block uses it).
   std::unordered_map<std::string, int> block_index;
+};
+
+/// The blocks of one run, in the order of CompiledDiagram::blocks.
+using BlockInstances = std::vector<std::unique_ptr<Block>>;
+
+/// What one run of a shared compiled diagram has of its own: blocks built from its parameters
+/// (with the run's overrides) and its settings (the outline of its spec: name, duration,
+/// solver, log and the diagram parameters as the run sets them).
+struct RunInstance {
+  BlockInstances blocks;
+  DiagramSpec settings;
 };
 
 }  // namespace tandem

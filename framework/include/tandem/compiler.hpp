@@ -3,6 +3,7 @@
 /// widths and sample times, and lays out the buffers.
 
 #include <cstdint>
+#include <optional>
 
 #include "tandem/compiled_diagram.hpp"
 #include "tandem/diagram_spec.hpp"
@@ -23,6 +24,19 @@ inline constexpr std::int64_t kMaxTicks = std::int64_t{1} << 40;
 CompiledDiagram compile(const DiagramSpec& spec,
                         BlockRegistry& registry = BlockRegistry::instance(),
                         PhaseClock* clock = nullptr);
+
+/// The blocks of `diagram` built anew from the parameters they were compiled with, for a run
+/// of its own (blocks may keep scratch memory or resources such as a socket, so concurrent
+/// runs do not share them).
+BlockInstances instantiate_blocks(const CompiledDiagram& diagram);
+
+/// A run of `diagram` configured by `spec`, which is the spec `diagram` was compiled from with
+/// numeric overrides applied (`--set`, sweep values): the blocks are built from the new values
+/// (expressions of overridden parameters re-evaluated) without compiling again. Nothing if the
+/// overrides change the structure (a width, a state, a rate, a port, the wiring, a block), for
+/// which the caller compiles `spec` anew. Bad values throw DiagramError as compile() would.
+std::optional<RunInstance> instantiate(const CompiledDiagram& diagram, const DiagramSpec& spec,
+                                       BlockRegistry& registry = BlockRegistry::instance());
 
 /// The slice of the signal buffer that `name` denotes in a compiled diagram: an output
 /// `block.port` as `log:` names it (through subsystems: `a.b.port`, or a subsystem's exposed

@@ -30,10 +30,10 @@ class LogWriter {
 bool is_mat_log_path(const std::string& path);
 
 /// Opens the log of `diagram` at `path`: a MatLogger if is_mat_log_path(path), else a
-/// CsvLogger. `expected_rows` is the number of rows the run will write (it sizes the memory of
-/// a MAT file that has to be written at the end). Throws RuntimeFailure if the file cannot be
-/// created.
+/// CsvLogger. `settings` are the run's (a MAT file's header names its solver and parameters).
+/// `expected_rows` is the number of rows the run will write (it sizes the memory of a MAT file
+/// that has to be written at the end). Throws RuntimeFailure if the file cannot be created.
 std::unique_ptr<LogWriter> open_log_writer(const std::string& path, const CompiledDiagram& diagram,
-                                           std::int64_t expected_rows);
+                                           const DiagramSpec& settings, std::int64_t expected_rows);
 
 }  // namespace tandem

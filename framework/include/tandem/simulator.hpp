@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,10 +42,17 @@ struct SimulatorOptions {
 };
 
 /// Runs one compiled diagram. Construction allocates everything; initialize() and step()
-/// do not allocate (but see MatLogger for a MAT log).
+/// do not allocate (but see MatLogger for a MAT log). Compile once, run many: a compiled
+/// diagram may be shared by any number of runs, on any threads, each Simulator owning its
+/// blocks, context, solver, log and metrics.
 class Simulator final : public ContinuousSystem {
  public:
+  /// A run of `diagram`, which it owns, with the blocks the compiler built.
   explicit Simulator(CompiledDiagram diagram, SimulatorOptions options = {});
+  /// A run of a diagram shared with other runs: with `run`'s blocks and settings (a run with
+  /// overrides, instantiate()), else with blocks of its own built as the diagram was compiled.
+  explicit Simulator(std::shared_ptr<const CompiledDiagram> diagram, SimulatorOptions options = {},
+                     std::optional<RunInstance> run = std::nullopt);
   ~Simulator() override;
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
@@ -90,12 +98,16 @@ class Simulator final : public ContinuousSystem {
     return integrator_ ? integrator_->statistics() : SolverStatistics{};
   }
   const CompiledDiagram& diagram() const { return diagram_; }
+  /// The settings this run was made with (the diagram's, or the run's with its overrides).
+  const DiagramSpec& settings() const { return *settings_; }
 
   /// Evaluates the continuous part at (t, x) and writes xdot; called by the solver.
   /// Returns false if a derivative is not finite.
   bool evaluate_derivatives(double t, const double* x, double* xdot) override;
 
  private:
+  /// Everything the constructors share, once blocks_ and settings_ are set.
+  void set_up();
   /// Rethrows the exception being handled as a RuntimeFailure naming block `b`, its type, the
   /// hook (`output`, `update`, ...) and the simulated time: a block's code, a plugin's say, may
   /// throw anything.
@@ -106,8 +118,13 @@ class Simulator final : public ContinuousSystem {
   void check_finite() const;
   bool held_inputs_changed();
 
-  CompiledDiagram diagram_;
+  std::shared_ptr<const CompiledDiagram> shared_;
+  const CompiledDiagram& diagram_;
   SimulatorOptions options_;
+  BlockInstances own_blocks_;         ///< the run's own blocks, unless it uses the prototypes
+  std::vector<const Block*> blocks_;  ///< the blocks run, as CompiledDiagram::blocks
+  std::optional<DiagramSpec> own_settings_;
+  const DiagramSpec* settings_ = nullptr;
   std::vector<double> signals_;
   std::vector<double> state_;
   std::vector<double> derivative_;

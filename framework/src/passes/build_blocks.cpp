@@ -6,6 +6,31 @@
 #include "tandem/suggest.hpp"
 
 namespace tandem::passes {
+
+std::unique_ptr<Block> build_instance(const BlockRegistry::Entry& entry,
+                                      const Parameters& parameters, const std::string& name,
+                                      const std::string& type, const SourceLocation& location) {
+  std::unique_ptr<Block> block;
+  try {
+    block = entry.build(parameters);
+  } catch (const DiagramError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw DiagramError(location, "block '" + name + "' (" + type + "): " + e.what());
+  } catch (...) {
+    // A plugin's constructor may throw anything (`throw 42`): not a reason to terminate.
+    throw DiagramError(location, "block '" + name + "' (" + type +
+                                     "): its constructor threw something that is "
+                                     "not a std::exception");
+  }
+  if (parameters.has("period")) {
+    if (block->continuous_state_size() > 0)
+      parameters.fail("period", "a block with continuous states cannot have a period");
+    block->set_sample_time(SampleTime::discrete(parameters.number("period")));
+  }
+  return block;
+}
+
 namespace {
 
 CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) {
@@ -58,25 +83,11 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   compiled.name = flat.name;
   compiled.type = block_spec.type;
   compiled.location = block_spec.location;
-  try {
-    compiled.block = entry->build(parameters);
-  } catch (const DiagramError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw DiagramError(block_spec.location,
-                       "block '" + flat.name + "' (" + block_spec.type + "): " + e.what());
-  } catch (...) {
-    // A plugin's constructor may throw anything (`throw 42`): not a reason to terminate.
-    throw DiagramError(block_spec.location, "block '" + flat.name + "' (" + block_spec.type +
-                                                "): its constructor threw something that is "
-                                                "not a std::exception");
-  }
-  if (parameters.has("period")) {
-    if (compiled.block->continuous_state_size() > 0)
-      parameters.fail("period", "a block with continuous states cannot have a period");
-    compiled.block->set_sample_time(SampleTime::discrete(parameters.number("period")));
-    compiled.period_location = parameters.location("period");
-  }
+  compiled.block =
+      build_instance(*entry, parameters, flat.name, block_spec.type, block_spec.location);
+  compiled.entry = entry;
+  compiled.parameters = parameters;
+  if (parameters.has("period")) compiled.period_location = parameters.location("period");
   return compiled;
 }
 

@@ -96,6 +96,12 @@ void add_metric_blocks(const DiagramSpec& spec, FlatDiagram& flat, Diagnostics& 
 void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiagram& out,
                   Diagnostics& diagnostics);
 
+/// One block built by `entry` from checked `parameters` (the common `period:` applied), its
+/// constructor's failures as DiagramErrors at `location`.
+std::unique_ptr<Block> build_instance(const BlockRegistry::Entry& entry,
+                                      const Parameters& parameters, const std::string& name,
+                                      const std::string& type, const SourceLocation& location);
+
 /// A warning for each diagram parameter that no value refers to.
 std::vector<DiagramWarning> unused_parameters(const FlatDiagram& flat);
 
