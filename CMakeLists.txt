@@ -51,28 +51,10 @@ endif()
 # clang has no such warning (and warns about the option).
 add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
-# --- framework: the runtime (block API, registry, loader, compiler, simulator, solvers, logs).
-# A shared library, so that the program and the plugins it loads share one copy of it: one
-# block registry, and the framework functions a plugin's blocks call (Parameters, Block).
+# --- framework: the runtime, laid out by stage (framework/CMakeLists.txt): one shared library
 include(GNUInstallDirs)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-file(GLOB TANDEM_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/src/*.cpp framework/src/passes/*.cpp)
-add_library(tandem_framework SHARED ${TANDEM_FRAMEWORK_SOURCES})
-add_library(tandem::framework ALIAS tandem_framework)
-target_include_directories(tandem_framework PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/framework/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(tandem_framework PUBLIC cxx_std_20)
-target_link_libraries(tandem_framework
-  PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json muparser::muparser tandem_matio SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared ${CMAKE_DL_LIBS})
-# Calls inside the library need not go through the PLT: nothing is meant to interpose them.
-target_compile_options(tandem_framework PRIVATE -fno-semantic-interposition)
-set_target_properties(tandem_framework PROPERTIES
-  EXPORT_NAME framework
-  VERSION ${PROJECT_VERSION}
-  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+add_subdirectory(framework)
 
 # --- blocks: the built-in library; registered by static initialisers, so linked whole
 file(GLOB_RECURSE TANDEM_BLOCK_SOURCES CONFIGURE_DEPENDS blocks/*.cpp)
@@ -136,7 +118,9 @@ set(TANDEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tandem)
 install(TARGETS tandem_framework tandem EXPORT tandemTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY framework/include/tandem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(stage ${TANDEM_STAGES})
+  install(DIRECTORY framework/${stage}/include/tandem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
 install(FILES tools/tandem_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/tandem)
 install(FILES ${TANDEM_SCOPE_OUTPUTS} DESTINATION ${CMAKE_INSTALL_DATADIR}/tandem/scope)
 install(EXPORT tandemTargets NAMESPACE tandem:: DESTINATION ${TANDEM_CMAKE_DIR})

@@ -5,8 +5,8 @@ file(GLOB TANDEM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test
 add_executable(tandem_tests ${TANDEM_TEST_SOURCES} harness.cpp)
 target_link_libraries(tandem_tests PRIVATE tandem_blocks_whole GTest::gtest_main
                                            nlohmann_json::nlohmann_json tandem_matio)
-# The solver tests compare tandem's internal integrators (framework/src) with ARKODE's own.
-target_include_directories(tandem_tests PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
+# The solver tests compare tandem's internal solvers (framework/solve/src) with ARKODE's own.
+target_include_directories(tandem_tests PRIVATE ${TANDEM_FRAMEWORK_PRIVATE_INCLUDES})
 target_link_libraries(tandem_tests PRIVATE SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 target_compile_definitions(tandem_tests PRIVATE
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TANDEM_BINARY="$<TARGET_FILE:tandem>")

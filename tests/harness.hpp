@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "tandem/simulator.hpp"
+#include "tandem/embed/simulator.hpp"
 
 namespace tandem::testing {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "harness.hpp"
-#include "tandem/csv_logger.hpp"
+#include "tandem/embed/csv_logger.hpp"
 #include "tandem/error.hpp"
 
 namespace tandem {

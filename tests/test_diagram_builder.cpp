@@ -7,10 +7,10 @@
 #include <string>
 
 #include "harness.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/diagram_builder.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/simulator.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/diagram_builder.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/simulator.hpp"
 
 namespace tandem {
 namespace {

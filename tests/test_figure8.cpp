@@ -8,9 +8,9 @@
 #include <cmath>
 #include <map>
 
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/simulator.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/simulator.hpp"
 
 namespace tandem {
 namespace {

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "figure8_direct.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/simulator.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/simulator.hpp"
 
 namespace tandem {
 namespace {

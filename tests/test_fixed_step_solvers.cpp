@@ -10,9 +10,10 @@
 
 #include "arkode_erk_table.hpp"
 #include "butcher_table.hpp"
-#include "erk_integrator.hpp"
-#include "fixed_step_integrator.hpp"
+#include "erk_solver.hpp"
+#include "fixed_step_solver.hpp"
 #include "harness.hpp"
+#include "tandem/embed/solver_factory.hpp"
 #include "tandem/error.hpp"
 
 namespace tandem {
@@ -32,7 +33,7 @@ class ForcedPendulum final : public ContinuousSystem {
 
 /// Integrates the pendulum for 2 s at 1 ms with a torque that changes every tick, restarting
 /// the solver at each change when it asks for that; returns the angle at every tick.
-std::vector<double> pendulum_angles(Integrator& integrator, ForcedPendulum& pendulum, double* x) {
+std::vector<double> pendulum_angles(Solver& integrator, ForcedPendulum& pendulum, double* x) {
   std::vector<double> angles;
   integrator.reset(0.0);
   for (int tick = 0; tick < 2000; ++tick) {
@@ -55,11 +56,11 @@ TEST_P(ArkodeOrder, ArkodeErkRunsErkStepsTableInTandemsLoopWithTheSameTrajectory
   spec.method = "arkode-erk";
   spec.order = order;
   double x_arkode[2] = {0.4, 0.0};
-  ErkIntegrator arkode(spec, pendulum, x_arkode, 2, 1e-3);
+  ErkSolver arkode(spec, pendulum, x_arkode, 2, 1e-3);
   const std::vector<double> reference = pendulum_angles(arkode, pendulum, x_arkode);
 
   double x_loop[2] = {0.4, 0.0};
-  auto loop = Integrator::create(spec, pendulum, x_loop, 2, 1e-3);
+  auto loop = make_solver(spec, pendulum, x_loop, 2, 1e-3);
   EXPECT_FALSE(loop->needs_restart_at_input_changes());
   const std::vector<double> angles = pendulum_angles(*loop, pendulum, x_loop);
   double worst = 0.0;
@@ -84,7 +85,7 @@ TEST(FixedStepSolver, ArkodesOrder4TableIsZonneveldsWithFiveStages) {
 TEST(FixedStepSolver, Ode4IsTheClassicalRungeKuttaFormula) {
   ForcedPendulum pendulum;
   double x[2] = {0.4, 0.0};
-  FixedStepIntegrator loop(kClassicRk4, 1, pendulum, x, 2, 1e-3);
+  FixedStepSolver loop(kClassicRk4, 1, pendulum, x, 2, 1e-3);
   double y[2] = {0.4, 0.0};
   ForcedPendulum formula;
   loop.reset(0.0);

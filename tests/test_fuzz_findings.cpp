@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
 
 namespace tandem {
 namespace {

@@ -8,8 +8,8 @@
 #include <chrono>
 
 #include "harness.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/sweep.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/sweep.hpp"
 
 namespace tandem {
 namespace {

@@ -8,7 +8,7 @@
 #include <csignal>
 
 #include "harness.hpp"
-#include "tandem/interruption.hpp"
+#include "tandem/embed/interruption.hpp"
 
 namespace tandem {
 namespace {

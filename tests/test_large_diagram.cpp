@@ -7,10 +7,10 @@
 #include <cmath>
 
 #include "../tools/bench/chain_diagram.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/graph_writer.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/simulator.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/graph_writer.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/simulator.hpp"
 
 namespace tandem {
 namespace {

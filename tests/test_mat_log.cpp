@@ -16,9 +16,9 @@
 #include <sstream>
 
 #include "harness.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/mat_logger.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/mat_logger.hpp"
 
 namespace tandem {
 namespace {

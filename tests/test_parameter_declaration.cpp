@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-#include "tandem/loader.hpp"
+#include "tandem/embed/loader.hpp"
 #include "tandem/registry.hpp"
 
 namespace {

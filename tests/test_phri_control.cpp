@@ -20,7 +20,7 @@
 #include "harness.hpp"
 #include "phri/planar_kinematics.hpp"
 #include "phri/table_friction.hpp"
-#include "tandem/loader.hpp"
+#include "tandem/embed/loader.hpp"
 #include "tandem/registry.hpp"
 
 namespace {

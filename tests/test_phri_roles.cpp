@@ -11,8 +11,8 @@
 
 #include "harness.hpp"
 #include "phri/effort_sharing_strategy.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
 
 namespace {
 

@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "harness.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/plugin_loader.hpp"
+#include "tandem/embed/simulator.hpp"
 #include "tandem/plugin.hpp"
-#include "tandem/plugin_loader.hpp"
-#include "tandem/simulator.hpp"
 
 namespace tandem {
 namespace {

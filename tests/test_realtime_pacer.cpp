@@ -8,9 +8,9 @@
 #include <chrono>
 #include <string>
 
+#include "tandem/embed/latency_histogram.hpp"
+#include "tandem/embed/realtime_pacer.hpp"
 #include "tandem/error.hpp"
-#include "tandem/latency_histogram.hpp"
-#include "tandem/realtime_pacer.hpp"
 
 namespace {
 

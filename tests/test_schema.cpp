@@ -10,8 +10,8 @@
 #include <set>
 #include <string>
 
-#include "tandem/block_catalog.hpp"
-#include "tandem/diagram_schema.hpp"
+#include "tandem/embed/block_catalog.hpp"
+#include "tandem/embed/diagram_schema.hpp"
 
 namespace {
 

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "harness.hpp"
-#include "tandem/compiler.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/scope_buffer.hpp"
+#include "tandem/embed/simulator.hpp"
 #include "tandem/error.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/scope_buffer.hpp"
-#include "tandem/simulator.hpp"
 
 namespace tandem {
 namespace {

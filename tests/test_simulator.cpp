@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "harness.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
 
 namespace tandem {
 namespace {

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "harness.hpp"
-#include "tandem/sweep.hpp"
+#include "tandem/embed/sweep.hpp"
 
 namespace tandem {
 namespace {

@@ -10,7 +10,7 @@
 #include "../parameter_helpers.hpp"
 #include "lockstep_resend.hpp"
 #include "packet_widths.hpp"
-#include "tandem/latency_histogram.hpp"
+#include "tandem/embed/latency_histogram.hpp"
 #include "tandem/registry.hpp"
 #include "udp_packet.hpp"
 #include "udp_socket.hpp"

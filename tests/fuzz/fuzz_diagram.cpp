@@ -13,10 +13,10 @@
 #include <cstdint>
 #include <string>
 
-#include "tandem/compiler.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/simulator.hpp"
 #include "tandem/error.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/simulator.hpp"
 
 namespace {
 

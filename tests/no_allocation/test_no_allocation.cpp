@@ -15,12 +15,12 @@
 
 #include "../free_udp_port.hpp"
 #include "figure8_direct.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/mat_logger.hpp"
-#include "tandem/realtime_pacer.hpp"
-#include "tandem/scope_buffer.hpp"
-#include "tandem/simulator.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/mat_logger.hpp"
+#include "tandem/embed/realtime_pacer.hpp"
+#include "tandem/embed/scope_buffer.hpp"
+#include "tandem/embed/simulator.hpp"
 
 extern "C" {
 void* __libc_malloc(std::size_t);

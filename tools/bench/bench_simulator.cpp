@@ -17,10 +17,10 @@
 #include <vector>
 
 #include "figure8_direct.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/scope_buffer.hpp"
-#include "tandem/simulator.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/scope_buffer.hpp"
+#include "tandem/embed/simulator.hpp"
 
 namespace {
 

@@ -10,11 +10,11 @@
 #include <fstream>
 #include <string>
 
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
-#include "tandem/simulator.hpp"
-#include "tandem/sweep.hpp"
-#include "tandem/sweep_model.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/simulator.hpp"
+#include "tandem/embed/sweep.hpp"
+#include "tandem/embed/sweep_model.hpp"
 
 namespace {
 

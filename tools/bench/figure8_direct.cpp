@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "tandem/compiler.hpp"
+#include "tandem/embed/compiler.hpp"
 
 namespace tandem::bench {
 

@@ -30,7 +30,7 @@
 #include "phri/wrist_sensor_model.hpp"
 #include "tandem/block.hpp"
 #include "tandem/context.hpp"
-#include "tandem/diagram_spec.hpp"
+#include "tandem/embed/diagram_spec.hpp"
 
 namespace tandem::bench {
 

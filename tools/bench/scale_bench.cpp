@@ -34,8 +34,8 @@
 #include <vector>
 
 #include "chain_diagram.hpp"
-#include "tandem/compiler.hpp"
-#include "tandem/loader.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
 #include "tandem/phase_clock.hpp"
 
 namespace {

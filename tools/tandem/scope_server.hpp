@@ -14,8 +14,8 @@
 #include <thread>
 #include <vector>
 
-#include "tandem/compiled_diagram.hpp"
-#include "tandem/scope_buffer.hpp"
+#include "tandem/embed/compiled_diagram.hpp"
+#include "tandem/embed/scope_buffer.hpp"
 
 namespace httplib {
 class Server;

@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <thread>
 
+#include "tandem/embed/interruption.hpp"
+#include "tandem/embed/sweep.hpp"
 #include "tandem/error.hpp"
-#include "tandem/interruption.hpp"
-#include "tandem/sweep.hpp"
 
 namespace {
 

@@ -1,0 +1,660 @@
+#include "tandem/embed/loader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <unordered_set>
+
+#include "tandem/phase_clock.hpp"
+#include "tandem/suggest.hpp"
+#include "yaml_document.hpp"
+
+namespace tandem {
+namespace {
+
+const std::vector<std::string> kTopLevelKeys = {
+    "name", "rate",    "duration", "solver",  "parameters", "blocks", "wires",
+    "log",  "metrics", "extends",  "plugins", "inputs",     "outputs"};
+/// What a diagram that `extends:` another may say besides.
+const std::vector<std::string> kExtensionKeys = {"name", "duration", "solver", "parameters",
+                                                 "log",  "metrics",  "extends"};
+const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
+                                              "order",  "substeps", "max_steps"};
+const std::vector<std::string> kSolverMethods = {
+    "cvode-bdf", "arkode-erk", "arkode-esdirk", "ode1", "ode2", "ode3", "ode4", "ode5"};
+
+/// The value of `key` in map `node`, or a null value.
+const Value& at(const Value& node, std::string_view key) {
+  static const Value null;
+  const Value* value = node.find(key);
+  return value ? *value : null;
+}
+
+/// Whether map `node` has `key`.
+bool has(const Value& node, std::string_view key) { return node.find(key) != nullptr; }
+
+bool is_identifier(const std::string& s) {
+  if (s.empty()) return false;
+  for (char ch : s)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) return false;
+  return !std::isdigit(static_cast<unsigned char>(s[0]));
+}
+
+std::string trim(const std::string& s) {
+  const auto begin = s.find_first_not_of(" \t");
+  if (begin == std::string::npos) return {};
+  const auto end = s.find_last_not_of(" \t");
+  return s.substr(begin, end - begin + 1);
+}
+
+/// Where a file is included from: the including file's source and the `file:` value.
+struct Inclusion {
+  std::shared_ptr<const ValueSource> from;
+  int line = 0, column = 0;
+};
+
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
+                       PhaseClock* clock = nullptr, const Inclusion& inclusion = {});
+
+/// Reads a diagram section by section; each reader knows the file name for locations.
+class Reader {
+ public:
+  Reader(std::string file, std::vector<std::string> chain)
+      : file_(std::move(file)), chain_(std::move(chain)) {}
+
+  DiagramSpec read(const Value& root) {
+    if (!root.is_map()) fail(root, "a diagram must be a map with a 'blocks:' section");
+    const bool extension = root.find("extends") != nullptr;
+    const auto& allowed = extension ? kExtensionKeys : kTopLevelKeys;
+    for (const auto& entry : root.entries()) {
+      const std::string& key = entry.key.text();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      collect([&] {
+        if (extension &&
+            std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end())
+          fail(entry.key, "a diagram that extends another cannot have '" + key +
+                              "'; it may set only name, duration, solver, parameters and log");
+        fail(entry.key, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
+      });
+    }
+    if (extension) {
+      DiagramSpec spec;
+      collect([&] { spec = read_extension(root); });
+      throw_collected();
+      return spec;
+    }
+    DiagramSpec spec;
+    spec.file = file_;
+    // Each section is read on its own, so that the mistakes of several are reported together.
+    collect([&] { spec.name = has(root, "name") ? scalar(at(root, "name"), "name") : "diagram"; });
+    collect([&] {
+      if (!has(root, "rate")) return;
+      spec.rate = positive(at(root, "rate"), "rate");
+      const double step = 1.0 / spec.rate;
+      if (!std::isfinite(step)) fail(at(root, "rate"), "rate must be a positive number of Hz");
+    });
+    collect([&] {
+      if (!has(root, "duration")) return;
+      spec.duration = number(at(root, "duration"), "duration");
+      spec.duration_location = located(at(root, "duration"));
+      if (spec.duration < 0) fail(at(root, "duration"), "duration must not be negative");
+    });
+    collect([&] {
+      if (has(root, "solver")) spec.solver = read_solver(at(root, "solver"));
+    });
+    collect([&] {
+      if (has(root, "parameters")) spec.parameters = read_parameters(at(root, "parameters"));
+    });
+    collect([&] {
+      if (!has(root, "blocks")) fail(root, "the diagram has no 'blocks:' section");
+      spec.blocks = read_blocks(at(root, "blocks"));
+      spec.block_index.reserve(spec.blocks.size());
+      for (std::size_t b = 0; b < spec.blocks.size(); ++b)
+        spec.block_index.emplace(spec.blocks[b].name, b);
+    });
+    collect([&] {
+      if (has(root, "wires")) spec.wires = read_wires(at(root, "wires"));
+    });
+    collect([&] {
+      if (has(root, "log")) spec.log = read_log(at(root, "log"));
+    });
+    collect([&] {
+      if (has(root, "metrics")) spec.metrics = read_metrics(at(root, "metrics"));
+    });
+    collect([&] {
+      if (has(root, "plugins")) spec.plugins = read_plugins(at(root, "plugins"));
+    });
+    collect([&] {
+      if (has(root, "inputs")) spec.inputs = read_exposed(at(root, "inputs"), "inputs", true);
+    });
+    collect([&] {
+      if (has(root, "outputs")) spec.outputs = read_exposed(at(root, "outputs"), "outputs", false);
+    });
+    throw_collected();
+    return spec;
+  }
+
+ private:
+  /// A diagram that takes another's blocks and wires and overrides some of its settings.
+  DiagramSpec read_extension(const Value& root) {
+    const std::string base = scalar(at(root, "extends"), "extends");
+    const std::filesystem::path base_path =
+        std::filesystem::path(file_).parent_path() / std::filesystem::path(base);
+    const std::string base_file = base_path.lexically_normal().string();
+    for (const auto& seen : chain_)
+      if (seen == base_file) {
+        std::string cycle;
+        for (const auto& link : chain_) cycle += link + " -> ";
+        fail(at(root, "extends"), "diagrams extend each other in a cycle: " + cycle + base_file);
+      }
+    // The overload that does not throw: a path the system cannot look up (a name longer than
+    // NAME_MAX, say) threw std::filesystem::filesystem_error past every handler (fuzzing).
+    std::error_code error;
+    if (!std::filesystem::exists(base_path, error))
+      fail(at(root, "extends"), "cannot open the extended diagram '" + base_file + "'" +
+                                    (error ? ": " + error.message() : ""));
+    DiagramSpec spec = load_chain(base_file, chain_);
+    if (has(root, "name")) spec.name = scalar(at(root, "name"), "name");
+    if (has(root, "duration")) {
+      spec.duration = number(at(root, "duration"), "duration");
+      spec.duration_location = located(at(root, "duration"));
+      if (spec.duration < 0) fail(at(root, "duration"), "duration must not be negative");
+    }
+    if (has(root, "solver")) spec.solver = read_solver(at(root, "solver"));
+    if (has(root, "log")) spec.log = read_log(at(root, "log"));
+    if (has(root, "metrics"))
+      for (auto& metric : read_metrics(at(root, "metrics")))
+        spec.metrics.push_back(std::move(metric));
+    if (has(root, "parameters")) {
+      for (const auto& parameter : read_parameters(at(root, "parameters"))) {
+        auto it = std::find_if(spec.parameters.begin(), spec.parameters.end(),
+                               [&](const auto& p) { return p.name == parameter.name; });
+        if (it == spec.parameters.end()) {
+          std::vector<std::string> names;
+          for (const auto& p : spec.parameters) names.push_back(p.name);
+          throw DiagramError(parameter.location, "the extended diagram has no parameter '" +
+                                                     parameter.name + "'" +
+                                                     did_you_mean(parameter.name, names));
+        }
+        *it = parameter;
+      }
+    }
+    return spec;
+  }
+
+  /// Runs `read`, keeping a DiagramError it throws for throw_collected().
+  template <class Read>
+  void collect(Read read) const {
+    try {
+      read();
+    } catch (const DiagramError& e) {
+      errors_.push_back(e);
+    }
+  }
+
+  /// Throws every error collected so far, sorted by location, as one DiagramError.
+  void throw_collected() const {
+    if (!errors_.empty()) throw DiagramError(errors_);
+  }
+
+  [[noreturn]] void fail(const Value& node, const std::string& message) const {
+    throw DiagramError(located(node), message);
+  }
+
+  /// Where `node` was written; a value without a place of its own (built in code) is placed
+  /// at the diagram's source.
+  SourceLocation located(const Value& node) const {
+    SourceLocation where = node.location();
+    if (where.file.empty()) where.file = file_;
+    return where;
+  }
+
+  std::string scalar(const Value& node, const std::string& what) const {
+    if (!node.is_scalar()) fail(node, "'" + what + "' must be a single value");
+    return node.text();
+  }
+
+  double number(const Value& node, const std::string& what) const {
+    std::string ignored;
+    const auto value = node.is_bool() ? std::nullopt : scalar_value(node, ignored);
+    if (!value) fail(node, "'" + what + "' must be a number");
+    return *value;
+  }
+
+  double positive(const Value& node, const std::string& what) const {
+    const double value = number(node, what);
+    if (value <= 0) fail(node, "'" + what + "' must be positive");
+    return value;
+  }
+
+  int integer(const Value& node, const std::string& what) const {
+    const double value = number(node, what);
+    if (value != std::floor(value)) fail(node, "'" + what + "' must be an integer");
+    // A double outside int's range does not convert (undefined behaviour; `order: 444...4` in
+    // fuzzing): refused like any other bad setting.
+    if (std::abs(value) > std::numeric_limits<int>::max())
+      fail(node, "'" + what + "' must be an integer between -" +
+                     std::to_string(std::numeric_limits<int>::max()) + " and " +
+                     std::to_string(std::numeric_limits<int>::max()));
+    return static_cast<int>(value);
+  }
+
+  SolverSpec read_solver(const Value& node) const {
+    if (!node.is_map()) fail(node, "'solver' must be a map such as {method: cvode-bdf}");
+    SolverSpec solver;
+    solver.location = located(node);
+    for (const auto& entry : node.entries()) {
+      const std::string& key = entry.key.text();
+      if (std::find(kSolverKeys.begin(), kSolverKeys.end(), key) == kSolverKeys.end())
+        fail(entry.key, "unknown solver setting '" + key + "'" + did_you_mean(key, kSolverKeys));
+    }
+    if (has(node, "method")) {
+      solver.method = scalar(at(node, "method"), "method");
+      if (std::find(kSolverMethods.begin(), kSolverMethods.end(), solver.method) ==
+          kSolverMethods.end())
+        fail(at(node, "method"), "unknown solver method '" + solver.method +
+                                     "', expected one of ode1, ode2, ode3, ode4, ode5, arkode-erk, "
+                                     "arkode-esdirk, cvode-bdf" +
+                                     did_you_mean(solver.method, kSolverMethods));
+    }
+    if (has(node, "rtol")) solver.rtol = positive(at(node, "rtol"), "rtol");
+    if (has(node, "atol")) solver.atol = positive(at(node, "atol"), "atol");
+    if (has(node, "order")) {
+      solver.order = integer(at(node, "order"), "order");
+      if (solver.method == "arkode-esdirk") {
+        if (solver.order < 2 || solver.order > 5)
+          fail(at(node, "order"), "arkode-esdirk order must be 2, 3, 4 or 5");
+      } else if (solver.order < 2 || solver.order > 8 || solver.order == 7) {
+        fail(at(node, "order"), "arkode-erk order must be 2, 3, 4, 5, 6 or 8");
+      }
+    }
+    if (has(node, "substeps")) {
+      solver.substeps = integer(at(node, "substeps"), "substeps");
+      if (solver.substeps < 1) fail(at(node, "substeps"), "'substeps' must be at least 1");
+    }
+    if (has(node, "max_steps")) {
+      solver.max_steps = integer(at(node, "max_steps"), "max_steps");
+      if (solver.max_steps < 1) fail(at(node, "max_steps"), "'max_steps' must be at least 1");
+    }
+    return solver;
+  }
+
+  std::vector<DiagramParameter> read_parameters(const Value& node) const {
+    if (!node.is_map()) fail(node, "'parameters' must be a map of names to values");
+    std::vector<DiagramParameter> parameters;
+    for (const auto& entry : node.entries()) {
+      const std::string& name = entry.key.text();
+      if (!is_identifier(name))
+        fail(entry.key, "parameter name '" + name + "' is not an identifier");
+      parameters.push_back({name, entry.value, located(entry.key)});
+    }
+    return parameters;
+  }
+
+  std::vector<BlockSpec> read_blocks(const Value& node) const {
+    if (!node.is_map()) fail(node, "'blocks' must be a map of block names to {type: ...}");
+    std::vector<BlockSpec> blocks;
+    blocks.reserve(node.size());
+    std::unordered_set<std::string> names;
+    names.reserve(node.size());
+    for (const auto& entry : node.entries()) {
+      collect([&] { blocks.push_back(read_block(entry, names)); });
+    }
+    return blocks;
+  }
+
+  BlockSpec read_block(const Value::Entry& entry, std::unordered_set<std::string>& names) const {
+    {
+      BlockSpec block;
+      block.name = entry.key.text();
+      block.location = located(entry.key);
+      if (!is_identifier(block.name))
+        fail(entry.key, "block name '" + block.name +
+                            "' must be an identifier (letters, digits, underscores)");
+      if (!names.insert(block.name).second)
+        fail(entry.key, "block '" + block.name + "' is defined twice");
+      const Value& body = entry.value;
+      if (!body.is_map() || !has(body, "type"))
+        fail(body.is_null() ? entry.key : body, "block '" + block.name + "' needs a 'type:'");
+      const Value& type = at(body, "type");
+      block.type = scalar(type, "type");
+      block.type_location = located(type);
+      block.parameters = body;  // keeps source marks; `type` is skipped by the compiler
+      if (block.type == "subsystem") block.subsystem.push_back(read_subsystem(block, body));
+      return block;
+    }
+  }
+
+  std::vector<PluginSpec> read_plugins(const Value& node) const {
+    if (!node.is_list()) fail(node, "'plugins' must be a list of shared-library paths");
+    std::vector<PluginSpec> plugins;
+    for (const auto& entry : node.elements())
+      plugins.push_back({scalar(entry, "plugin"), located(entry)});
+    return plugins;
+  }
+
+  /// `inputs:` (name -> "block.port" or a list of them) or `outputs:` (name -> "block.port").
+  std::vector<ExposedPortSpec> read_exposed(const Value& node, const std::string& section,
+                                            bool many) const {
+    if (!node.is_map())
+      fail(node, "'" + section + "' must be a map of port names to \"block.port\"" +
+                     (many ? " (or lists of them)" : ""));
+    std::vector<ExposedPortSpec> ports;
+    for (const auto& entry : node.entries()) {
+      ExposedPortSpec port;
+      port.name = entry.key.text();
+      port.location = located(entry.key);
+      if (!is_identifier(port.name))
+        fail(entry.key, "port name '" + port.name + "' is not an identifier");
+      const Value& value = entry.value;
+      std::vector<Value> targets;
+      if (value.is_list() && many) {
+        targets = value.elements();
+      } else {
+        targets.push_back(value);
+      }
+      for (const auto& target : targets) {
+        const std::string text = scalar(target, section + " entry");
+        const auto dot = text.find('.');
+        if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
+          fail(target, "expected \"block.port\", got '" + text + "'");
+        port.targets.emplace_back(text.substr(0, dot), text.substr(dot + 1));
+      }
+      ports.push_back(std::move(port));
+    }
+    return ports;
+  }
+
+  /// The diagram a `type: subsystem` block includes, relative to this file.
+  DiagramSpec read_subsystem(const BlockSpec& block, const Value& body) const {
+    if (!has(body, "file"))
+      fail(body, "subsystem '" + block.name + "' needs 'file:', the diagram it includes");
+    const std::string file = scalar(at(body, "file"), "file");
+    const std::filesystem::path path =
+        (std::filesystem::path(file_).parent_path() / std::filesystem::path(file))
+            .lexically_normal();
+    const std::string inner = path.string();
+    for (const auto& seen : chain_)
+      if (seen == inner) {
+        std::string cycle;
+        for (const auto& link : chain_) cycle += link + " -> ";
+        fail(at(body, "file"), "subsystems include each other in a cycle: " + cycle + inner);
+      }
+    std::error_code error;  // not the throwing overload: see read_extension()
+    if (!std::filesystem::exists(path, error))
+      fail(at(body, "file"), "cannot open the subsystem's diagram '" + inner + "'" +
+                                 (error ? ": " + error.message() : ""));
+    const Value& file_value = at(body, "file");
+    return load_chain(
+        inner, chain_, nullptr,
+        {file_value.source(), file_value.location().line, file_value.location().column});
+  }
+
+  WireSpec read_wire(const Value& node) const {
+    const std::string text = scalar(node, "wire");
+    const auto arrow = text.find("->");
+    const std::string usage = "a wire is written \"block.port -> block.port\", got '" + text + "'";
+    if (arrow == std::string::npos) fail(node, usage);
+    const std::string from = trim(text.substr(0, arrow));
+    const std::string to = trim(text.substr(arrow + 2));
+    const auto from_dot = from.find('.');
+    const auto to_dot = to.find('.');
+    if (from_dot == std::string::npos || to_dot == std::string::npos) fail(node, usage);
+    const SourceLocation where = located(node);
+    WireSpec wire{from.substr(0, from_dot),
+                  from.substr(from_dot + 1),
+                  to.substr(0, to_dot),
+                  to.substr(to_dot + 1),
+                  where,
+                  where,
+                  where};
+    if (wire.from_block.empty() || wire.from_port.empty() || wire.to_block.empty() ||
+        wire.to_port.empty())
+      fail(node, usage);
+    return wire;
+  }
+
+  std::vector<WireSpec> read_wires(const Value& node) const {
+    if (!node.is_list()) fail(node, "'wires' must be a list of \"block.port -> block.port\"");
+    std::vector<WireSpec> wires;
+    wires.reserve(node.size());
+    for (const auto& entry : node.elements()) collect([&] { wires.push_back(read_wire(entry)); });
+    return wires;
+  }
+
+ public:
+  /// The metrics section on its own (a sweep file's).
+  std::vector<MetricSpec> read_metrics_public(const Value& node) const {
+    return read_metrics(node);
+  }
+
+ private:
+  /// `metrics:` NAME: {of: block.port[i], kind: KIND, options...}; each entry on its own, so
+  /// that every bad one is reported.
+  std::vector<MetricSpec> read_metrics(const Value& node) const {
+    if (!node.is_map())
+      fail(node, "'metrics' must be a map of names to {of: block.port, kind: ...}");
+    std::vector<MetricSpec> metrics;
+    std::vector<DiagramError> errors;
+    for (const auto& entry : node.entries()) {
+      try {
+        metrics.push_back(read_metric(entry));
+      } catch (const DiagramError& e) {
+        errors.push_back(e);
+      }
+    }
+    if (!errors.empty()) throw DiagramError(errors);
+    return metrics;
+  }
+
+  MetricSpec read_metric(const Value::Entry& entry) const {
+    MetricSpec metric;
+    metric.name = entry.key.text();
+    metric.location = located(entry.key);
+    if (!is_identifier(metric.name))
+      fail(entry.key, "metric name '" + metric.name + "' is not an identifier");
+    const Value& body = entry.value;
+    if (!body.is_map() || !has(body, "of"))
+      fail(body.is_map() ? body : entry.key,
+           "metric '" + metric.name + "' needs 'of:', the signal it measures (block.port)");
+    const std::string of = scalar(at(body, "of"), "of");
+    metric.of_location = located(at(body, "of"));
+    std::string signal = of;
+    // `x.y[1]`: element 1 of output y of block x.
+    if (const auto open = of.find('['); open != std::string::npos) {
+      const auto close = of.find(']', open);
+      const std::string index =
+          of.substr(open + 1, close == std::string::npos ? 0 : close - open - 1);
+      if (close != of.size() - 1 || index.empty() ||
+          index.find_first_not_of("0123456789") != std::string::npos)
+        fail(at(body, "of"),
+             "a measured signal is written block.port or block.port[i], got '" + of + "'");
+      const auto parsed =
+          std::from_chars(index.data(), index.data() + index.size(), metric.element);
+      if (parsed.ec != std::errc())
+        fail(at(body, "of"),
+             "element " + index + " of '" + signal.substr(0, open) + "' is too large");
+      signal = of.substr(0, open);
+    }
+    const auto dot = signal.rfind('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == signal.size())
+      fail(at(body, "of"),
+           "a measured signal is written block.port or block.port[i], got '" + of + "'");
+    metric.block = signal.substr(0, dot);
+    metric.port = signal.substr(dot + 1);
+    Value::Map options;
+    for (const auto& option : body.entries()) {
+      const std::string& key = option.key.text();
+      if (key == "of") continue;
+      if (key == "element" || key == "report_as")
+        fail(option.key, "metric '" + metric.name + "': '" + key +
+                             "' is set by the metrics section itself (write of: block.port[i])");
+      options.push_back(option);  // the key keeps its location
+    }
+    if (!has(body, "kind")) fail(entry.key, "metric '" + metric.name + "' needs 'kind:'");
+    metric.options = options;
+    return metric;
+  }
+
+  LogSpec read_log(const Value& node) const {
+    if (!node.is_map()) fail(node, "'log' must be a map {file: out.csv, signals: [block.port]}");
+    LogSpec log;
+    log.location = located(node);
+    for (const auto& entry : node.entries()) {
+      const std::string& key = entry.key.text();
+      if (key != "file" && key != "signals")
+        fail(entry.key,
+             "unknown log setting '" + key + "'" + did_you_mean(key, {"file", "signals"}));
+    }
+    if (has(node, "file")) log.file = scalar(at(node, "file"), "file");
+    if (has(node, "signals")) {
+      if (!at(node, "signals").is_list()) fail(at(node, "signals"), "'signals' must be a list");
+      for (const auto& entry : at(node, "signals").elements()) {
+        const std::string text = scalar(entry, "signal");
+        const auto dot = text.rfind('.');  // blocks in subsystems have dotted names
+        if (dot == std::string::npos || dot == 0 || dot + 1 == text.size())
+          fail(entry, "a logged signal is written block.port, got '" + text + "'");
+        log.signals.push_back({text.substr(0, dot), text.substr(dot + 1), located(entry)});
+      }
+    }
+    return log;
+  }
+
+  std::string file_;
+  std::vector<std::string> chain_;  ///< files extended on the way here, for cycle detection
+  mutable std::vector<DiagramError> errors_;  ///< collected by collect()
+};
+
+}  // namespace
+
+std::vector<MetricSpec> read_metrics_section(const Value& node, const std::string& file) {
+  return Reader(file, {}).read_metrics_public(node);
+}
+
+DiagramSpec read_diagram(const Value& root, const std::string& file) {
+  return Reader(file, {file}).read(root);
+}
+
+namespace {
+
+DiagramSpec parse(const std::string& text, const std::string& file_name,
+                  std::vector<std::string> chain, PhaseClock* clock = nullptr,
+                  const Inclusion& inclusion = {}) {
+  const auto source = std::make_shared<const ValueSource>(
+      ValueSource{file_name, inclusion.from, inclusion.line, inclusion.column});
+  const Value root = load_yaml_document(text, source, {}, clock);
+  chain.push_back(file_name);
+  DiagramSpec spec = Reader(file_name, std::move(chain)).read(root);
+  lap(clock, "spec: sections read");
+  return spec;
+}
+
+DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
+                       PhaseClock* clock, const Inclusion& inclusion) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DiagramError({path, 0, 0}, "cannot open diagram file");
+  // Read no further than the size a diagram may have: `extends: /dev/zero` was read until
+  // memory ran out. Pipes are still read.
+  const std::size_t limit = YamlLimits{}.max_bytes;
+  std::string text;
+  std::array<char, 1 << 16> chunk;
+  do {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  } while (in && text.size() <= limit);
+  if (text.size() > limit)
+    throw DiagramError({path, 0, 0}, "the file has more than the " + std::to_string(limit) +
+                                         " bytes a diagram or sweep may have");
+  lap(clock, "read the file");
+  return parse(text, path, chain, clock, inclusion);
+}
+
+}  // namespace
+
+DiagramSpec load_diagram_text(const std::string& text, const std::string& file_name) {
+  return parse(text, file_name, {});
+}
+
+Value load_value_text(const std::string& text, const std::string& file_name) {
+  return load_yaml_document(text, file_name);
+}
+
+DiagramSpec load_diagram_file(const std::string& path, PhaseClock* clock) {
+  return load_chain(std::filesystem::path(path).lexically_normal().string(), {}, clock);
+}
+
+namespace {
+
+/// Sets `name` (a diagram parameter, `block.parameter`, or `subsystem.inner...`) to `value`.
+void set_value(DiagramSpec& spec, const std::string& name, const Value& value,
+               const SourceLocation& where) {
+  const auto dot = name.find('.');
+  if (dot == std::string::npos) {
+    std::vector<std::string> names;
+    for (auto& parameter : spec.parameters) {
+      if (parameter.name == name) {
+        parameter.value = value;
+        parameter.location = where;
+        return;
+      }
+      names.push_back(parameter.name);
+    }
+    throw DiagramError(where, "the diagram " + spec.file + " has no parameter '" + name + "'" +
+                                  did_you_mean(name, names));
+  }
+  const std::string block_name = name.substr(0, dot);
+  const std::string rest = name.substr(dot + 1);
+  std::vector<std::string> names;
+  for (auto& block : spec.blocks) {
+    if (block.name != block_name) {
+      names.push_back(block.name);
+      continue;
+    }
+    // `role.wpra.tau_plus` reaches a block inside subsystem `role`; `role.tau_plus` is a
+    // parameter passed to the subsystem, like any block parameter.
+    if (!block.subsystem.empty() && rest.find('.') != std::string::npos)
+      return set_value(block.subsystem.front(), rest, value, where);
+    if (rest == "type") throw DiagramError(where, "a block's type cannot be overridden");
+    block.parameters.set(Value(rest).at(value.source(), 0, 0), value);
+    block.overridden[rest] = where;
+    return;
+  }
+  throw DiagramError(where, "the diagram " + spec.file + " has no block '" + block_name + "'" +
+                                did_you_mean(block_name, names));
+}
+
+}  // namespace
+
+Value parse_override_value(const std::string& text, const std::string& assignment) {
+  const SourceLocation where{"--set " + assignment, 0, 0};
+  const auto source = std::make_shared<const ValueSource>(ValueSource{where.file, {}, 0, 0});
+  try {
+    return load_yaml_document(text, source).placed(source);
+  } catch (const DiagramError& e) {
+    std::string message = e.message();
+    if (message.rfind("malformed YAML: ", 0) == 0) message = message.substr(16);
+    throw DiagramError(where, "value is not valid YAML: " + message);
+  }
+}
+
+void apply_override(DiagramSpec& spec, const std::string& name, const Value& value) {
+  SourceLocation where = value.location();
+  if (where.file.empty()) where.file = "--set " + name;
+  set_value(spec, name, value, where);
+}
+
+void apply_override(DiagramSpec& spec, const std::string& assignment) {
+  const SourceLocation where{"--set " + assignment, 0, 0};
+  const auto equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw DiagramError(where, "expected NAME=VALUE or BLOCK.PARAMETER=VALUE");
+  const std::string name = trim(assignment.substr(0, equals));
+  set_value(spec, name, parse_override_value(assignment.substr(equals + 1), assignment), where);
+}
+
+}  // namespace tandem

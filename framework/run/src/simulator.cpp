@@ -1,0 +1,367 @@
+#include "tandem/embed/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/interruption.hpp"
+#include "tandem/embed/log_writer.hpp"
+#include "tandem/embed/scope_buffer.hpp"
+#include "tandem/embed/solver_factory.hpp"
+#include "tandem/error.hpp"
+#include "tandem/parameter_declaration.hpp"
+#include "tick_schedule.hpp"
+
+namespace tandem {
+
+Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
+    : shared_(std::make_shared<const CompiledDiagram>(std::move(diagram))),
+      diagram_(*shared_),
+      options_(std::move(options)) {
+  // The only owner: the compiler's blocks are this run's.
+  for (const auto& block : diagram_.blocks) blocks_.push_back(block.block.get());
+  settings_ = &diagram_.spec;
+  set_up();
+}
+
+Simulator::Simulator(std::shared_ptr<const CompiledDiagram> diagram, SimulatorOptions options,
+                     std::optional<RunInstance> run)
+    : shared_(std::move(diagram)), diagram_(*shared_), options_(std::move(options)) {
+  if (run) {
+    own_blocks_ = std::move(run->blocks);
+    own_settings_ = std::move(run->settings);
+    settings_ = &*own_settings_;
+  } else {
+    own_blocks_ = instantiate_blocks(diagram_);
+    settings_ = &diagram_.spec;
+  }
+  if (own_blocks_.size() != diagram_.blocks.size())
+    throw std::invalid_argument("a run needs one block per block of the diagram");
+  for (const auto& block : own_blocks_) blocks_.push_back(block.get());
+  set_up();
+}
+
+void Simulator::set_up() {
+  const auto& spec = *settings_;
+  total_ticks_ = static_cast<std::int64_t>(std::llround(spec.duration * spec.rate));
+  signals_.assign(static_cast<std::size_t>(diagram_.signal_size), 0.0);
+  state_.assign(static_cast<std::size_t>(diagram_.state_size), 0.0);
+  derivative_.assign(static_cast<std::size_t>(diagram_.state_size), 0.0);
+  discrete_state_.assign(static_cast<std::size_t>(diagram_.discrete_state_size), 0.0);
+
+  // Spans first (their storage must not move), then one Context per block pointing at them.
+  std::size_t span_count = 0;
+  for (const auto& block : diagram_.blocks)
+    span_count += block.input_offsets.size() + block.output_offsets.size();
+  spans_.reserve(span_count);
+  std::vector<std::pair<std::size_t, std::size_t>> first_span;
+  for (const auto& block : diagram_.blocks) {
+    const std::size_t inputs = spans_.size();
+    for (std::size_t i = 0; i < block.input_offsets.size(); ++i)
+      spans_.push_back({signals_.data() + block.input_offsets[i], block.input_widths[i]});
+    const std::size_t outputs = spans_.size();
+    for (std::size_t o = 0; o < block.output_offsets.size(); ++o)
+      spans_.push_back({signals_.data() + block.output_offsets[o], block.output_widths[o]});
+    first_span.emplace_back(inputs, outputs);
+  }
+  for (std::size_t b = 0; b < diagram_.blocks.size(); ++b) {
+    const auto& block = diagram_.blocks[b];
+    const double period = block.rate == Rate::kDiscrete
+                              ? diagram_.step * static_cast<double>(block.period_ticks)
+                              : diagram_.step;
+    contexts_.emplace_back(
+        &point_, spans_.data() + first_span[b].first, spans_.data() + first_span[b].second,
+        block.state_offset, blocks_[b]->continuous_state_size(),
+        Span{discrete_state_.data() + block.discrete_offset, blocks_[b]->discrete_state_size()},
+        period);
+  }
+  schedule_ = std::make_unique<TickSchedule>(diagram_, blocks_, contexts_);
+  for (int b : diagram_.order) {
+    const auto& block = diagram_.blocks[b];
+    if (block.rate != Rate::kContinuous)
+      for (std::size_t o = 0; o < block.output_offsets.size(); ++o)
+        held_ranges_.emplace_back(block.output_offsets[o], block.output_widths[o]);
+  }
+  std::size_t held = 0;
+  for (const auto& range : held_ranges_) held += static_cast<std::size_t>(range.second);
+  held_snapshot_.assign(held, 0.0);
+
+  if (diagram_.state_size > 0)
+    solver_ = make_solver(spec.solver, *this, state_.data(), diagram_.state_size, diagram_.step);
+  compare_held_inputs_ = solver_ && solver_->needs_restart_at_input_changes();
+  if (options_.write_log && !diagram_.logged.empty()) {
+    std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
+    if (path.empty()) path = spec.name + ".csv";
+    logger_ = open_log_writer(path, diagram_, spec, total_ticks_ + 1);
+  }
+  if (options_.realtime) pacer_ = std::make_unique<RealtimePacer>(diagram_.step, options_.overrun);
+  if (options_.scope) {
+    std::size_t width = 1;
+    for (const auto& signal : options_.scope_signals) {
+      if (signal.offset < 0 || signal.width < 1 ||
+          signal.offset + signal.width > diagram_.signal_size)
+        throw std::invalid_argument("scope signal '" + signal.name +
+                                    "' is not in the signal buffer");
+      width += static_cast<std::size_t>(signal.width);
+    }
+    if (width != options_.scope->frame_width())
+      throw std::invalid_argument("the scope buffer's frames have " +
+                                  std::to_string(options_.scope->frame_width()) +
+                                  " values, the scope signals need " + std::to_string(width));
+  }
+}
+
+Simulator::~Simulator() {
+  if (logger_) logger_->close();
+}
+
+void Simulator::finish() {
+  if (logger_ && !logger_->close())
+    throw RuntimeFailure("the log '" + logger_->path() + "' could not be written completely");
+}
+
+[[noreturn]] void Simulator::block_failed(int b, const char* hook) const {
+  const auto& block = diagram_.blocks[b];
+  const std::string where = "block '" + block.name + "' (" + block.type + ") failed in " + hook +
+                            "() at t = " + format_number(point_.time) + " s: ";
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    throw RuntimeFailure(where + e.what());
+  } catch (...) {
+    throw RuntimeFailure(where + "it threw something that is not a std::exception");
+  }
+}
+
+void Simulator::compute_outputs(const std::vector<ScheduledCall>& calls) {
+  point_.state = state_.data();
+  point_.derivative = derivative_.data();
+  const ScheduledCall* current = nullptr;
+  try {
+    for (const ScheduledCall& call : calls) {
+      current = &call;
+      if (call.hits(tick_)) call.block->output(*call.context);
+    }
+  } catch (...) {
+    block_failed(current->index, "output");
+  }
+}
+
+void Simulator::push_scope_frame() {
+  options_.scope->push_with([this](double* frame) {
+    *frame++ = point_.time;
+    for (const auto& signal : options_.scope_signals) {
+      std::memcpy(frame, signals_.data() + signal.offset,
+                  static_cast<std::size_t>(signal.width) * sizeof(double));
+      frame += signal.width;
+    }
+  });
+}
+
+void Simulator::check_finite() const {
+  // A double is not finite when its exponent bits are all ones; the OR over bit tests
+  // vectorises, unlike a loop that stops at the first std::isfinite failure.
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  const double* values = signals_.data();
+  const std::size_t n = signals_.size();
+  bool bad = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::uint64_t bits;
+    std::memcpy(&bits, values + i, sizeof bits);
+    bad |= (bits & kExponent) == kExponent;
+  }
+  if (!bad) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(signals_[i])) {
+      std::string message = "non-finite signal " + diagram_.signal_name(static_cast<int>(i)) +
+                            " = " + std::to_string(signals_[i]) +
+                            " at t = " + std::to_string(point_.time) + " s";
+      if (solver_ && solver_->divergence_hint() != nullptr)
+        message += std::string("; ") + solver_->divergence_hint();
+      throw RuntimeFailure(message);
+    }
+  }
+}
+
+bool Simulator::held_inputs_changed() {
+  bool changed = false;
+  double* snapshot = held_snapshot_.data();
+  for (const auto& [offset, width] : held_ranges_) {
+    const std::size_t bytes = static_cast<std::size_t>(width) * sizeof(double);
+    if (std::memcmp(snapshot, signals_.data() + offset, bytes) != 0) {
+      std::memcpy(snapshot, signals_.data() + offset, bytes);
+      changed = true;
+    }
+    snapshot += width;
+  }
+  return changed;
+}
+
+void Simulator::initialize() {
+  tick_ = 0;
+  point_.time = 0.0;
+  point_.stop_requested = false;
+  point_.state = state_.data();
+  point_.derivative = derivative_.data();
+  std::fill(state_.begin(), state_.end(), 0.0);
+  std::fill(discrete_state_.begin(), discrete_state_.end(), 0.0);
+  int current = -1;
+  try {
+    for (int b : diagram_.order) {
+      current = b;
+      blocks_[b]->initialize(contexts_[b]);
+    }
+  } catch (...) {
+    block_failed(current, "initialize");
+  }
+  compute_outputs(schedule_->initial_outputs());
+  check_finite();
+  if (logger_) logger_->write(point_.time, signals_.data());
+  if (options_.scope) push_scope_frame();
+  if (compare_held_inputs_) held_inputs_changed();
+  if (solver_) solver_->reset(0.0);
+  initialized_ = true;
+  if (pacer_) pacer_->start();
+}
+
+void Simulator::step() {
+  if (!initialized_) initialize();
+  if (pacer_) pacer_->begin_step();
+  const ScheduledCall* current = nullptr;
+  try {
+    for (const ScheduledCall& call : schedule_->updates(tick_)) {
+      current = &call;
+      if (call.hits(tick_)) call.block->update(*call.context);
+    }
+  } catch (...) {
+    block_failed(current->index, "update");
+  }
+  const double t_next = static_cast<double>(tick_ + 1) / diagram_.spec.rate;
+  if (solver_) {
+    if (compare_held_inputs_ && held_inputs_changed()) {
+      solver_->reset(point_.time);
+      ++solver_resets_;
+    }
+    nonfinite_block_ = -1;
+    throwing_block_ = -1;
+    try {
+      solver_->advance(t_next);
+    } catch (const RuntimeFailure& failure) {
+      // A block's exception inside the solver's callback was held there (it must not cross
+      // SUNDIALS' C frames) and is rethrown here, where it is reported.
+      if (throwing_block_ >= 0) std::rethrow_exception(block_exception_);
+      if (nonfinite_block_ >= 0)
+        throw RuntimeFailure("block '" + diagram_.blocks[nonfinite_block_].name +
+                             "' produced a non-finite derivative; " + failure.what());
+      throw;
+    }
+  }
+  ++tick_;
+  point_.time = t_next;
+  compute_outputs(schedule_->outputs(tick_));
+  check_finite();
+  if (logger_) logger_->write(point_.time, signals_.data());
+  if (options_.scope) push_scope_frame();
+  if (pacer_) pacer_->end_step(point_.time);
+}
+
+void Simulator::run() {
+  if (!initialized_) initialize();
+  // A SIGINT or SIGTERM (interruption.hpp) ends the run at the end of the current step.
+  while (tick_ < total_ticks_ && !point_.stop_requested) {
+    if (interruption_signal() != 0) {
+      interrupted_ = true;
+      break;
+    }
+    step();
+  }
+  finish();
+}
+
+void Simulator::advance_to(double t) {
+  if (!initialized_) initialize();
+  const auto target = static_cast<std::int64_t>(std::llround(t * diagram_.spec.rate));
+  while (tick_ < target) step();
+}
+
+bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
+  point_.time = t;
+  point_.state = x;
+  point_.derivative = xdot;
+  const ScheduledCall* current = nullptr;
+  const char* hook = "output";
+  try {
+    for (const ScheduledCall& call : schedule_->continuous_outputs()) {
+      current = &call;
+      call.block->output(*call.context);
+    }
+    hook = "derivatives";
+    for (const ScheduledCall& call : schedule_->derivatives()) {
+      current = &call;
+      call.block->derivatives(*call.context);
+    }
+  } catch (...) {
+    // Held until the solver has returned (see step()); the solver sees a failed evaluation.
+    try {
+      block_failed(current->index, hook);
+    } catch (...) {
+      block_exception_ = std::current_exception();
+      throwing_block_ = current->index;
+    }
+    return false;
+  }
+  // One pass over the whole derivative; the block is looked for only when one is not finite.
+  const int n = diagram_.state_size;
+  bool finite = true;
+  for (int i = 0; i < n; ++i) finite &= std::isfinite(xdot[i]);
+  if (finite) return true;
+  for (const ScheduledCall& call : schedule_->derivatives()) {
+    const auto& block = diagram_.blocks[static_cast<std::size_t>(call.index)];
+    for (int i = 0; i < call.block->continuous_state_size(); ++i)
+      if (!std::isfinite(xdot[block.state_offset + i])) nonfinite_block_ = call.index;
+    if (nonfinite_block_ >= 0) break;
+  }
+  return false;
+}
+
+Report Simulator::report() const {
+  std::vector<std::pair<int, ReportEntry>> entries;
+  for (std::size_t b = 0; b < diagram_.blocks.size(); ++b) {
+    Report part;
+    try {
+      blocks_[b]->report(contexts_[b], part);
+    } catch (...) {
+      block_failed(static_cast<int>(b), "report");
+    }
+    for (auto& entry : part) entries.emplace_back(static_cast<int>(b), std::move(entry));
+  }
+  Report report;
+  for (const auto& [b, entry] : entries) {
+    // `name` captured by an init-capture: clang before 16 cannot capture a structured binding.
+    const auto same = std::count_if(
+        entries.begin(), entries.end(),
+        [&name = entry.name](const auto& other) { return other.second.name == name; });
+    ReportEntry named = entry;
+    if (same > 1) named.name = diagram_.blocks[b].name + "." + entry.name;
+    report.push_back(std::move(named));
+  }
+  return report;
+}
+
+Context::ConstVector Simulator::signal(const std::string& block_port) const {
+  const auto dot = block_port.rfind('.');  // blocks in subsystems have dotted names
+  const int b = diagram_.find_block(block_port.substr(0, dot));
+  if (dot != std::string::npos && b >= 0) {
+    const auto& block = diagram_.blocks[b];
+    const auto& outputs = block.block->outputs();
+    for (std::size_t o = 0; o < outputs.size(); ++o)
+      if (outputs[o].name == block_port.substr(dot + 1))
+        return {signals_.data() + block.output_offsets[o], block.output_widths[o]};
+  }
+  throw DiagramError({}, "no output '" + block_port + "' in the diagram");
+}
+
+}  // namespace tandem

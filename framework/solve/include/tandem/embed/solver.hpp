@@ -1,0 +1,50 @@
+#pragma once
+/// The continuous-time solver interface: advances the diagram's continuous state over one base
+/// step. Implementations (made by make_solver(), solver_factory.hpp): tandem's own fixed-step
+/// explicit Runge-Kutta loop (ode1..ode5, arkode-erk), and SUNDIALS' ARKODE (ARKStep with an
+/// ESDIRK table) and CVODE (BDF).
+
+#include <memory>
+
+#include "tandem/embed/diagram_spec.hpp"
+
+namespace tandem {
+
+/// What a solver integrates: xdot = f(t, x). Returns false if f is not finite at (t, x).
+class ContinuousSystem {
+ public:
+  virtual ~ContinuousSystem() = default;
+  virtual bool evaluate_derivatives(double t, const double* x, double* xdot) = 0;
+};
+
+/// What a solver did over a run: its own steps, evaluations of f and, for the implicit
+/// solvers, Newton iterations, Jacobian evaluations and factorisations (LU decompositions).
+struct SolverStatistics {
+  long steps = 0;
+  long derivative_evaluations = 0;  ///< calls of f, Jacobian columns included
+  long newton_iterations = 0;
+  long jacobian_evaluations = 0;
+  long factorisations = 0;
+};
+
+/// Advances x over [t, t_next]. The state vector is owned by the caller and wrapped, not
+/// copied; nothing is allocated after construction.
+class Solver {
+ public:
+  virtual ~Solver() = default;
+  /// Restarts at (t, x), discarding history: used at t = 0 and after a discontinuity.
+  virtual void reset(double t) = 0;
+  /// Integrates to t_next; x is updated in place. Throws RuntimeFailure on solver failure.
+  virtual void advance(double t_next) = 0;
+  /// Whether a jump of the held (discrete) inputs must restart the solver with reset(): true
+  /// for methods that keep a history (CVODE's BDF). When false, the simulator does not even
+  /// compare the held inputs between ticks.
+  virtual bool needs_restart_at_input_changes() const { return true; }
+  /// What to add to a message about a non-finite value when this method may be the cause (an
+  /// explicit method diverging on a stiff plant), or nullptr.
+  virtual const char* divergence_hint() const { return nullptr; }
+  /// The counts since construction.
+  virtual SolverStatistics statistics() const = 0;
+};
+
+}  // namespace tandem

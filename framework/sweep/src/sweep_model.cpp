@@ -1,0 +1,134 @@
+#include "tandem/embed/sweep_model.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <csignal>
+
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/interruption.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/simulator.hpp"
+
+namespace tandem {
+namespace {
+
+/// The most structures a sweep keeps compiled; past it, a new structure is compiled per run.
+constexpr std::size_t kMaxStructures = 16;
+
+std::string number_text(double value) {
+  char buffer[32];
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
+}
+
+}  // namespace
+
+void apply_sweep_settings(DiagramSpec& spec, const SweepSpec& sweep) {
+  for (const auto& metric : sweep.metrics) {
+    for (const auto& existing : spec.metrics)
+      if (existing.name == metric.name)
+        throw DiagramError(metric.location, "the diagram has a metric '" + metric.name +
+                                                "' already (at " + existing.location.str() +
+                                                "); give this one another name");
+    spec.metrics.push_back(metric);
+  }
+  for (const auto& key : sweep.solver_keys) {
+    if (key == "method") spec.solver.method = sweep.solver.method;
+    if (key == "rtol") spec.solver.rtol = sweep.solver.rtol;
+    if (key == "atol") spec.solver.atol = sweep.solver.atol;
+    if (key == "order") spec.solver.order = sweep.solver.order;
+    if (key == "substeps") spec.solver.substeps = sweep.solver.substeps;
+    if (key == "max_steps") spec.solver.max_steps = sweep.solver.max_steps;
+  }
+}
+
+SweepModel::SweepModel(const SweepSpec& sweep) : sweep_(sweep) {
+  try {
+    base_ = load_diagram_file(sweep.diagram);
+    apply_sweep_settings(base_, sweep);
+  } catch (const DiagramError& e) {
+    load_error_ = e;
+  } catch (const std::exception& e) {
+    load_failure_ = e.what();
+  }
+}
+
+DiagramSpec SweepModel::spec_of(const SweepRun& run) const {
+  if (load_error_) throw *load_error_;
+  if (!load_failure_.empty()) throw std::runtime_error(load_failure_);
+  // Values are immutable and shared: this copy costs the spec's strings, not its values.
+  DiagramSpec spec = base_;
+  for (std::size_t i = 0; i < run.overrides.size(); ++i) {
+    const std::string& name = run.overrides[i].first;
+    if (i < run.values.size()) {
+      apply_override(spec, name, run.values[i]);
+    } else {
+      apply_override(spec, name + "=" + run.overrides[i].second);
+    }
+  }
+  if (!sweep_.seed_parameter.empty()) {
+    const SourceLocation& where = sweep_.seed_parameter_location;
+    Value seed(static_cast<double>(run.seed));
+    if (!where.file.empty())
+      seed = Value(static_cast<double>(run.seed))
+                 .placed(std::make_shared<const ValueSource>(ValueSource{where.file, {}, 0, 0}),
+                         where.line, where.column);
+    apply_override(spec, sweep_.seed_parameter, seed);
+  }
+  return spec;
+}
+
+std::size_t SweepModel::compiled_structures() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return structures_.size();
+}
+
+std::pair<std::shared_ptr<const CompiledDiagram>, std::optional<RunInstance>> SweepModel::prepare(
+    const DiagramSpec& spec) const {
+  std::vector<std::shared_ptr<const CompiledDiagram>> known;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    known = structures_;
+  }
+  for (const auto& structure : known)
+    if (auto run = instantiate(*structure, spec)) return {structure, std::move(run)};
+  // A structure not seen yet (or the first run): compiled once, then shared.
+  auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (structures_.size() < kMaxStructures) structures_.push_back(compiled);
+  }
+  return {compiled, std::nullopt};
+}
+
+SweepResult SweepModel::run(const SweepRun& run, const std::string& log_file) const {
+  SweepResult result;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const DiagramSpec spec = spec_of(run);
+    auto [compiled, instance] = prepare(spec);
+    SimulatorOptions options;
+    options.write_log = !log_file.empty();
+    options.log_file = log_file;
+    Simulator simulator(std::move(compiled), options, std::move(instance));
+    simulator.run();
+    result.metrics = simulator.report();
+    result.simulated_time = simulator.time();
+    if (simulator.interrupted()) {
+      result.interrupted = true;
+      result.error = "interrupted by " +
+                     std::string(interruption_signal() == SIGTERM ? "SIGTERM" : "SIGINT") +
+                     " at t = " + number_text(simulator.time()) + " s";
+    } else {
+      result.ok = true;
+    }
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  } catch (...) {
+    result.error = "unknown exception";
+  }
+  result.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace tandem
