@@ -43,7 +43,7 @@ tandem_stage(solve DEPENDS model
                      SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 tandem_stage(record DEPENDS compile PRIVATE tandem_matio)
 tandem_stage(realtime DEPENDS model)
-tandem_stage(run DEPENDS compile solve record realtime)
+tandem_stage(run DEPENDS compile solve record realtime PRIVATE nlohmann_json::nlohmann_json)
 tandem_stage(sweep DEPENDS run load)
 tandem_stage(describe DEPENDS model load PRIVATE nlohmann_json::nlohmann_json)
 

@@ -184,3 +184,51 @@ runs:
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(CompileOnce, ABlockThatRefusesItsNewValuesForItsWidthsNeedsACompile) {
+  const std::string path = write_scratch_file("selector.yaml", R"(duration: 0.01
+blocks:
+  c: {type: constant, value: [1, 2, 3]}
+  pick: {type: selector, indices: [0, 2]}
+wires: [c.y -> pick.u]
+)");
+  const DiagramSpec base = load_diagram_file(path);
+  const CompiledDiagram compiled = compile(base);
+  DiagramSpec inside = base;
+  apply_override(inside, "pick.indices=[1, 2]");
+  EXPECT_TRUE(instantiate(compiled, inside).has_value());
+  DiagramSpec past_the_end = base;
+  apply_override(past_the_end, "pick.indices=[0, 7]");  // u has 3 elements
+  EXPECT_FALSE(instantiate(compiled, past_the_end).has_value());
+  EXPECT_THROW(compile(past_the_end), DiagramError);
+}
+
+TEST(CompileOnce, ASweepRunThatABlockRefusesFailsInsteadOfReadingPastItsInput) {
+  write_scratch_file("selector.yaml", R"(duration: 0.01
+blocks:
+  c: {type: constant, value: [1, 2, 3]}
+  pick: {type: selector, indices: [0, 2]}
+wires: [c.y -> pick.u]
+metrics: {second: {of: "pick.y[1]", kind: final}}
+)");
+  const std::string path = write_scratch_file("pick.yaml", R"(diagram: selector.yaml
+runs:
+  - {name: good, set: {pick.indices: [0, 1]}}
+  - {name: bad, set: {pick.indices: [0, 7]}}
+)");
+  const SweepSpec sweep = load_sweep(path);
+  EXPECT_FALSE(check_sweep(sweep, {}).empty());
+  const SweepModel model(sweep);
+  const SweepResult good = model.run(sweep.runs[0]);
+  ASSERT_TRUE(good.ok) << good.error;
+  EXPECT_EQ(good.metrics.at(0).values.at(0), 2.0);
+  const SweepResult bad = model.run(sweep.runs[1]);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("selector"), std::string::npos) << bad.error;
+}
+
+}  // namespace
+}  // namespace tandem

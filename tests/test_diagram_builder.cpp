@@ -81,7 +81,8 @@ TEST(DiagramBuilder, AMetricIsMeasuredAsInAFile) {
 
 /// A builder that makes the calls a diagram file's sections say, section by section: how
 /// Figure 8 is built in code here without writing its ninety calls out by hand.
-DiagramBuilder builder_from(const Value& root, const std::string& folder, const std::string& name) {
+DiagramBuilder builder_from(const Value& root, const std::string& folder, const std::string& name,
+                            const Value& parameter_values = Value()) {
   DiagramBuilder b(name);
   auto settings_of = [](const Value& map, std::initializer_list<const char*> skip) {
     Settings settings;
@@ -100,7 +101,11 @@ DiagramBuilder builder_from(const Value& root, const std::string& folder, const 
     if (key == "duration") b.duration(value.number());
     if (key == "solver") b.solver(value.find("method")->text(), settings_of(value, {"method"}));
     if (key == "parameters")
-      for (const auto& p : value.entries()) b.parameter(p.key.text(), p.value);
+      for (const auto& p : value.entries()) {
+        // An extension's value replaces the base's, as `extends:` does.
+        const Value* given = parameter_values.find(p.key.text());
+        b.parameter(p.key.text(), given ? *given : p.value);
+      }
     if (key == "blocks")
       for (const auto& block : value.entries()) {
         const std::string& type = block.value.find("type")->text();
@@ -137,13 +142,12 @@ DiagramBuilder builder_from(const Value& root, const std::string& folder, const 
 TEST(DiagramBuilder, Figure8LogsTheSameBytesAsItsFile) {
   const std::string folder = std::string(TANDEM_SOURCE_DIR) + "/diagrams";
   // figure8_wpra.yaml extends figure8.yaml with a condition and a log; the builder makes the
-  // base's calls, then the extension's.
-  DiagramBuilder b =
-      builder_from(load_value_text(read_file(folder + "/figure8.yaml"), folder + "/figure8.yaml"),
-                   folder, "figure8_wpra");
+  // base's calls with the extension's parameter values, then sets the extension's log.
   const Value extension =
       load_value_text(read_file(folder + "/figure8_wpra.yaml"), folder + "/figure8_wpra.yaml");
-  for (const auto& p : extension.find("parameters")->entries()) b.parameter(p.key.text(), p.value);
+  DiagramBuilder b =
+      builder_from(load_value_text(read_file(folder + "/figure8.yaml"), folder + "/figure8.yaml"),
+                   folder, "figure8_wpra", *extension.find("parameters"));
   std::vector<std::string> signals;
   for (const auto& signal : extension.find("log")->find("signals")->elements())
     signals.push_back(signal.text());
@@ -224,6 +228,40 @@ TEST(DiagramBuilder, AnUnknownParameterReferenceIsLocatedAtTheValue) {
                        "mean 'k'?)"),
             std::string::npos)
       << error;
+}
+
+}  // namespace
+}  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(DiagramBuilder, ANameGivenTwiceIsAMistakeAsInAFile) {
+  DiagramBuilder b("msd");
+  b.parameter("k", 1.0).parameter("k", 2.0);
+  b.block("g", "gain", {{"k", 1.0}, {"k", 2.0}}).block("c", "constant");
+  b.wire("c.y", "g.u");
+  const std::string error = error_of(b);
+  EXPECT_NE(error.find("builder 'msd', parameter 'k': error: parameter 'k' is given twice"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("builder 'msd', block 'g': error: duplicate key 'k'"), std::string::npos)
+      << error;
+}
+
+TEST(DiagramBuilder, IntegersOfAnyTypeAreNumbers) {
+  const std::size_t width = 3;
+  const long seed = 7;
+  DiagramBuilder b("ints");
+  b.parameter("n", width).parameter("seed", seed).duration(0.01);
+  b.block("c", "constant", {{"value", "$n"}}).block("g", "gain", {{"k", "$seed"}});
+  b.wire("c.y", "g.u");
+  b.metric("out", "g.y", "final");
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator simulator(compile(b.build()), options);
+  simulator.run();
+  EXPECT_EQ(simulator.report().at(0).values.at(0), 21.0);
 }
 
 }  // namespace

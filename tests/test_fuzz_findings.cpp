@@ -85,13 +85,17 @@ TEST(FuzzFindings, AnEndlessExtendedFileIsReadNoFurtherThanTheSizeLimit) {
 }
 
 // `solver: {method: arkode-erk, order: 444...4}` (81 digits): the loader converted the number
-// to int unchecked, undefined behaviour (UBSan: float-cast-overflow).
+// to int unchecked, undefined behaviour (UBSan: float-cast-overflow). The declared bounds refuse
+// it now (solver_settings.hpp); a number within them but past int's range is refused too.
 TEST(FuzzFindings, ASolverSettingOutsideIntsRangeIsRefusedNotConverted) {
   const std::string text = finding("crash-edbd0a21d4789d5c39a9a38ba1321489fcacb4b3");
   EXPECT_EQ(errors_of(text),
-            std::vector<std::string>{"fuzz.yaml:4:37: error: 'order' must be an integer between "
-                                     "-2147483647 and 2147483647"});
+            std::vector<std::string>{"fuzz.yaml:4:37: error: solver setting 'order': must be in "
+                                     "[2, 8], got 4.4444444444444445e+80"});
   EXPECT_EQ(errors_of("solver: {max_steps: -1e10}\nblocks:\n  c: {type: constant, value: 1}\n"),
+            std::vector<std::string>{
+                "fuzz.yaml:1:21: error: solver setting 'max_steps': must be >= 1, got -1e+10"});
+  EXPECT_EQ(errors_of("solver: {max_steps: 1e10}\nblocks:\n  c: {type: constant, value: 1}\n"),
             std::vector<std::string>{"fuzz.yaml:1:21: error: 'max_steps' must be an integer "
                                      "between -2147483647 and 2147483647"});
 }

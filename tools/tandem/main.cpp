@@ -32,6 +32,7 @@
 #include "tandem/embed/loader.hpp"
 #include "tandem/embed/plugin_loader.hpp"
 #include "tandem/embed/realtime_scheduling.hpp"
+#include "tandem/embed/run_summary.hpp"
 #include "tandem/embed/scope_buffer.hpp"
 #include "tandem/embed/simulator.hpp"
 #include "tandem/suggest.hpp"
@@ -45,10 +46,12 @@ constexpr int kExitRunFailure = 1;
 struct DiagramOptions {
   std::string path;
   std::vector<std::string> overrides;
+  std::string solver;  ///< --solver METHOD
 };
 
 tandem::DiagramSpec load(const DiagramOptions& options) {
   tandem::DiagramSpec spec = tandem::load_diagram_file(options.path);
+  if (!options.solver.empty()) tandem::apply_override(spec, "solver.method=" + options.solver);
   for (const auto& assignment : options.overrides) tandem::apply_override(spec, assignment);
   return spec;
 }
@@ -210,141 +213,25 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (scope) scope->finish();
-  const double simulated = simulator.time();
-  const double factor = wall > 0 ? simulated / wall : 0.0;
-  const auto& diagram = simulator.diagram();
-  fmt::print("{}: {} steps, {} s simulated in {:.3f} s wall, real-time factor {:.1f}\n",
-             diagram.spec.name, simulator.tick(), simulated, wall, factor);
-  fmt::print("solver {} ({} continuous states, {} restarts at held-input changes)\n",
-             diagram.spec.solver.method, diagram.state_size, simulator.solver_resets());
-  const tandem::SolverStatistics work = simulator.solver_statistics();
-  if (work.steps > 0) {
-    const double ticks = static_cast<double>(std::max<std::int64_t>(1, simulator.tick()));
-    fmt::print(
-        "solver work per tick: {:.2f} steps, {:.2f} evaluations of f, {:.2f} Newton iterations, "
-        "{:.3f} Jacobians, {:.3f} factorisations\n",
-        work.steps / ticks, work.derivative_evaluations / ticks, work.newton_iterations / ticks,
-        work.jacobian_evaluations / ticks, work.factorisations / ticks);
-  }
-  if (!diagram.logged.empty() && !run_options.no_log) {
-    const std::string path = !run_options.log.empty() ? run_options.log : diagram.spec.log.file;
-    fmt::print("log: {} ({} signals)\n", path.empty() ? diagram.spec.name + ".csv" : path,
-               diagram.logged.size());
-  }
-  if (run_options.realtime) {
-    const auto pacing = simulator.pacing();
-    fmt::print(
-        "real time: {} steps, {} overruns (latest {:.0f} us late), longest step {:.0f} us, "
-        "latest wake-up {:.0f} us after its deadline\n",
-        pacing.steps, pacing.overruns, 1e6 * pacing.max_lateness, 1e6 * pacing.max_compute,
-        1e6 * pacing.max_wake_jitter);
-    fmt::print(
-        "real time: wake-up latency p50 {:.0f} us, p99 {:.0f} us, p99.9 {:.0f} us, max {:.0f} us "
-        "over {} wake-ups; overrun policy {}, {} periods skipped\n",
-        1e6 * pacing.wake_p50, 1e6 * pacing.wake_p99, 1e6 * pacing.wake_p999,
-        1e6 * pacing.max_wake_jitter, pacing.wakeups, tandem::overrun_policy_name(pacing.policy),
-        pacing.skipped_periods);
-  }
+  tandem::RunSummary summary = tandem::summarize(simulator, wall, !run_options.no_log);
+  summary.scheduling = scheduling;
   if (scope) {
-    const auto statistics = scope->statistics();
-    fmt::print("scope: {} samples, {} sent to {} page(s) in {} batches, {} dropped (buffer full)\n",
-               statistics.frames, statistics.points, statistics.pages, statistics.batches,
-               statistics.dropped);
+    const auto figures = scope->statistics();
+    summary.scope = tandem::ScopeFigures{
+        static_cast<std::int64_t>(figures.frames), static_cast<std::int64_t>(figures.points),
+        static_cast<std::int64_t>(figures.batches), static_cast<std::int64_t>(figures.pages),
+        static_cast<std::int64_t>(figures.dropped)};
   }
-  if (simulator.stopped_early())
-    fmt::print("stopped by a block at t = {} s (before the duration of {} s)\n", simulated,
-               diagram.spec.duration);
-  const tandem::Report report = simulator.report();
-  for (const auto& entry : report) {
-    std::string text;
-    for (std::size_t i = 0; i < entry.values.size(); ++i)
-      text += (i ? " " : "") + fmt::format("{:.6g}", entry.values[i]);
-    fmt::print("  {} = {}\n", entry.name, text);
-  }
-  for (const auto& signal : diagram.logged) {
-    const auto value = simulator.value(signal);
-    std::string text;
-    for (Eigen::Index i = 0; i < value.size(); ++i)
-      text += (i ? " " : "") + fmt::format("{:.6g}", value(i));
-    fmt::print("  {} = {}\n", signal.name, text);
-  }
-  if (!run_options.summary.empty()) {
-    nlohmann::ordered_json summary = {{"diagram", diagram.spec.name},
-                                      {"file", diagram.spec.file},
-                                      {"steps", simulator.tick()},
-                                      {"simulated_time", simulated},
-                                      {"wall_time", wall},
-                                      {"realtime_factor", factor},
-                                      {"solver", diagram.spec.solver.method},
-                                      {"solver_restarts", simulator.solver_resets()}};
-    summary["solver_work"] = {{"steps", work.steps},
-                              {"derivative_evaluations", work.derivative_evaluations},
-                              {"newton_iterations", work.newton_iterations},
-                              {"jacobian_evaluations", work.jacobian_evaluations},
-                              {"factorisations", work.factorisations}};
-    if (run_options.realtime) {
-      const auto pacing = simulator.pacing();
-      summary["pacing"] = {{"steps", pacing.steps},
-                           {"overruns", pacing.overruns},
-                           {"max_lateness", pacing.max_lateness},
-                           {"max_compute", pacing.max_compute},
-                           {"max_wake_jitter", pacing.max_wake_jitter},
-                           {"wakeups", pacing.wakeups},
-                           {"wake_p50", pacing.wake_p50},
-                           {"wake_p99", pacing.wake_p99},
-                           {"wake_p999", pacing.wake_p999},
-                           {"overrun_policy", tandem::overrun_policy_name(pacing.policy)},
-                           {"skipped_periods", pacing.skipped_periods}};
-    }
-    if (scheduling) {
-      summary["scheduling"] = {{"priority", scheduling->priority},
-                               {"priority_granted", scheduling->priority_granted},
-                               {"memory_locked", scheduling->memory_locked},
-                               {"stack_prefaulted", scheduling->stack_prefaulted},
-                               {"realtime_kernel", scheduling->realtime_kernel},
-                               {"kernel", scheduling->kernel},
-                               {"refusals", scheduling->refusals}};
-    }
-    nlohmann::ordered_json final_values = nlohmann::ordered_json::object();
-    for (const auto& signal : diagram.logged) {
-      const auto value = simulator.value(signal);
-      final_values[signal.name] = std::vector<double>(value.data(), value.data() + value.size());
-    }
-    summary["final"] = std::move(final_values);
-    summary["stopped_early"] = simulator.stopped_early();
-    nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
-    for (const auto& entry : report) {
-      if (entry.values.size() == 1) {
-        metrics[entry.name] = entry.values[0];
-      } else {
-        metrics[entry.name] = entry.values;
-      }
-    }
-    summary["metrics"] = std::move(metrics);
-    if (scope) {
-      const auto statistics = scope->statistics();
-      summary["scope"] = {{"samples", statistics.frames},
-                          {"sent", statistics.points},
-                          {"batches", statistics.batches},
-                          {"pages", statistics.pages},
-                          {"dropped", statistics.dropped}};
-    }
-    if (simulator.interrupted())
-      summary["interrupted"] = tandem::interruption_signal() == SIGTERM ? "SIGTERM" : "SIGINT";
-    tandem::write_file_durably(
-        run_options.summary,
-        summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  }
+  fmt::print("{}", summary.text());
+  if (!run_options.summary.empty()) tandem::write_file_durably(run_options.summary, summary.json());
   if (simulator.interrupted()) {
     const int signal = tandem::interruption_signal();
     std::string kept;
-    if (!diagram.logged.empty() && !run_options.no_log) {
-      const std::string path = !run_options.log.empty() ? run_options.log : diagram.spec.log.file;
-      kept = fmt::format("; the log {} keeps its {} whole rows",
-                         path.empty() ? diagram.spec.name + ".csv" : path, simulator.tick() + 1);
-    }
-    fmt::print(stderr, "tandem: interrupted by {} at t = {} s{}{}\n",
-               signal == SIGTERM ? "SIGTERM" : "SIGINT", simulated, kept,
+    if (!summary.log_file.empty())
+      kept = fmt::format("; the log {} keeps its {} whole rows", summary.log_file,
+                         simulator.tick() + 1);
+    fmt::print(stderr, "tandem: interrupted by {} at t = {} s{}{}\n", summary.interrupted,
+               summary.simulated_time, kept,
                run_options.summary.empty() ? "" : "; summary " + run_options.summary);
     return tandem::interruption_exit_code(signal);
   }
@@ -375,7 +262,11 @@ int main(int argc, char** argv) {
     command->add_option("diagram", diagram.path, "diagram file (YAML)")->required();
     command->add_option("--set", diagram.overrides,
                         "override a diagram parameter (NAME=VALUE) or a block parameter "
-                        "(BLOCK.PARAMETER=VALUE); repeatable");
+                        "(BLOCK.PARAMETER=VALUE) or a solver setting (solver.KEY=VALUE); "
+                        "repeatable");
+    command->add_option("--solver", diagram.solver,
+                        "the solver method (ode1..ode5, arkode-erk, arkode-esdirk, cvode-bdf), "
+                        "as solver.method=METHOD");
   };
   CLI::App* run_command = app.add_subcommand("run", "run a diagram and print its summary");
   add_diagram(run_command);
@@ -496,8 +387,12 @@ int main(int argc, char** argv) {
     if (*sweep_app) return sweep_command(sweep_options);
     if (*check_command) return check(diagram);
     if (*graph_command) return graph(diagram, graph_output);
-    for (const auto& plugin : extra_plugins)
-      tandem::load_plugin({plugin, {"--plugin", 0, 0}}, tandem::BlockRegistry::instance());
+    for (const auto& plugin : extra_plugins) {
+      tandem::PluginSpec spec;
+      spec.path = plugin;
+      spec.location = {"--plugin", 0, 0};
+      tandem::load_plugin(spec, tandem::BlockRegistry::instance());
+    }
     if (*blocks_command) {
       const auto& registry = tandem::BlockRegistry::instance();
       if (!block_types.empty()) {

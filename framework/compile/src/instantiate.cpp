@@ -47,7 +47,8 @@ std::optional<RunInstance> instantiate(const CompiledDiagram& diagram, const Dia
   CompiledDiagram built;
   passes::build_blocks(flat, registry, built, diagnostics);
   diagnostics.throw_if_any();
-  if (built.blocks.size() != diagram.blocks.size() || flat.wires.size() != diagram.wires.size())
+  if (built.blocks.size() != diagram.blocks.size() || flat.wires.size() != diagram.wires.size() ||
+      spec.rate != diagram.spec.rate || spec.duration != diagram.spec.duration)
     return std::nullopt;
   RunInstance run;
   run.blocks.reserve(built.blocks.size());
@@ -56,6 +57,12 @@ std::optional<RunInstance> instantiate(const CompiledDiagram& diagram, const Dia
     const CompiledBlock& theirs = diagram.blocks[b];
     if (mine.name != theirs.name || mine.type != theirs.type ||
         !same_shape(*mine.block, *theirs.block))
+      return std::nullopt;
+    // A block may check its parameters against the widths it is wired to (a selector's
+    // indices): asked again with the compiled widths, which must stay as they are.
+    std::vector<int> inputs = theirs.input_widths, outputs = theirs.output_widths;
+    if (!mine.block->infer_widths(inputs, outputs) || inputs != theirs.input_widths ||
+        outputs != theirs.output_widths)
       return std::nullopt;
     run.blocks.push_back(std::move(built.blocks[b].block));
   }

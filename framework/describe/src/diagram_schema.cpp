@@ -5,12 +5,14 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "tandem/embed/block_catalog.hpp"
 #include "tandem/embed/diagram_spec.hpp"
+#include "tandem/embed/solver_settings.hpp"
 #include "value_json.hpp"
 
 namespace tandem {
@@ -216,53 +218,41 @@ Json block_definitions(Json defs, const BlockRegistry& registry, bool closed) {
   return defs;
 }
 
+/// The `solver:` section from its declaration (solver_settings.hpp): the methods with their
+/// descriptions, each setting with its kind, bounds, default and doc.
 Json solver_schema() {
-  const SolverSpec defaults;
-  auto positive = [](const char* text, double fallback) {
-    return object({{"type", "number"},
-                   {"exclusiveMinimum", 0},
-                   {"default", fallback},
-                   {"description", text}});
-  };
-  auto at_least_one = [](const char* text, int fallback) {
-    return object(
-        {{"type", "integer"}, {"minimum", 1}, {"default", fallback}, {"description", text}});
-  };
-  return object(
-      {{"type", "object"},
-       {"description", "how continuous states are integrated between ticks"},
-       {"additionalProperties", false},
-       {"properties",
-        object({{"method",
-                 object({{"enum", array({"ode1", "ode2", "ode3", "ode4", "ode5", "arkode-erk",
-                                         "arkode-esdirk", "cvode-bdf"})},
-                         {"enumDescriptions",
-                          array({"forward Euler at a fixed step (substeps)",
-                                 "Heun's method at a fixed step (substeps)",
-                                 "Bogacki-Shampine, order 3, at a fixed step (substeps)",
-                                 "classical Runge-Kutta, order 4, at a fixed step (substeps): a "
-                                 "fixed cost per tick, the real-time choice for non-stiff plants",
-                                 "Dormand-Prince, order 5, at a fixed step (substeps)",
-                                 "ARKODE's explicit Runge-Kutta tables at a fixed step (order, "
-                                 "substeps)",
-                                 "ARKODE's implicit ESDIRK at a fixed step (order, substeps): a "
-                                 "bounded cost per tick for stiff plants",
-                                 "CVODE's variable-order BDF (rtol, atol, max_steps): the accurate "
-                                 "reference for stiff plants"})},
-                         {"default", defaults.method},
-                         {"description", "the integrator"}})},
-                {"rtol", positive("cvode-bdf: relative tolerance", defaults.rtol)},
-                {"atol", positive("cvode-bdf: absolute tolerance", defaults.atol)},
-                {"order", object({{"enum", array({2, 3, 4, 5, 6, 8})},
-                                  {"default", defaults.order},
-                                  {"description",
-                                   "arkode-erk (2, 3, 4, 5, 6, 8) and arkode-esdirk "
-                                   "(2, 3, 4, 5): order of the method"}})},
-                {"substeps", at_least_one("fixed-step methods (ode1..ode5, arkode-erk, "
-                                          "arkode-esdirk): steps per base step",
-                                          defaults.substeps)},
-                {"max_steps", at_least_one("cvode-bdf: internal steps allowed per base step",
-                                           defaults.max_steps)}})}});
+  Json properties = Json::object();
+  for (const auto& setting : solver_declaration().parameters()) {
+    Json schema = Json::object();
+    if (setting.name() == "method") {
+      Json names = Json::array(), docs = Json::array();
+      for (const auto& method : solver_methods()) {
+        names.push_back(method.name);
+        docs.push_back(method.doc);
+      }
+      schema = object({{"enum", names}, {"enumDescriptions", docs}});
+    } else if (setting.name() == "order") {
+      std::set<int> orders;
+      for (const auto& method : solver_methods())
+        orders.insert(method.orders.begin(), method.orders.end());
+      Json list = Json::array();
+      for (int order : orders) list.push_back(order);
+      schema = object({{"enum", list}});
+    } else {
+      schema["type"] = parameter_kind_name(setting.kind());
+      if (setting.lower())
+        schema[setting.lower_open() ? "exclusiveMinimum" : "minimum"] = *setting.lower();
+      if (setting.upper())
+        schema[setting.upper_open() ? "exclusiveMaximum" : "maximum"] = *setting.upper();
+    }
+    if (setting.default_node()) schema["default"] = value_to_json(*setting.default_node());
+    schema["description"] = setting.description();
+    properties[setting.name()] = std::move(schema);
+  }
+  return object({{"type", "object"},
+                 {"description", solver_declaration().summary_text()},
+                 {"additionalProperties", false},
+                 {"properties", std::move(properties)}});
 }
 
 Json log_schema() {

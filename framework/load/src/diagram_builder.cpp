@@ -22,32 +22,46 @@ Value DiagramBuilder::section(Value value, const std::string& call) const {
                              0, 0);
 }
 
-Value DiagramBuilder::settings(const Settings& settings, const std::string& call) const {
+Value DiagramBuilder::settings(const Settings& settings, const std::string& call) {
   Value::Map map;
   map.reserve(settings.size());
-  for (const auto& [key, value] : settings) map.push_back({Value(key), value});
+  for (const auto& [key, value] : settings) {
+    // As a file's map: each key once.
+    for (const auto& entry : map)
+      if (entry.key.text() == key)
+        errors_.emplace_back(located(Value(key), call).location(), "duplicate key '" + key + "'");
+    map.push_back({Value(key), value});
+  }
   return located(Value(std::move(map)), call);
 }
 
 void DiagramBuilder::add(Value::Map& section, const std::string& key, Value value,
                          const std::string& call) {
-  // A second call for the same key replaces the first in a file's order, as a later --set
-  // would; the reader sees each key once.
+  // A second call for the same key is a mistake, as a key written twice in a file is.
   for (auto& entry : section)
     if (entry.key.text() == key) {
-      entry = {located(Value(key), call), std::move(value)};
+      errors_.emplace_back(located(Value(key), call).location(), call + " is given twice");
       return;
     }
   section.push_back({located(Value(key), call), std::move(value)});
 }
 
+void DiagramBuilder::replace(const std::string& key, Value value) {
+  for (auto& entry : top_)
+    if (entry.key.text() == key) {
+      entry.value = std::move(value);
+      return;
+    }
+  top_.push_back({located(Value(key), key), std::move(value)});
+}
+
 DiagramBuilder& DiagramBuilder::rate(double hertz) {
-  add(top_, "rate", located(Value(hertz), "rate"), "rate");
+  replace("rate", located(Value(hertz), "rate"));
   return *this;
 }
 
 DiagramBuilder& DiagramBuilder::duration(double seconds) {
-  add(top_, "duration", located(Value(seconds), "duration"), "duration");
+  replace("duration", located(Value(seconds), "duration"));
   return *this;
 }
 
@@ -101,7 +115,7 @@ DiagramBuilder& DiagramBuilder::metric(const std::string& name, const std::strin
 
 DiagramBuilder& DiagramBuilder::solver(const std::string& method, Settings options) {
   options.insert(options.begin(), {"method", Value(method)});
-  add(top_, "solver", settings(options, "solver"), "solver");
+  replace("solver", settings(options, "solver"));
   return *this;
 }
 
@@ -148,7 +162,17 @@ Value DiagramBuilder::value() const {
 }
 
 DiagramSpec DiagramBuilder::build() const {
-  return read_diagram(value(), "builder '" + name_ + "'");
+  if (!errors_.empty()) {
+    // The builder's own mistakes (a name given twice), with the reader's of the rest.
+    std::vector<DiagramError> errors = errors_;
+    try {
+      read_diagram(value(), "builder '" + name_ + "'", "");
+    } catch (const DiagramError& e) {
+      for (const auto& one : e.errors()) errors.push_back(one);
+    }
+    throw DiagramError(errors);
+  }
+  return read_diagram(value(), "builder '" + name_ + "'", "");
 }
 
 }  // namespace tandem

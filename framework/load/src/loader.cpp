@@ -10,6 +10,7 @@
 #include <set>
 #include <unordered_set>
 
+#include "tandem/embed/solver_settings.hpp"
 #include "tandem/phase_clock.hpp"
 #include "tandem/suggest.hpp"
 #include "yaml_document.hpp"
@@ -23,11 +24,6 @@ const std::vector<std::string> kTopLevelKeys = {
 /// What a diagram that `extends:` another may say besides.
 const std::vector<std::string> kExtensionKeys = {"name", "duration", "solver", "parameters",
                                                  "log",  "metrics",  "extends"};
-const std::vector<std::string> kSolverKeys = {"method", "rtol",     "atol",
-                                              "order",  "substeps", "max_steps"};
-const std::vector<std::string> kSolverMethods = {
-    "cvode-bdf", "arkode-erk", "arkode-esdirk", "ode1", "ode2", "ode3", "ode4", "ode5"};
-
 /// The value of `key` in map `node`, or a null value.
 const Value& at(const Value& node, std::string_view key) {
   static const Value null;
@@ -61,11 +57,20 @@ struct Inclusion {
 DiagramSpec load_chain(const std::string& path, const std::vector<std::string>& chain,
                        PhaseClock* clock = nullptr, const Inclusion& inclusion = {});
 
+/// Where `value` was written, or `file` if it has no place of its own.
+SourceLocation where_of(const Value& value, const std::string& file) {
+  SourceLocation where = value.location();
+  if (where.file.empty()) where.file = file;
+  return where;
+}
+
 /// Reads a diagram section by section; each reader knows the file name for locations.
 class Reader {
  public:
-  Reader(std::string file, std::vector<std::string> chain)
-      : file_(std::move(file)), chain_(std::move(chain)) {}
+  /// `file` names the diagram in messages; relative paths are taken from `folder` ("" for the
+  /// working directory).
+  Reader(std::string file, std::vector<std::string> chain, std::string folder)
+      : file_(std::move(file)), chain_(std::move(chain)), folder_(std::move(folder)) {}
 
   DiagramSpec read(const Value& root) {
     if (!root.is_map()) fail(root, "a diagram must be a map with a 'blocks:' section");
@@ -144,7 +149,7 @@ class Reader {
   DiagramSpec read_extension(const Value& root) {
     const std::string base = scalar(at(root, "extends"), "extends");
     const std::filesystem::path base_path =
-        std::filesystem::path(file_).parent_path() / std::filesystem::path(base);
+        std::filesystem::path(folder_) / std::filesystem::path(base);
     const std::string base_file = base_path.lexically_normal().string();
     for (const auto& seen : chain_)
       if (seen == base_file) {
@@ -248,39 +253,7 @@ class Reader {
     if (!node.is_map()) fail(node, "'solver' must be a map such as {method: cvode-bdf}");
     SolverSpec solver;
     solver.location = located(node);
-    for (const auto& entry : node.entries()) {
-      const std::string& key = entry.key.text();
-      if (std::find(kSolverKeys.begin(), kSolverKeys.end(), key) == kSolverKeys.end())
-        fail(entry.key, "unknown solver setting '" + key + "'" + did_you_mean(key, kSolverKeys));
-    }
-    if (has(node, "method")) {
-      solver.method = scalar(at(node, "method"), "method");
-      if (std::find(kSolverMethods.begin(), kSolverMethods.end(), solver.method) ==
-          kSolverMethods.end())
-        fail(at(node, "method"), "unknown solver method '" + solver.method +
-                                     "', expected one of ode1, ode2, ode3, ode4, ode5, arkode-erk, "
-                                     "arkode-esdirk, cvode-bdf" +
-                                     did_you_mean(solver.method, kSolverMethods));
-    }
-    if (has(node, "rtol")) solver.rtol = positive(at(node, "rtol"), "rtol");
-    if (has(node, "atol")) solver.atol = positive(at(node, "atol"), "atol");
-    if (has(node, "order")) {
-      solver.order = integer(at(node, "order"), "order");
-      if (solver.method == "arkode-esdirk") {
-        if (solver.order < 2 || solver.order > 5)
-          fail(at(node, "order"), "arkode-esdirk order must be 2, 3, 4 or 5");
-      } else if (solver.order < 2 || solver.order > 8 || solver.order == 7) {
-        fail(at(node, "order"), "arkode-erk order must be 2, 3, 4, 5, 6 or 8");
-      }
-    }
-    if (has(node, "substeps")) {
-      solver.substeps = integer(at(node, "substeps"), "substeps");
-      if (solver.substeps < 1) fail(at(node, "substeps"), "'substeps' must be at least 1");
-    }
-    if (has(node, "max_steps")) {
-      solver.max_steps = integer(at(node, "max_steps"), "max_steps");
-      if (solver.max_steps < 1) fail(at(node, "max_steps"), "'max_steps' must be at least 1");
-    }
+    apply_solver_settings(solver, node, file_);
     return solver;
   }
 
@@ -334,7 +307,7 @@ class Reader {
     if (!node.is_list()) fail(node, "'plugins' must be a list of shared-library paths");
     std::vector<PluginSpec> plugins;
     for (const auto& entry : node.elements())
-      plugins.push_back({scalar(entry, "plugin"), located(entry)});
+      plugins.push_back({scalar(entry, "plugin"), located(entry), folder_});
     return plugins;
   }
 
@@ -376,8 +349,7 @@ class Reader {
       fail(body, "subsystem '" + block.name + "' needs 'file:', the diagram it includes");
     const std::string file = scalar(at(body, "file"), "file");
     const std::filesystem::path path =
-        (std::filesystem::path(file_).parent_path() / std::filesystem::path(file))
-            .lexically_normal();
+        (std::filesystem::path(folder_) / std::filesystem::path(file)).lexically_normal();
     const std::string inner = path.string();
     for (const auto& seen : chain_)
       if (seen == inner) {
@@ -527,17 +499,87 @@ class Reader {
 
   std::string file_;
   std::vector<std::string> chain_;  ///< files extended on the way here, for cycle detection
+  std::string folder_;              ///< where relative paths are taken from
   mutable std::vector<DiagramError> errors_;  ///< collected by collect()
 };
 
 }  // namespace
 
-std::vector<MetricSpec> read_metrics_section(const Value& node, const std::string& file) {
-  return Reader(file, {}).read_metrics_public(node);
+void apply_solver_settings(SolverSpec& solver, const Value& settings, const std::string& file) {
+  // The declared settings alone (a block declaration also knows the common `period`).
+  std::vector<std::string> keys;
+  for (const auto& setting : solver_declaration().parameters()) keys.push_back(setting.name());
+  auto declared = [&](const std::string& key) -> const ParameterDeclaration* {
+    for (const auto& setting : solver_declaration().parameters())
+      if (setting.name() == key) return &setting;
+    return nullptr;
+  };
+  auto fail = [&](const Value& at, const std::string& message) {
+    throw DiagramError(where_of(at, file), message);
+  };
+  // The method first: which order is allowed depends on it.
+  for (const auto& entry : settings.entries()) {
+    const std::string& key = entry.key.text();
+    if (declared(key) == nullptr)
+      fail(entry.key, "unknown solver setting '" + key + "'" + did_you_mean(key, keys));
+    if (key != "method") continue;
+    std::string methods;
+    std::vector<std::string> names;
+    for (const auto& method : solver_methods()) {
+      methods += (methods.empty() ? "" : ", ") + method.name;
+      names.push_back(method.name);
+    }
+    if (!entry.value.is_scalar() || find_solver_method(entry.value.text()) == nullptr)
+      fail(entry.value, "unknown solver method '" + entry.value.text() + "', expected one of " +
+                            methods + did_you_mean(entry.value.text(), names));
+    solver.method = entry.value.text();
+  }
+  for (const auto& entry : settings.entries()) {
+    const std::string& key = entry.key.text();
+    if (key == "method") continue;
+    const ParameterDeclaration& setting = *declared(key);
+    const std::string error = setting.check(entry.value);
+    if (!error.empty()) fail(entry.value, "solver setting '" + key + "': " + error);
+    std::string ignored;
+    const double number = *scalar_value(entry.value, ignored);
+    if (setting.kind() == ParameterKind::kInteger) {
+      // A double outside int's range does not convert (`order: 444...4` in fuzzing).
+      if (std::abs(number) > std::numeric_limits<int>::max())
+        fail(entry.value, "'" + key + "' must be an integer between -" +
+                              std::to_string(std::numeric_limits<int>::max()) + " and " +
+                              std::to_string(std::numeric_limits<int>::max()));
+      const int integer = static_cast<int>(number);
+      if (key == "order") {
+        const SolverMethod* method = find_solver_method(solver.method);
+        const SolverMethod& rule =
+            method->orders.empty() ? *find_solver_method("arkode-erk") : *method;
+        if (std::find(rule.orders.begin(), rule.orders.end(), integer) == rule.orders.end()) {
+          std::string orders;
+          for (std::size_t i = 0; i < rule.orders.size(); ++i)
+            orders += (i == 0                        ? ""
+                       : i + 1 == rule.orders.size() ? " or "
+                                                     : ", ") +
+                      std::to_string(rule.orders[i]);
+          fail(entry.value, rule.name + " order must be " + orders);
+        }
+        solver.order = integer;
+      }
+      if (key == "substeps") solver.substeps = integer;
+      if (key == "max_steps") solver.max_steps = integer;
+    } else {
+      if (key == "rtol") solver.rtol = number;
+      if (key == "atol") solver.atol = number;
+    }
+  }
 }
 
-DiagramSpec read_diagram(const Value& root, const std::string& file) {
-  return Reader(file, {file}).read(root);
+std::vector<MetricSpec> read_metrics_section(const Value& node, const std::string& file) {
+  return Reader(file, {}, std::filesystem::path(file).parent_path().string())
+      .read_metrics_public(node);
+}
+
+DiagramSpec read_diagram(const Value& root, const std::string& file, const std::string& folder) {
+  return Reader(file, {file}, folder).read(root);
 }
 
 namespace {
@@ -549,7 +591,9 @@ DiagramSpec parse(const std::string& text, const std::string& file_name,
       ValueSource{file_name, inclusion.from, inclusion.line, inclusion.column});
   const Value root = load_yaml_document(text, source, {}, clock);
   chain.push_back(file_name);
-  DiagramSpec spec = Reader(file_name, std::move(chain)).read(root);
+  DiagramSpec spec =
+      Reader(file_name, std::move(chain), std::filesystem::path(file_name).parent_path().string())
+          .read(root);
   lap(clock, "spec: sections read");
   return spec;
 }
@@ -609,6 +653,15 @@ void set_value(DiagramSpec& spec, const std::string& name, const Value& value,
   }
   const std::string block_name = name.substr(0, dot);
   const std::string rest = name.substr(dot + 1);
+  // `solver.method=ode4`: a solver setting, unless the diagram has a block called solver.
+  const bool solver_block = std::any_of(spec.blocks.begin(), spec.blocks.end(),
+                                        [](const BlockSpec& b) { return b.name == "solver"; });
+  if (block_name == "solver" && !solver_block) {
+    apply_solver_settings(spec.solver,
+                          Value(Value::Map{{Value(rest).placed(value.source(), 0, 0), value}}),
+                          where.file);
+    return;
+  }
   std::vector<std::string> names;
   for (auto& block : spec.blocks) {
     if (block.name != block_name) {

@@ -83,7 +83,7 @@ fs::path find_plugin_file(const PluginSpec& plugin) {
   if (plugin.path.empty()) throw DiagramError(plugin.location, "a plugin path must not be empty");
   std::vector<fs::path> folders;
   if (!written.is_absolute()) {
-    folders.push_back(fs::path(plugin.location.file).parent_path());
+    folders.push_back(fs::path(plugin.folder));
     for (const auto& folder : plugin_path_folders()) folders.push_back(folder);
   } else {
     folders.emplace_back();

@@ -105,12 +105,12 @@ class SweepReader {
       sweep.seed_parameter_location = at(root, "seed_parameter").location();
     }
     if (has(root, "solver")) {
-      // The diagram loader knows the solver section; reuse it on a one-section diagram.
-      const Value wrapper(Value::Map{{Value("blocks"), Value(Value::Map{})},
-                                     {Value("solver"), at(root, "solver")}});
-      sweep.solver = read_diagram(wrapper, file_).solver;
-      for (const auto& entry : at(root, "solver").entries())
-        sweep.solver_keys.push_back(entry.key.text());
+      // Checked now, as a diagram's would be; applied to each run's diagram on top of its own.
+      const Value& solver = at(root, "solver");
+      if (!solver.is_map()) fail(solver, "'solver' must be a map such as {method: cvode-bdf}");
+      SolverSpec checked;
+      apply_solver_settings(checked, solver, file_);
+      sweep.solver = solver;
     }
     if (has(root, "metrics")) sweep.metrics = read_metrics_section(at(root, "metrics"), file_);
     const std::uint64_t seed = has(root, "seed") ? unsigned_integer(at(root, "seed")) : 1;

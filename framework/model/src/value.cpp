@@ -45,8 +45,6 @@ Value::Value(bool flag) : kind_(Kind::kBool), boolean_(flag), text_(flag ? "true
 
 Value::Value(double number) : kind_(Kind::kNumber), number_(number), text_(format_number(number)) {}
 
-Value::Value(int number) : Value(static_cast<double>(number)) {}
-
 Value::Value(const char* text) : Value(std::string(text)) {}
 
 Value::Value(std::string text) : kind_(Kind::kString), text_(std::move(text)) {}

@@ -11,6 +11,7 @@
 #include <mutex>
 #include <set>
 
+#include "tandem/embed/solver_settings.hpp"
 #include "tandem/error.hpp"
 
 #if MATIO_VERSION < 1517
@@ -106,19 +107,6 @@ int write_text(mat_t* mat, const char* name, const std::string& text) {
   return error;
 }
 
-/// A number in its shortest round-trip form, the exponent without leading zeros (`1e-8`).
-std::string number_text(double value) {
-  char buffer[32];
-  std::string text(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
-  const auto e = text.find('e');
-  if (e != std::string::npos) {
-    std::size_t digits = e + 1;
-    if (digits < text.size() && (text[digits] == '-' || text[digits] == '+')) ++digits;
-    while (digits + 1 < text.size() && text[digits] == '0') text.erase(digits, 1);
-  }
-  return text;
-}
-
 std::once_flag g_version5_note;
 
 }  // namespace
@@ -151,24 +139,6 @@ std::vector<std::string> mat_variable_names(const std::vector<LoggedSignal>& sig
     names.push_back(std::move(unique));
   }
   return names;
-}
-
-std::string solver_description(const SolverSpec& solver) {
-  if (solver.method.rfind("ode", 0) == 0) {
-    std::string text = solver.method;
-    if (solver.substeps != 1) text += " substeps " + std::to_string(solver.substeps);
-    return text;
-  }
-  if (solver.method == "arkode-erk" || solver.method == "arkode-esdirk") {
-    std::string text = solver.method + " order " + std::to_string(solver.order);
-    if (solver.substeps != 1) text += " substeps " + std::to_string(solver.substeps);
-    return text;
-  }
-  std::string text =
-      solver.method + " rtol " + number_text(solver.rtol) + " atol " + number_text(solver.atol);
-  if (solver.max_steps != SolverSpec{}.max_steps)
-    text += " max_steps " + std::to_string(solver.max_steps);
-  return text;
 }
 
 std::string parameters_description(const std::vector<DiagramParameter>& parameters) {

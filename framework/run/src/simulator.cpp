@@ -9,6 +9,7 @@
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/interruption.hpp"
 #include "tandem/embed/log_writer.hpp"
+#include "tandem/embed/run_summary.hpp"
 #include "tandem/embed/scope_buffer.hpp"
 #include "tandem/embed/solver_factory.hpp"
 #include "tandem/error.hpp"
@@ -29,7 +30,10 @@ Simulator::Simulator(CompiledDiagram diagram, SimulatorOptions options)
 
 Simulator::Simulator(std::shared_ptr<const CompiledDiagram> diagram, SimulatorOptions options,
                      std::optional<RunInstance> run)
-    : shared_(std::move(diagram)), diagram_(*shared_), options_(std::move(options)) {
+    : shared_(diagram ? std::move(diagram)
+                      : throw std::invalid_argument("a run needs a compiled diagram")),
+      diagram_(*shared_),
+      options_(std::move(options)) {
   if (run) {
     own_blocks_ = std::move(run->blocks);
     own_settings_ = std::move(run->settings);
@@ -93,9 +97,8 @@ void Simulator::set_up() {
     solver_ = make_solver(spec.solver, *this, state_.data(), diagram_.state_size, diagram_.step);
   compare_held_inputs_ = solver_ && solver_->needs_restart_at_input_changes();
   if (options_.write_log && !diagram_.logged.empty()) {
-    std::string path = !options_.log_file.empty() ? options_.log_file : spec.log.file;
-    if (path.empty()) path = spec.name + ".csv";
-    logger_ = open_log_writer(path, diagram_, spec, total_ticks_ + 1);
+    log_path_ = log_file_of(spec.name, spec.log.file, options_.log_file);
+    logger_ = open_log_writer(log_path_, diagram_, spec, total_ticks_ + 1);
   }
   if (options_.realtime) pacer_ = std::make_unique<RealtimePacer>(diagram_.step, options_.overrun);
   if (options_.scope) {

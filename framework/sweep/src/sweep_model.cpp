@@ -31,17 +31,12 @@ void apply_sweep_settings(DiagramSpec& spec, const SweepSpec& sweep) {
                                                 "); give this one another name");
     spec.metrics.push_back(metric);
   }
-  for (const auto& key : sweep.solver_keys) {
-    if (key == "method") spec.solver.method = sweep.solver.method;
-    if (key == "rtol") spec.solver.rtol = sweep.solver.rtol;
-    if (key == "atol") spec.solver.atol = sweep.solver.atol;
-    if (key == "order") spec.solver.order = sweep.solver.order;
-    if (key == "substeps") spec.solver.substeps = sweep.solver.substeps;
-    if (key == "max_steps") spec.solver.max_steps = sweep.solver.max_steps;
-  }
+  if (!sweep.solver.is_null()) apply_solver_settings(spec.solver, sweep.solver, sweep.file);
 }
 
-SweepModel::SweepModel(const SweepSpec& sweep) : sweep_(sweep) {
+SweepModel::SweepModel(const SweepSpec& sweep)
+    : seed_parameter_(sweep.seed_parameter),
+      seed_parameter_location_(sweep.seed_parameter_location) {
   try {
     base_ = load_diagram_file(sweep.diagram);
     apply_sweep_settings(base_, sweep);
@@ -65,14 +60,14 @@ DiagramSpec SweepModel::spec_of(const SweepRun& run) const {
       apply_override(spec, name + "=" + run.overrides[i].second);
     }
   }
-  if (!sweep_.seed_parameter.empty()) {
-    const SourceLocation& where = sweep_.seed_parameter_location;
+  if (!seed_parameter_.empty()) {
+    const SourceLocation& where = seed_parameter_location_;
     Value seed(static_cast<double>(run.seed));
     if (!where.file.empty())
       seed = Value(static_cast<double>(run.seed))
                  .placed(std::make_shared<const ValueSource>(ValueSource{where.file, {}, 0, 0}),
                          where.line, where.column);
-    apply_override(spec, sweep_.seed_parameter, seed);
+    apply_override(spec, seed_parameter_, seed);
   }
   return spec;
 }
@@ -91,12 +86,13 @@ std::pair<std::shared_ptr<const CompiledDiagram>, std::optional<RunInstance>> Sw
   }
   for (const auto& structure : known)
     if (auto run = instantiate(*structure, spec)) return {structure, std::move(run)};
-  // A structure not seen yet (or the first run): compiled once, then shared.
+  // A structure not seen yet (or the first run): compiled, then shared, unless another thread
+  // has added the same structure meanwhile (the first runs of `--jobs N` all start here).
   auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (structures_.size() < kMaxStructures) structures_.push_back(compiled);
-  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t i = known.size(); i < structures_.size(); ++i)
+    if (instantiate(*structures_[i], spec)) return {compiled, std::nullopt};
+  if (structures_.size() < kMaxStructures) structures_.push_back(compiled);
   return {compiled, std::nullopt};
 }
 

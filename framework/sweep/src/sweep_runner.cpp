@@ -615,7 +615,8 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < mine.size(); ++i)
     if (!rows[i]) todo.push_back(i);
-  // Loaded once; compiled once per structure; shared by the threads (and the forked children).
+  // Loaded once, compiled once per structure and shared by the threads (a forked child of
+  // --isolate compiles in its own process: what it compiles dies with it).
   const SweepModel model(sweep);
   std::atomic<std::size_t> next{0};
   std::mutex report_mutex;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -43,11 +44,15 @@ class Value {
   Value(std::nullptr_t) {}  // NOLINT: a null converts implicitly, like the others
   Value(bool flag);         // NOLINT
   Value(double number);     // NOLINT
-  Value(int number);        // NOLINT
-  Value(const char* text);  // NOLINT
-  Value(std::string text);  // NOLINT
-  Value(List elements);     // NOLINT
-  Value(Map entries);       // NOLINT
+  /// Any integer type (int, long, std::size_t, ...) is a number.
+  template <
+      class Integer,
+      std::enable_if_t<std::is_integral_v<Integer> && !std::is_same_v<Integer, bool>, int> = 0>
+  Value(Integer number) : Value(static_cast<double>(number)) {}  // NOLINT
+  Value(const char* text);                                       // NOLINT
+  Value(std::string text);                                       // NOLINT
+  Value(List elements);                                          // NOLINT
+  Value(Map entries);                                            // NOLINT
   /// A list of numbers, the common parameter value.
   Value(const std::vector<double>& numbers);  // NOLINT
   Value(std::initializer_list<double> numbers) : Value(std::vector<double>(numbers)) {}

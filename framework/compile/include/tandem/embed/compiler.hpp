@@ -33,8 +33,10 @@ BlockInstances instantiate_blocks(const CompiledDiagram& diagram);
 /// A run of `diagram` configured by `spec`, which is the spec `diagram` was compiled from with
 /// numeric overrides applied (`--set`, sweep values): the blocks are built from the new values
 /// (expressions of overridden parameters re-evaluated) without compiling again. Nothing if the
-/// overrides change the structure (a width, a state, a rate, a port, the wiring, a block), for
-/// which the caller compiles `spec` anew. Bad values throw DiagramError as compile() would.
+/// overrides change the structure (a width, a state, a rate, a port, the wiring, a block, the
+/// base rate or the duration), or if a block refuses its new values for the widths it is wired
+/// to: the caller then compiles `spec` anew (which reports that refusal). Bad values throw
+/// DiagramError as compile() would.
 std::optional<RunInstance> instantiate(const CompiledDiagram& diagram, const DiagramSpec& spec,
                                        BlockRegistry& registry = BlockRegistry::instance());
 

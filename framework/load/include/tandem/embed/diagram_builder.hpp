@@ -29,7 +29,9 @@ using Settings = std::vector<std::pair<std::string, Value>>;
 
 /// Builds a DiagramSpec section by section (see the file comment). Every call returns the
 /// builder, so calls chain; nothing is checked until build(), which reports every mistake at
-/// once, each at the call that made it.
+/// once, each at the call that made it. A name given twice (a block, a parameter, a metric, a
+/// key of one call's settings) is a mistake, as a key written twice in a file is; rate(),
+/// duration() and solver() are settings, and a later call replaces an earlier one.
 class DiagramBuilder {
  public:
   /// A diagram called `name` (the diagram's `name:`, which names its default log `NAME.csv`).
@@ -79,7 +81,9 @@ class DiagramBuilder {
   Value located(Value value, const std::string& call) const;
   /// A section's list or map, placed at the section (its elements keep their own places).
   Value section(Value value, const std::string& call) const;
-  Value settings(const Settings& settings, const std::string& call) const;
+  Value settings(const Settings& settings, const std::string& call);
+  /// Sets a top-level setting (rate, duration, solver), replacing an earlier call's.
+  void replace(const std::string& key, Value value);
   void add(Value::Map& section, const std::string& key, Value value, const std::string& call);
 
   std::string name_;
@@ -88,6 +92,7 @@ class DiagramBuilder {
   Value::List wires_, plugins_, log_signals_;
   std::string log_file_;
   bool logs_ = false;
+  std::vector<DiagramError> errors_;  ///< mistakes only the builder sees (a key given twice)
 };
 
 }  // namespace tandem

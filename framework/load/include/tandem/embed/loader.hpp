@@ -18,9 +18,16 @@ DiagramSpec load_diagram_text(const std::string& text, const std::string& file_n
 
 /// The diagram that `root` (a map of the sections a diagram file has) describes, read and
 /// checked as a file is; values without a location of their own are placed at `file`, which
-/// also names the diagram in messages. Relative `file:` and `extends:` paths are taken from
-/// the working directory when `file` has none.
-DiagramSpec read_diagram(const Value& root, const std::string& file);
+/// also names the diagram in messages. Relative `file:`, `extends:` and plugin paths are taken
+/// from `folder` ("" for the working directory).
+DiagramSpec read_diagram(const Value& root, const std::string& file,
+                         const std::string& folder = "");
+
+/// Sets the settings a `solver:` map gives (method, rtol, atol, order, substeps, max_steps) on
+/// `solver`, checked against solver_declaration() (an order the method has, bounds); the
+/// others keep their values. Errors are DiagramErrors at the values (at `file` for a value
+/// without a place of its own).
+void apply_solver_settings(SolverSpec& solver, const Value& settings, const std::string& file);
 
 /// YAML text as a value tree (the first document), checked as a diagram file is (size, depth,
 /// aliases, duplicate keys); `file_name` is used in locations.

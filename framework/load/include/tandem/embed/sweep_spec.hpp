@@ -39,8 +39,9 @@ struct SweepSpec {
   std::string diagram;         ///< path of the base diagram (resolved against the sweep file)
   std::string seed_parameter;  ///< diagram parameter that receives each run's seed ("" = none)
   SourceLocation seed_parameter_location;
-  SolverSpec solver;                     ///< solver settings given by the sweep file
-  std::vector<std::string> solver_keys;  ///< which of them it gives (the rest stay the diagram's)
+  /// The sweep file's `solver:` settings (null if none), set on each run's diagram over its own
+  /// (apply_solver_settings()): the settings it does not give stay the diagram's.
+  Value solver;
   std::vector<std::string> label_columns;
   /// The sweep file's own `metrics:`, measured in every run on top of the diagram's.
   std::vector<MetricSpec> metrics;

@@ -33,6 +33,7 @@ struct BlockSpec {
 struct PluginSpec {
   std::string path;
   SourceLocation location;
+  std::string folder;  ///< where a relative path is taken from ("" for the working directory)
 };
 
 /// A port a subsystem exposes (`inputs:` or `outputs:`): its name and the inner block ports it

@@ -26,6 +26,7 @@
 #include "tandem/embed/compiled_diagram.hpp"
 #include "tandem/embed/diagram_spec.hpp"
 #include "tandem/embed/log_writer.hpp"
+#include "tandem/embed/solver_settings.hpp"
 
 struct _mat_t;
 struct matvar_t;
@@ -114,10 +115,6 @@ class MatLogger final : public LogWriter {
 /// would repeat an earlier one or `t`, `tandem_diagram`, `tandem_signals`, `tandem_variables`,
 /// `tandem_solver`, `tandem_parameters`.
 std::vector<std::string> mat_variable_names(const std::vector<LoggedSignal>& signals);
-
-/// The solver settings as text: `arkode-erk order 4` (`substeps N` added when N is not 1) or
-/// `cvode-bdf rtol 1e-8 atol 1e-10` (`max_steps N` added when not the default 100000).
-std::string solver_description(const SolverSpec& solver);
 
 /// The diagram parameters as `name=value;...`, each value as written (after `--set` and
 /// `extends:`), a list or map in YAML flow style (`course=[[1.5, 1.2], [1.5, 5]]`).

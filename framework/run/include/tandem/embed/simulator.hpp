@@ -82,6 +82,10 @@ class Simulator final : public ContinuousSystem {
   Context::ConstVector value(const LoggedSignal& signal) const {
     return {signals_.data() + signal.offset, signal.width};
   }
+  /// Whether the run is paced to the wall clock (SimulatorOptions::realtime).
+  bool paced() const { return pacer_ != nullptr; }
+  /// The log file the run writes ("" if it writes none).
+  const std::string& log_path() const { return log_path_; }
   /// Pacing figures; all zero unless the run is paced (SimulatorOptions::realtime).
   PacingStatistics pacing() const { return pacer_ ? pacer_->statistics() : PacingStatistics{}; }
   /// True if a block asked to end the run before its duration.
@@ -145,6 +149,7 @@ class Simulator final : public ContinuousSystem {
   EvaluationPoint point_;
   std::unique_ptr<Solver> solver_;
   std::unique_ptr<LogWriter> logger_;
+  std::string log_path_;
   std::int64_t tick_ = 0;
   std::int64_t total_ticks_ = 0;
   std::int64_t solver_resets_ = 0;

@@ -46,7 +46,8 @@ class SweepModel {
   std::pair<std::shared_ptr<const CompiledDiagram>, std::optional<RunInstance>> prepare(
       const DiagramSpec& spec) const;
 
-  const SweepSpec& sweep_;
+  std::string seed_parameter_;  ///< the sweep's, and where it was named
+  SourceLocation seed_parameter_location_;
   DiagramSpec base_;
   std::optional<DiagramError> load_error_;
   std::string load_failure_;  ///< another failure while loading, as text
