@@ -186,3 +186,11 @@ add_test(NAME docs_links
 set_tests_properties(docs_runnable_blocks docs_plugin_walkthrough docs_links PROPERTIES
   TIMEOUT 120 LABELS docs)
 # --- end of docs
+# --- the embedding example of docs/user-guide.md (docs/examples/embed_msd.cpp): built against
+# the framework, run, and each of its five results checked against the closed form.
+add_executable(docs_embed_msd ${PROJECT_SOURCE_DIR}/docs/examples/embed_msd.cpp)
+target_link_libraries(docs_embed_msd PRIVATE tandem_blocks_whole)
+add_test(NAME docs_embed_example
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_embed_example.py
+                 $<TARGET_FILE:docs_embed_msd>)
+set_tests_properties(docs_embed_example PROPERTIES TIMEOUT 60 LABELS docs)
