@@ -12,6 +12,7 @@
 
 #include "tandem/embed/loader.hpp"
 #include "tandem/suggest.hpp"
+#include "tandem/value.hpp"
 #include "yaml_document.hpp"
 
 namespace tandem {
@@ -27,11 +28,6 @@ std::uint64_t mix(std::uint64_t x) {
 
 /// A run's seed: 31 bits, so that it fits any integer parameter.
 std::uint64_t seed_of(std::uint64_t bits) { return bits & 0x7fffffffULL; }
-
-std::string number_text(double value) {
-  char buffer[32];
-  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
-}
 
 /// The value of `key` in map `node`, or a null value.
 const Value& at(const Value& node, std::string_view key) {
@@ -304,7 +300,7 @@ class SweepReader {
       Overrides person;
       for (const auto& p : at(study, "subject_parameters").entries()) {
         const double drawn = draw(p.value, draws);
-        person.values.emplace_back(p.key.text(), number_text(drawn));
+        person.values.emplace_back(p.key.text(), format_number(drawn));
         person.given.push_back(
             Value(drawn).at(p.value.source(), p.value.location().line, p.value.location().column));
         person.sources.push_back(sources_of(p));

@@ -1,6 +1,8 @@
+// A sweep's model: its diagram loaded once, each distinct structure compiled once and shared by
+// the runs and threads. The functions are documented in sweep_model.hpp.
+
 #include "tandem/embed/sweep_model.hpp"
 
-#include <charconv>
 #include <chrono>
 #include <csignal>
 
@@ -8,17 +10,13 @@
 #include "tandem/embed/interruption.hpp"
 #include "tandem/embed/loader.hpp"
 #include "tandem/embed/simulator.hpp"
+#include "tandem/value.hpp"
 
 namespace tandem {
 namespace {
 
 /// The most structures a sweep keeps compiled; past it, a new structure is compiled per run.
 constexpr std::size_t kMaxStructures = 16;
-
-std::string number_text(double value) {
-  char buffer[32];
-  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr);
-}
 
 }  // namespace
 
@@ -113,7 +111,7 @@ SweepResult SweepModel::run(const SweepRun& run, const std::string& log_file) co
       result.interrupted = true;
       result.error = "interrupted by " +
                      std::string(interruption_signal() == SIGTERM ? "SIGTERM" : "SIGINT") +
-                     " at t = " + number_text(simulator.time()) + " s";
+                     " at t = " + format_number(simulator.time()) + " s";
     } else {
       result.ok = true;
     }
