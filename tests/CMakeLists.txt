@@ -194,3 +194,13 @@ add_test(NAME docs_embed_example
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_embed_example.py
                  $<TARGET_FILE:docs_embed_msd>)
 set_tests_properties(docs_embed_example PROPERTIES TIMEOUT 60 LABELS docs)
+# --- the framework's stages (framework/CMakeLists.txt): a stage sees only its own headers and
+# those below it. The model stage's include folders, as its object library gets them, compile
+# the model's own header and refuse the compiler's.
+add_test(NAME Layout.a_stage_cannot_include_a_later_stage
+         COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER}
+                 "-DINCLUDES=$<TARGET_PROPERTY:tandem_model,INTERFACE_INCLUDE_DIRECTORIES>"
+                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/layout/model_includes_compiler.cpp
+                 -DCONTROL=${CMAKE_CURRENT_SOURCE_DIR}/layout/model_includes_value.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/expect_include_failure.cmake)
+set_tests_properties(Layout.a_stage_cannot_include_a_later_stage PROPERTIES TIMEOUT 60)

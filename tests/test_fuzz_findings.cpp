@@ -86,7 +86,7 @@ TEST(FuzzFindings, AnEndlessExtendedFileIsReadNoFurtherThanTheSizeLimit) {
 
 // `solver: {method: arkode-erk, order: 444...4}` (81 digits): the loader converted the number
 // to int unchecked, undefined behaviour (UBSan: float-cast-overflow). The declared bounds refuse
-// it now (solver_settings.hpp); a number within them but past int's range is refused too.
+// it now (diagram_settings.hpp); a number within them but past int's range is refused too.
 TEST(FuzzFindings, ASolverSettingOutsideIntsRangeIsRefusedNotConverted) {
   const std::string text = finding("crash-edbd0a21d4789d5c39a9a38ba1321489fcacb4b3");
   EXPECT_EQ(errors_of(text),

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "passes/passes.hpp"
+#include "tandem/embed/signal_name.hpp"
 
 namespace tandem {
 
@@ -22,9 +23,8 @@ std::string CompiledDiagram::signal_name(int offset) const {
       const int begin = block.output_offsets[o];
       const int width = block.output_widths[o];
       if (offset >= begin && offset < begin + width) {
-        std::string name = block.name + "." + block.block->outputs()[o].name;
-        if (width > 1) name += "[" + std::to_string(offset - begin) + "]";
-        return name;
+        const std::string name = tandem::signal_name(block.name, block.block->outputs()[o].name);
+        return width > 1 ? element_name(name, offset - begin) : name;
       }
     }
   return "?";

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "tandem/embed/block_catalog.hpp"
+#include "tandem/embed/diagram_settings.hpp"
 #include "tandem/embed/diagram_spec.hpp"
-#include "tandem/embed/solver_settings.hpp"
 #include "value_json.hpp"
 
 namespace tandem {
@@ -218,7 +218,22 @@ Json block_definitions(Json defs, const BlockRegistry& registry, bool closed) {
   return defs;
 }
 
-/// The `solver:` section from its declaration (solver_settings.hpp): the methods with their
+/// A diagram's or solver's own setting (diagram_settings.hpp): its kind, bounds, default and
+/// doc (with its unit), no `$name` reference (settings take none).
+Json setting_schema(const ParameterDeclaration& setting) {
+  Json schema = Json::object();
+  schema["type"] = parameter_kind_name(setting.kind());
+  if (setting.lower())
+    schema[setting.lower_open() ? "exclusiveMinimum" : "minimum"] = *setting.lower();
+  if (setting.upper())
+    schema[setting.upper_open() ? "exclusiveMaximum" : "maximum"] = *setting.upper();
+  if (setting.default_node()) schema["default"] = value_to_json(*setting.default_node());
+  schema["description"] =
+      setting.description() + (setting.unit_text().empty() ? "" : ", " + setting.unit_text());
+  return schema;
+}
+
+/// The `solver:` section from its declaration (diagram_settings.hpp): the methods with their
 /// descriptions, each setting with its kind, bounds, default and doc.
 Json solver_schema() {
   Json properties = Json::object();
@@ -239,11 +254,8 @@ Json solver_schema() {
       for (int order : orders) list.push_back(order);
       schema = object({{"enum", list}});
     } else {
-      schema["type"] = parameter_kind_name(setting.kind());
-      if (setting.lower())
-        schema[setting.lower_open() ? "exclusiveMinimum" : "minimum"] = *setting.lower();
-      if (setting.upper())
-        schema[setting.upper_open() ? "exclusiveMaximum" : "maximum"] = *setting.upper();
+      properties[setting.name()] = setting_schema(setting);
+      continue;
     }
     if (setting.default_node()) schema["default"] = value_to_json(*setting.default_node());
     schema["description"] = setting.description();
@@ -304,19 +316,12 @@ Json port_schema(const char* text) {
 }  // namespace
 
 std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
-  const DiagramSpec defaults;
   const std::string extension_rule =
       "a diagram that extends another may set only name, duration, solver, parameters and log";
   Json properties = object(
       {{"name", object({{"type", "string"}, {"description", "the diagram's name"}})},
-       {"rate", object({{"type", "number"},
-                        {"exclusiveMinimum", 0},
-                        {"default", defaults.rate},
-                        {"description", "base rate, Hz"}})},
-       {"duration", object({{"type", "number"},
-                            {"minimum", 0},
-                            {"default", defaults.duration},
-                            {"description", "simulated time, s"}})},
+       {"rate", setting_schema(*diagram_declaration().find("rate"))},
+       {"duration", setting_schema(*diagram_declaration().find("duration"))},
        {"solver", solver_schema()},
        {"parameters",
         object({{"type", "object"},

@@ -10,7 +10,7 @@
 #include <set>
 #include <unordered_set>
 
-#include "tandem/embed/solver_settings.hpp"
+#include "tandem/embed/diagram_settings.hpp"
 #include "tandem/phase_clock.hpp"
 #include "tandem/suggest.hpp"
 #include "yaml_document.hpp"
@@ -99,15 +99,14 @@ class Reader {
     collect([&] { spec.name = has(root, "name") ? scalar(at(root, "name"), "name") : "diagram"; });
     collect([&] {
       if (!has(root, "rate")) return;
-      spec.rate = positive(at(root, "rate"), "rate");
+      spec.rate = setting(at(root, "rate"), "rate");
       const double step = 1.0 / spec.rate;
       if (!std::isfinite(step)) fail(at(root, "rate"), "rate must be a positive number of Hz");
     });
     collect([&] {
       if (!has(root, "duration")) return;
-      spec.duration = number(at(root, "duration"), "duration");
+      spec.duration = setting(at(root, "duration"), "duration");
       spec.duration_location = located(at(root, "duration"));
-      if (spec.duration < 0) fail(at(root, "duration"), "duration must not be negative");
     });
     collect([&] {
       if (has(root, "solver")) spec.solver = read_solver(at(root, "solver"));
@@ -166,9 +165,8 @@ class Reader {
     DiagramSpec spec = load_chain(base_file, chain_);
     if (has(root, "name")) spec.name = scalar(at(root, "name"), "name");
     if (has(root, "duration")) {
-      spec.duration = number(at(root, "duration"), "duration");
+      spec.duration = setting(at(root, "duration"), "duration");
       spec.duration_location = located(at(root, "duration"));
-      if (spec.duration < 0) fail(at(root, "duration"), "duration must not be negative");
     }
     if (has(root, "solver")) spec.solver = read_solver(at(root, "solver"));
     if (has(root, "log")) spec.log = read_log(at(root, "log"));
@@ -229,6 +227,14 @@ class Reader {
     const auto value = node.is_bool() ? std::nullopt : scalar_value(node, ignored);
     if (!value) fail(node, "'" + what + "' must be a number");
     return *value;
+  }
+
+  /// A top-level setting (rate, duration), checked against diagram_declaration().
+  double setting(const Value& node, const std::string& name) const {
+    const ParameterDeclaration* declared = diagram_declaration().find(name);
+    const std::string error = declared->check(node);
+    if (!error.empty()) fail(node, "'" + name + "': " + error);
+    return number(node, name);
   }
 
   double positive(const Value& node, const std::string& what) const {

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "row_queue.hpp"
+#include "tandem/embed/signal_name.hpp"
 #include "tandem/error.hpp"
 
 namespace tandem {
@@ -22,8 +23,7 @@ CsvLogger::CsvLogger(const std::string& path, const std::vector<LoggedSignal>& s
   std::size_t columns = 1;
   for (const auto& signal : signals_) {
     for (int i = 0; i < signal.width; ++i) {
-      header += "," + signal.name;
-      if (signal.width > 1) header += "[" + std::to_string(i) + "]";
+      header += "," + (signal.width > 1 ? element_name(signal.name, i) : signal.name);
     }
     columns += static_cast<std::size_t>(signal.width);
   }

@@ -11,7 +11,7 @@
 #include <mutex>
 #include <set>
 
-#include "tandem/embed/solver_settings.hpp"
+#include "tandem/embed/diagram_settings.hpp"
 #include "tandem/error.hpp"
 
 #if MATIO_VERSION < 1517

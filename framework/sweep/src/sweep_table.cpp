@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "tandem/embed/durable_file.hpp"
+#include "tandem/embed/signal_name.hpp"
 #include "tandem/value.hpp"
 
 namespace tandem {
@@ -46,7 +47,7 @@ std::vector<std::string> metric_columns(const Report& report) {
       columns.push_back(entry.name);
     } else {
       for (std::size_t i = 0; i < entry.values.size(); ++i)
-        columns.push_back(entry.name + "[" + std::to_string(i) + "]");
+        columns.push_back(element_name(entry.name, static_cast<int>(i)));
     }
   }
   return columns;

@@ -3,6 +3,7 @@
 
 #include "passes.hpp"
 #include "tandem/embed/compiler.hpp"
+#include "tandem/embed/signal_name.hpp"
 
 namespace tandem::passes {
 
@@ -12,8 +13,8 @@ void resolve_logged_signals(const DiagramSpec& spec, CompiledDiagram& diagram) {
     const int b = find_block(diagram, flat.block, signal.location);
     const CompiledBlock& block = diagram.blocks[b];
     const int port = find_port(block, block.block->outputs(), flat.port, "output", signal.location);
-    diagram.logged.push_back(
-        {signal.block + "." + signal.port, block.output_offsets[port], block.output_widths[port]});
+    diagram.logged.push_back({signal_name(signal.block, signal.port), block.output_offsets[port],
+                              block.output_widths[port]});
   }
 }
 

@@ -24,9 +24,9 @@
 #include <vector>
 
 #include "tandem/embed/compiled_diagram.hpp"
+#include "tandem/embed/diagram_settings.hpp"
 #include "tandem/embed/diagram_spec.hpp"
 #include "tandem/embed/log_writer.hpp"
-#include "tandem/embed/solver_settings.hpp"
 
 struct _mat_t;
 struct matvar_t;

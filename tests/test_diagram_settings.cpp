@@ -1,5 +1,6 @@
-// The solver's settings, declared once (solver_settings.hpp): the loader's checks, `--solver`,
-// `--set solver.KEY`, a sweep's `solver:` and the MAT header read the same declaration.
+// A diagram's own settings, declared once (diagram_settings.hpp): the rate, the duration and the
+// solver's settings; the loader's checks, `--solver`, `--set solver.KEY`, a sweep's `solver:`,
+// the schema and the MAT header read the same declaration.
 
 #include <gtest/gtest.h>
 
@@ -7,7 +8,7 @@
 
 #include "harness.hpp"
 #include "tandem/embed/loader.hpp"
-#include "tandem/embed/solver_settings.hpp"
+#include "tandem/embed/diagram_settings.hpp"
 #include "tandem/embed/sweep_model.hpp"
 
 namespace tandem {
@@ -93,6 +94,23 @@ runs: [{name: one}]
   EXPECT_EQ(spec.solver.method, "arkode-erk");
   EXPECT_EQ(spec.solver.order, 5);
   EXPECT_EQ(spec.solver.substeps, 2);
+}
+
+TEST(DiagramSettings, RateAndDurationAreCheckedAgainstTheirDeclaration) {
+  EXPECT_EQ(testing::compile_error("rate: -5\nblocks: {c: {type: constant, value: 1}}\n"),
+            "test.yaml:1:7: error: 'rate': must be > 0 (Hz), got -5");
+  EXPECT_EQ(testing::compile_error("duration: -1\nblocks: {c: {type: constant, value: 1}}\n"),
+            "test.yaml:1:11: error: 'duration': must be >= 0 (s), got -1");
+  EXPECT_EQ(diagram_declaration().find("rate")->default_text(), "1000");
+  EXPECT_EQ(diagram_declaration().find("duration")->unit_text(), "s");
+}
+
+TEST(DiagramSettings, TheSchemaTakesTheSettingsFromTheirDeclaration) {
+  const auto schema = testing::run_tandem("schema");
+  ASSERT_EQ(schema.code, 0);
+  EXPECT_NE(schema.out.find("\"description\": \"base rate, Hz\""), std::string::npos);
+  EXPECT_NE(schema.out.find("\"description\": \"cvode-bdf: relative tolerance\""),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
-/// The `solver:` section's settings, declared once: the methods tandem has, and the settings
-/// (method, rtol, atol, order, substeps, max_steps) declared as block parameters are, with
-/// their kinds, defaults, bounds and docs. The loader's checks (`solver:`, `--solver`,
-/// `--set solver.KEY`, a sweep's `solver:`), the diagram schema, `tandem blocks`-style docs and
-/// the MAT header's solver description all read them.
+/// A diagram's own settings, declared once with the machinery of block parameters (kinds,
+/// defaults, units, bounds, docs): the base rate and the duration, and the `solver:` section
+/// (the methods tandem has; method, rtol, atol, order, substeps, max_steps). The loader's
+/// checks (a file, the builder, `--solver`, `--set solver.KEY`, a sweep's `solver:`), the
+/// diagram schema and the MAT header's solver description all read them. The metrics' options
+/// are the `metric` block's own declared parameters.
 
 #include <string>
 #include <string_view>
@@ -27,6 +28,10 @@ struct SolverMethod {
 const std::vector<SolverMethod>& solver_methods();
 /// The method called `name`, or nullptr.
 const SolverMethod* find_solver_method(std::string_view name);
+
+/// The diagram's top-level settings as a declaration (type name "diagram"): `rate` (Hz) and
+/// `duration` (s), with DiagramSpec's defaults.
+const BlockDeclaration& diagram_declaration();
 
 /// The settings of `solver:` as a declaration (type name "solver"); the defaults are
 /// SolverSpec's.

@@ -1,4 +1,4 @@
-#include "tandem/embed/solver_settings.hpp"
+#include "tandem/embed/diagram_settings.hpp"
 
 #include <charconv>
 
@@ -52,6 +52,22 @@ const SolverMethod* find_solver_method(std::string_view name) {
   for (const auto& method : solver_methods())
     if (method.name == name) return &method;
   return nullptr;
+}
+
+const BlockDeclaration& diagram_declaration() {
+  static const BlockDeclaration* const declaration = [] {
+    auto* d = new BlockDeclaration();
+    const DiagramSpec defaults;
+    d->type("diagram").summary("a diagram's own settings");
+    d->number("rate").unit("Hz").positive().default_value(defaults.rate).doc("base rate");
+    d->number("duration")
+        .unit("s")
+        .non_negative()
+        .default_value(defaults.duration)
+        .doc("simulated time (a block may end the run earlier)");
+    return d;
+  }();
+  return *declaration;
 }
 
 const BlockDeclaration& solver_declaration() {
