@@ -7,8 +7,8 @@
 #include <string>
 
 #include "harness.hpp"
-#include "tandem/embed/loader.hpp"
 #include "tandem/embed/diagram_settings.hpp"
+#include "tandem/embed/loader.hpp"
 #include "tandem/embed/sweep_model.hpp"
 
 namespace tandem {
