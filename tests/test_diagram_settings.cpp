@@ -74,7 +74,8 @@ TEST(SolverSettings, TheCommandLineTakesSolver) {
   EXPECT_NE(ode4.out.find("solver cvode-bdf"), std::string::npos) << ode4.out;
   const auto bad = testing::run_tandem("check " + kExample + " --solver rk4");
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("unknown solver method 'rk4'"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--solver rk4: error: unknown solver method 'rk4'"), std::string::npos)
+      << bad.err;
 }
 
 TEST(SolverSettings, ASweepsSolverSettingsOverrideOnlyWhatTheyGive) {

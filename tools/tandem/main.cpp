@@ -51,7 +51,12 @@ struct DiagramOptions {
 
 tandem::DiagramSpec load(const DiagramOptions& options) {
   tandem::DiagramSpec spec = tandem::load_diagram_file(options.path);
-  if (!options.solver.empty()) tandem::apply_override(spec, "solver.method=" + options.solver);
+  if (!options.solver.empty()) {
+    // Located at the option as the user typed it.
+    const auto source = std::make_shared<const tandem::ValueSource>(
+        tandem::ValueSource{"--solver " + options.solver, {}, 0, 0});
+    tandem::apply_override(spec, "solver.method", tandem::Value(options.solver).placed(source));
+  }
   for (const auto& assignment : options.overrides) tandem::apply_override(spec, assignment);
   return spec;
 }
