@@ -237,24 +237,6 @@ class Reader {
     return number(node, name);
   }
 
-  double positive(const Value& node, const std::string& what) const {
-    const double value = number(node, what);
-    if (value <= 0) fail(node, "'" + what + "' must be positive");
-    return value;
-  }
-
-  int integer(const Value& node, const std::string& what) const {
-    const double value = number(node, what);
-    if (value != std::floor(value)) fail(node, "'" + what + "' must be an integer");
-    // A double outside int's range does not convert (undefined behaviour; `order: 444...4` in
-    // fuzzing): refused like any other bad setting.
-    if (std::abs(value) > std::numeric_limits<int>::max())
-      fail(node, "'" + what + "' must be an integer between -" +
-                     std::to_string(std::numeric_limits<int>::max()) + " and " +
-                     std::to_string(std::numeric_limits<int>::max()));
-    return static_cast<int>(value);
-  }
-
   SolverSpec read_solver(const Value& node) const {
     if (!node.is_map()) fail(node, "'solver' must be a map such as {method: cvode-bdf}");
     SolverSpec solver;
