@@ -205,6 +205,191 @@ TEST(Subsystem, MissingFile) {
   }
 }
 
+/// The issue's DC motor: an exposed input `load` that feeds the inner `inputs_mux.u2`.
+const char* kDcMotor = R"(name: dc_motor
+parameters: {kt: 0.05, j: 0.01}
+blocks:
+  torque: {type: gain, k: $kt}
+  inputs_mux: {type: sum, signs: "+-"}
+  inv_j: {type: gain, k: 1/$j}
+  w: {type: integrator, x0: 0}
+inputs:
+  current: torque.u
+  load: inputs_mux.u2
+outputs:
+  speed: w.y
+wires:
+  - torque.y -> inputs_mux.u1
+  - inputs_mux.y -> inv_j.u
+  - inv_j.y -> w.u
+)";
+
+/// The message compiling the diagram `text` (written as user.yaml beside dc_motor.yaml) with
+/// `overrides` gives, "" if none.
+std::string motor_error(const std::string& text, const std::vector<std::string>& overrides = {},
+                        const std::string& motor = kDcMotor) {
+  testing::write_scratch_file("dc_motor.yaml", motor);
+  const std::string user = testing::write_scratch_file("user.yaml", text);
+  try {
+    DiagramSpec spec = load_diagram_file(user);
+    for (const auto& assignment : overrides) apply_override(spec, assignment);
+    compile(spec);
+  } catch (const DiagramError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kMotorUser = R"(name: user
+blocks:
+  i: {type: constant, value: 1}
+  l: {type: constant, value: 0.1}
+  motor: {type: subsystem, file: dc_motor.yaml}
+wires:
+  - i.y -> motor.current
+  - l.y -> motor.load
+)";
+
+TEST(SubsystemErrors, AnUndrivenExposedInputIsNamedAsWrittenAtTheInstance) {
+  const std::string user = (testing::scratch_folder() / "user.yaml").string();
+  std::string text = kMotorUser;
+  text.erase(text.find("  - l.y -> motor.load\n"));
+  EXPECT_EQ(motor_error(text), user + ":5:3: error: input 'motor.load' is not driven by any wire");
+}
+
+TEST(SubsystemErrors, AnExposedInputDrivenTwiceIsNamedAsWritten) {
+  const std::string user = (testing::scratch_folder() / "user.yaml").string();
+  // Twice from the user's file.
+  EXPECT_EQ(motor_error(std::string(kMotorUser) + "  - i.y -> motor.load\n"),
+            user + ":9:5: error: input 'motor.load' is driven twice: by l.y (line 8) and by i.y");
+  // Once inside the subsystem, to the inner port it exposes, and once by its user.
+  std::string inner = kDcMotor;
+  inner += "  - torque.y -> inputs_mux.u2\n";
+  const std::string motor = (testing::scratch_folder() / "dc_motor.yaml").string();
+  EXPECT_EQ(motor_error(kMotorUser, {}, inner),
+            user + ":8:5: error: input 'motor.load' is driven twice: by motor.torque.y (" + motor +
+                ":17:5, into 'motor.inputs_mux.u2') and by l.y");
+}
+
+TEST(SubsystemErrors, NestedSubsystemsNameTheOutermostExposedInputOrTheTrail) {
+  testing::write_scratch_file("drive.yaml", R"(blocks:
+  m: {type: subsystem, file: dc_motor.yaml}
+inputs: {i: m.current, tl: m.load}
+outputs: {w: m.speed}
+)");
+  const std::string user = (testing::scratch_folder() / "user.yaml").string();
+  EXPECT_EQ(motor_error(R"(blocks:
+  c: {type: constant, value: 1}
+  drive: {type: subsystem, file: drive.yaml}
+wires:
+  - c.y -> drive.i
+)"),
+            user + ":3:3: error: input 'drive.tl' is not driven by any wire");
+  // A subsystem that does not expose its inner subsystem's input: named inside it, at the
+  // inner instance, with the path that led there.
+  const std::string drive = testing::write_scratch_file("drive.yaml", R"(blocks:
+  m: {type: subsystem, file: dc_motor.yaml}
+inputs: {i: m.current}
+outputs: {w: m.speed}
+)");
+  EXPECT_EQ(motor_error(R"(blocks:
+  c: {type: constant, value: 1}
+  drive: {type: subsystem, file: drive.yaml}
+wires:
+  - c.y -> drive.i
+)"),
+            drive +
+                ":2:3: error: input 'drive.m.load' is not driven by any wire (in subsystem "
+                "'drive' included at " +
+                user + ":3:3)");
+}
+
+TEST(SubsystemErrors, AWidthMismatchAtAnExposedInputNamesIt) {
+  std::string text = kMotorUser;
+  text.replace(text.find("value: 0.1"), 10, "value: [1, 2]");
+  const std::string user = (testing::scratch_folder() / "user.yaml").string();
+  const std::string motor = (testing::scratch_folder() / "dc_motor.yaml").string();
+  // The block inside that cannot take it names the exposed input and the path there.
+  EXPECT_EQ(motor_error(text), motor +
+                                   ":5:3: error: block 'motor.inputs_mux' (sum) cannot take the "
+                                   "widths of its inputs (u1=1, u2=2 from motor.load) (in "
+                                   "subsystem 'motor' included at " +
+                                   user + ":5:3)");
+  // A wire into an exposed input whose width is fixed inside.
+  std::string fixed = kDcMotor;
+  fixed.replace(fixed.find("x0: 0}"), 6, "x0: [0, 0]}");
+  fixed.replace(fixed.find("  load: inputs_mux.u2"), 21, "  load: inputs_mux.u2\n  w0: w.u");
+  fixed.erase(fixed.find("  - inv_j.y -> w.u\n"));
+  std::string wired = kMotorUser;
+  wired += "  - l.y -> motor.w0\n";
+  EXPECT_EQ(motor_error(wired, {}, fixed),
+            user + ":9:5: error: width mismatch: l.y has 1 element(s) but motor.w0 expects 2");
+}
+
+TEST(SubsystemErrors, AValueFromASetThatFailsInsideNamesTheSet) {
+  const std::string user = (testing::scratch_folder() / "user.yaml").string();
+  const std::string motor = (testing::scratch_folder() / "dc_motor.yaml").string();
+  const std::string trail = " (in subsystem 'motor' included at " + user + ":5:3)";
+  // A parameter of the subsystem, used by a block inside.
+  EXPECT_EQ(motor_error(kMotorUser, {"motor.kt=abc"}),
+            motor +
+                ":4:27: error: block 'motor.torque', parameter 'k': expected a number, got "
+                "'abc' (the value comes from --set motor.kt=abc)" +
+                trail);
+  // In a formula, and a value out of its range.
+  EXPECT_EQ(motor_error(kMotorUser, {"motor.j=abc"}),
+            motor +
+                ":6:26: error: diagram parameter '$j' is used in a formula but is 'abc', not "
+                "a number (the value comes from --set motor.j=abc)" +
+                trail);
+  const std::string range = motor_error(kMotorUser, {"motor.j=0"});
+  EXPECT_EQ(range.rfind(motor + ":6:26: error: block 'motor.inv_j', parameter 'k': ", 0), 0u)
+      << range;
+  EXPECT_NE(range.find("(the value comes from --set motor.j=0)" + trail), std::string::npos)
+      << range;
+  // A diagram parameter of the user's file passed down, set by --set.
+  std::string passed = kMotorUser;
+  passed.replace(passed.find("name: user\n"), 11, "name: user\nparameters: {g: 1}\n");
+  passed.replace(passed.find("file: dc_motor.yaml}"), 20, "file: dc_motor.yaml, kt: $g}");
+  EXPECT_EQ(motor_error(passed, {"g=abc"}),
+            motor +
+                ":4:27: error: block 'motor.torque', parameter 'k': expected a number, got "
+                "'abc' (the value comes from --set g=abc) (in subsystem 'motor' included at " +
+                user + ":6:3)");
+  // A block parameter inside, set directly: located at the --set itself, as before.
+  EXPECT_EQ(motor_error(kMotorUser, {"motor.torque.k=abc"}),
+            "--set motor.torque.k=abc: error: block 'motor.torque', parameter 'k': expected a "
+            "number, got 'abc'" +
+                trail);
+}
+
+TEST(SubsystemErrors, AValueFromASetNamesItAtTheTopToo) {
+  DiagramSpec spec = load_diagram_text(R"(parameters: {g: 1, h: $g}
+blocks:
+  c: {type: constant, value: $h}
+  d: {type: gain, k: 2*$h}
+wires:
+  - c.y -> d.u
+)",
+                                       "test.yaml");
+  apply_override(spec, "g=[1, x]");
+  try {
+    compile(spec);
+    FAIL();
+  } catch (const DiagramError& e) {
+    // Through $h, which refers to $g: the --set of g is named for both of its uses.
+    EXPECT_NE(std::string(e.what()).find("test.yaml:3:30: error: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(the value comes from --set g=[1, x])"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("test.yaml:4:22: error: diagram parameter '$h' is used "
+                                         "in a formula but is a list or map, not a number (the "
+                                         "value comes from --set g=[1, x])"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Subsystem, GraphDrawsSubsystemsAsClusters) {
   testing::write_scratch_file("affine.yaml", kAffine);
   const std::string outer = testing::write_scratch_file("outer.yaml", kTwoInstances);

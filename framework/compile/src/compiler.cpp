@@ -62,7 +62,7 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry, PhaseC
   lap(clock, "flatten_subsystems");
   passes::build_blocks(flat, registry, out, diagnostics);
   lap(clock, "build_blocks");
-  const passes::Connections connections = passes::resolve_wires(flat.wires, out, diagnostics);
+  const passes::Connections connections = passes::resolve_wires(flat, out, diagnostics);
   diagnostics.throw_if_any();
   // Every wire drives one input (the others were errors).
   out.wires.resize(flat.wires.size());
@@ -72,7 +72,7 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry, PhaseC
           connections.driver[b][i].block, connections.driver[b][i].port, static_cast<int>(b),
           static_cast<int>(i)};
   lap(clock, "resolve_wires");
-  passes::infer_widths(connections, flat.wires, out, diagnostics);
+  passes::infer_widths(connections, flat, out, diagnostics);
   diagnostics.throw_if_any();
   lap(clock, "infer_widths");
   passes::resolve_sample_times(connections, out);

@@ -687,6 +687,7 @@ void set_value(DiagramSpec& spec, const std::string& name, const Value& value,
       if (parameter.name == name) {
         parameter.value = value;
         parameter.location = where;
+        parameter.set_by = where;
         return;
       }
       names.push_back(parameter.name);

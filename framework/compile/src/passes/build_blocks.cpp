@@ -49,6 +49,14 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   std::map<std::string, SourceLocation> locations;
   std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
   std::set<std::string> unresolved;
+  // The `--set`s and sweep values behind each value (where it is, its origins), for the
+  // messages about it: they are located at the value in the file, which did not say it.
+  std::vector<std::pair<SourceLocation, std::vector<SourceLocation>>> origins;
+  auto noted = [&](const DiagramError& error) {
+    DiagramError result = error;
+    for (const auto& [where, from] : origins) result = with_origins(result, where, from);
+    return result;
+  };
   for (const auto& entry : block_spec.parameters.entries()) {
     const std::string& key = entry.key.text();
     if (key == "type") continue;
@@ -70,14 +78,21 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       errors.push_back(e);
       unresolved.insert(key);
     }
+    if (!flat.scope->origins().empty()) origins.emplace_back(where, flat.scope->origins());
   }
   const Parameters given(flat.name, std::move(values), std::move(locations), block_spec.location);
   if (!errors.empty()) {
     for (const auto& error : given.errors_against(declaration, unresolved)) errors.push_back(error);
-    throw DiagramError(errors);
+    throw noted(DiagramError(errors));
   }
   // The one check of the values (the block's factory does not check them again).
-  const Parameters parameters = given.declared_by(declaration);
+  const Parameters parameters = [&] {
+    try {
+      return given.declared_by(declaration);
+    } catch (const DiagramError& e) {
+      throw noted(e);
+    }
+  }();
 
   CompiledBlock compiled;
   compiled.name = flat.name;

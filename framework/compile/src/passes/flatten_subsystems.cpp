@@ -37,15 +37,36 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
                                  ") has no parameter '" + key + "'" + did_you_mean(key, names));
         target->value = scope->resolve(entry.value, where);
         target->location = where;
+        // Where the value was given, for the messages about the inner values that use it: the
+        // --set of this very parameter, or those of the outer parameters it refers to.
+        const auto set = block.overridden.find(key);
+        if (set != block.overridden.end())
+          target->set_by = set->second;
+        else if (!scope->origins().empty())
+          target->set_by = scope->origins().front();
       } catch (const DiagramError& e) {
-        diagnostics.add(e);
+        diagnostics.add(with_origins(e, where, scope->origins()));
       }
     }
     flat.scopes.push_back(std::move(inner_scope));
-    flatten(inner, prefix + block.name + ".", &flat.scopes.back(),
-            trail + (trail.empty() ? "" : ", ") + "in subsystem '" + prefix + block.name +
-                "' included at " + block.location.str(),
+    const std::string instance = prefix + block.name;
+    flatten(inner, instance + ".", &flat.scopes.back(),
+            trail + (trail.empty() ? "" : ", ") + "in subsystem '" + instance + "' included at " +
+                block.location.str(),
             flat, diagnostics);
+    // The inner inputs each exposed input feeds, named as the user of the subsystem writes
+    // them; after the inner levels, so that the outermost name is the one kept.
+    for (const auto& exposed : inner.inputs)
+      for (const auto& [inner_block, inner_port] : exposed.targets) {
+        try {
+          for (const auto& sink :
+               resolve_inputs(inner, instance + ".", inner_block, inner_port, exposed.location))
+            flat.exposed_inputs[sink.block + "." + sink.port] = {instance + "." + exposed.name,
+                                                                 instance, block.location, trail};
+        } catch (const DiagramError&) {
+          // A wrong target is reported by the wire into the exposed input, if there is one.
+        }
+      }
   }
   for (const auto& wire : spec.wires) {
     std::vector<Endpoint> sinks;
@@ -59,9 +80,18 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
     try {
       const auto source =
           resolve_output(spec, prefix, wire.from_block, wire.from_port, wire.location);
-      for (const auto& sink : sinks)
-        flat.wires.push_back({source.block, source.port, sink.block, sink.port, wire.location,
-                              source.where, sink.where});
+      // The ends as written, where they are not the flat ports (through a subsystem's ports,
+      // or inside a subsystem).
+      const std::string from = prefix + wire.from_block + "." + wire.from_port;
+      const std::string to = prefix + wire.to_block + "." + wire.to_port;
+      for (const auto& sink : sinks) {
+        WireSpec flat_wire{source.block,  source.port,  sink.block, sink.port,
+                           wire.location, source.where, sink.where};
+        if (from != source.block + "." + source.port) flat_wire.written_from = from;
+        if (to != sink.block + "." + sink.port) flat_wire.written_to = to;
+        flat_wire.trail = trail;
+        flat.wires.push_back(std::move(flat_wire));
+      }
     } catch (const DiagramError& e) {
       diagnostics.add(e);
       for (const auto& sink : sinks) diagnostics.miswired_blocks.insert(sink.block);

@@ -2,13 +2,23 @@
 // blocks' own rules.
 
 #include <deque>
+#include <unordered_map>
 
 #include "passes.hpp"
 
 namespace tandem::passes {
 
-void infer_widths(const Connections& connections, const std::vector<WireSpec>& wires,
-                  CompiledDiagram& diagram, Diagnostics& diagnostics) {
+void infer_widths(const Connections& connections, const FlatDiagram& flat, CompiledDiagram& diagram,
+                  Diagnostics& diagnostics) {
+  const std::vector<WireSpec>& wires = flat.wires;
+  // The subsystems each block sits in, for messages (filled at the first need).
+  std::unordered_map<std::string, const std::string*> trails;
+  auto trail_of = [&](const std::string& block) -> std::string {
+    if (trails.empty())
+      for (const auto& flat_block : flat.blocks) trails[flat_block.name] = &flat_block.trail;
+    const auto it = trails.find(block);
+    return it == trails.end() || it->second->empty() ? "" : " (" + *it->second + ")";
+  };
   auto& blocks = diagram.blocks;
   const std::size_t n = blocks.size();
   std::vector<std::vector<int>> in(n), out(n);
@@ -56,11 +66,16 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
       driving = driven;
       enqueue(d.block);
     } else if (driving != driven) {
+      // The ends as the wire writes them (`motor.load`, not the inner port it feeds).
       const WireSpec& wire = wires[connections.wire[b][i]];
+      const std::string from =
+          wire.written_from.empty() ? wire.from_block + "." + wire.from_port : wire.written_from;
+      const std::string to =
+          wire.written_to.empty() ? wire.to_block + "." + wire.to_port : wire.written_to;
       diagnostics.add(DiagramError(
-          wire.location, "width mismatch: " + wire.from_block + "." + wire.from_port + " has " +
-                             std::to_string(driving) + " element(s) but " + wire.to_block + "." +
-                             wire.to_port + " expects " + std::to_string(driven)));
+          wire.location, "width mismatch: " + from + " has " + std::to_string(driving) +
+                             " element(s) but " + to + " expects " + std::to_string(driven) +
+                             (wire.trail.empty() ? "" : " (" + wire.trail + ")")));
       mismatched[b][i] = true;
     }
   };
@@ -73,14 +88,19 @@ void infer_widths(const Connections& connections, const std::vector<WireSpec>& w
     if (!blocks[b].block->infer_widths(in[b], out[b])) {
       std::string widths;
       const auto& ports = blocks[b].block->inputs();
-      for (std::size_t i = 0; i < ports.size(); ++i)
+      for (std::size_t i = 0; i < ports.size(); ++i) {
         widths += (i ? ", " : "") + ports[i].name + "=" +
                   (in[b][i] == kInheritedWidth ? "?" : std::to_string(in[b][i]));
+        // An input fed through a subsystem's exposed input: the name its user wires.
+        const int w = connections.wire[b][i];
+        if (w >= 0 && !wires[w].written_to.empty()) widths += " from " + wires[w].written_to;
+      }
       const std::string why = blocks[b].block->width_error(in[b]);
       diagnostics.add(DiagramError(
           blocks[b].location,
           "block '" + blocks[b].name + "' (" + blocks[b].type + ") " +
-              (why.empty() ? "cannot take the widths of its inputs (" + widths + ")" : why)));
+              (why.empty() ? "cannot take the widths of its inputs (" + widths + ")" : why) +
+              trail_of(blocks[b].name)));
       refused[b] = true;
       continue;
     }

@@ -56,6 +56,7 @@ const DiagramParameter& ParameterScope::find(const std::string& name,
 }
 
 Value ParameterScope::resolve(const Value& node, const SourceLocation& where) {
+  origins_.clear();
   std::vector<std::string> chain;
   return resolve(node, where, chain);
 }
@@ -118,7 +119,7 @@ Value ParameterScope::value_of(const std::string& name, const SourceLocation& wh
     throw DiagramError(
         where, "diagram parameters refer to each other in a cycle: " + cycle_text(chain, name));
   const DiagramParameter& parameter = find(name, where);
-  used_.insert(name);
+  use(parameter);
   if (const auto known = resolved_.find(name); known != resolved_.end()) return known->second;
   // Each reference in the chain is a level of recursion: bound it (a cycle is found above).
   if (chain.size() >= 1000)
@@ -127,17 +128,31 @@ Value ParameterScope::value_of(const std::string& name, const SourceLocation& wh
                        "($" +
                            chain.front() + " -> ... -> $" + name + ")");
   chain.push_back(name);
+  // The origins of the parameters this one's value uses are its own too, also when it is
+  // later taken from resolved_: gathered apart, then added to the caller's.
+  std::vector<SourceLocation> outer;
+  outer.swap(origins_);
   // An error inside the parameter's own value is located at that value.
-  Value value = resolve(parameter.value, located(parameter, where), chain);
+  Value value;
+  try {
+    value = resolve(parameter.value, located(parameter, where), chain);
+  } catch (...) {
+    outer.swap(origins_);
+    for (const auto& origin : outer) add_origin(origin);
+    throw;
+  }
   chain.pop_back();
   resolved_.emplace(name, value);
+  if (!origins_.empty()) origins_of_.emplace(name, origins_);
+  outer.swap(origins_);
+  for (const auto& origin : outer) add_origin(origin);
   return value;
 }
 
 double ParameterScope::number(const std::string& name, const SourceLocation& where,
                               std::vector<std::string>& chain) {
   if (const auto known = numbers_.find(name); known != numbers_.end()) {
-    used_.insert(name);
+    use(find(name, where));
     return known->second;
   }
   const Value value = value_of(name, where, chain);
@@ -152,6 +167,37 @@ double ParameterScope::number(const std::string& name, const SourceLocation& whe
   }
   numbers_.emplace(name, *number);
   return *number;
+}
+
+void ParameterScope::use(const DiagramParameter& parameter) {
+  used_.insert(parameter.name);
+  if (!parameter.set_by.file.empty()) add_origin(parameter.set_by);
+  if (const auto known = origins_of_.find(parameter.name); known != origins_of_.end())
+    for (const auto& origin : known->second) add_origin(origin);
+}
+
+void ParameterScope::add_origin(const SourceLocation& origin) {
+  for (const auto& known : origins_)
+    if (known.str() == origin.str()) return;
+  origins_.push_back(origin);
+}
+
+std::string origin_note(const std::vector<SourceLocation>& origins) {
+  if (origins.empty()) return {};
+  std::string list;
+  for (const auto& origin : origins) list += (list.empty() ? "" : ", ") + origin.str();
+  return " (the value comes from " + list + ")";
+}
+
+DiagramError with_origins(const DiagramError& error, const SourceLocation& where,
+                          const std::vector<SourceLocation>& origins) {
+  if (origins.empty()) return error;
+  std::vector<DiagramError> noted;
+  for (const auto& one : error.errors())
+    noted.emplace_back(one.where(), one.where().str() == where.str()
+                                        ? one.message() + origin_note(origins)
+                                        : one.message());
+  return DiagramError(noted);
 }
 
 std::vector<const DiagramParameter*> ParameterScope::unused() const {

@@ -27,6 +27,11 @@ class ParameterScope {
   /// number inside a formula is a DiagramError at `where`.
   Value resolve(const Value& node, const SourceLocation& where);
 
+  /// Where the values of the parameters the last resolve() used were set, for those a `--set`
+  /// or a sweep gave (DiagramParameter::set_by): also when it threw, so that its error can name
+  /// them.
+  const std::vector<SourceLocation>& origins() const { return origins_; }
+
   std::vector<DiagramParameter>& parameters() { return parameters_; }
   /// The parameters no value referred to, in declaration order.
   std::vector<const DiagramParameter*> unused() const;
@@ -44,12 +49,30 @@ class ParameterScope {
   std::string substitute(const std::string& text, const SourceLocation& where,
                          std::vector<std::string>& chain);
 
+  /// Notes that `parameter` was used, with its origin if a `--set` or sweep gave it.
+  void use(const DiagramParameter& parameter);
+  /// Adds `origin` to origins_ unless it is there.
+  void add_origin(const SourceLocation& origin);
+
   std::vector<DiagramParameter> parameters_;
   std::set<std::string> used_;
+  std::vector<SourceLocation> origins_;  ///< see origins()
+  /// The origins of each resolved parameter's value (those that have any).
+  std::map<std::string, std::vector<SourceLocation>> origins_of_;
   /// Each parameter's resolved value and number once known, so that parameters referring to
   /// each other many times are resolved once each (not exponentially often).
   std::map<std::string, Value> resolved_;
   std::map<std::string, double> numbers_;
 };
+
+/// " (the value comes from --set NAME=VALUE)" for the origins of a value (ParameterScope::
+/// origins()), "" if there are none: appended to a message about a value a `--set` or sweep
+/// gave, since the message is located where the value is used.
+std::string origin_note(const std::vector<SourceLocation>& origins);
+
+/// `error` with origin_note(origins) appended to each of its errors located at `where` (the
+/// value's place): the ones about the value itself.
+DiagramError with_origins(const DiagramError& error, const SourceLocation& where,
+                          const std::vector<SourceLocation>& origins);
 
 }  // namespace tandem::passes

@@ -19,6 +19,7 @@
 #include <deque>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "parameter_references.hpp"
@@ -63,14 +64,27 @@ struct FlatBlock {
   std::string trail;
 };
 
+/// An input a subsystem instance exposes, as its user names it (`motor.load`), for messages
+/// about the inner input it feeds: the instance, where it is written and the subsystems that
+/// instance sits in (a FlatBlock's trail).
+struct ExposedInput {
+  std::string name;
+  std::string instance;
+  SourceLocation location;
+  std::string trail;
+};
+
 /// A diagram with its subsystems replaced by their blocks and their exposed ports by the inner
 /// ports. `scopes` holds the diagram's parameters (first) and those of each subsystem
 /// instance, which blocks point into; `added` the specs of blocks the compiler adds (metrics).
+/// `exposed_inputs` maps an inner input (`motor.inputs_mux.u2`) to the outermost exposed input
+/// that feeds it.
 struct FlatDiagram {
   std::vector<FlatBlock> blocks;
   std::vector<WireSpec> wires;
   std::deque<ParameterScope> scopes;
   std::deque<BlockSpec> added;
+  std::unordered_map<std::string, ExposedInput> exposed_inputs;
 };
 
 /// For each input port of each block: the output that drives it and the index of the wire
@@ -105,16 +119,18 @@ std::unique_ptr<Block> build_instance(const BlockRegistry::Entry& entry,
 /// A warning for each diagram parameter that no value refers to.
 std::vector<DiagramWarning> unused_parameters(const FlatDiagram& flat);
 
-/// Connects each wire to the ports it names; every input must be driven exactly once.
-/// Wires touching a broken block are left out without a word; every other bad wire is an error.
-Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiagram& diagram,
+/// Connects each wire of `flat` to the ports it names; every input must be driven exactly
+/// once. Wires touching a broken block are left out without a word; every other bad wire is an
+/// error. An input inside a subsystem is named as the wires name it: an exposed input by its
+/// instance's name for it (`motor.load`), located at the instance.
+Connections resolve_wires(const FlatDiagram& flat, const CompiledDiagram& diagram,
                           Diagnostics& diagnostics);
 
 /// Gives every port a width: declared widths flow along wires and through the blocks'
 /// infer_widths() until nothing changes. Sets CompiledBlock::input_widths/output_widths.
 /// Every mismatch is reported, each wire once.
-void infer_widths(const Connections& connections, const std::vector<WireSpec>& wires,
-                  CompiledDiagram& diagram, Diagnostics& diagnostics);
+void infer_widths(const Connections& connections, const FlatDiagram& flat, CompiledDiagram& diagram,
+                  Diagnostics& diagnostics);
 
 /// Gives every block a rate: its declared sample time, or the combined rate of its drivers
 /// for inherited ones. Sets CompiledBlock::rate and period_ticks.

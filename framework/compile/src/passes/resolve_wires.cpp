@@ -1,13 +1,43 @@
 // Pass 3: each wire connected to the ports it names; every input driven exactly once.
 
+#include <algorithm>
 #include <set>
+#include <unordered_map>
 
 #include "passes.hpp"
 
 namespace tandem::passes {
 
-Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiagram& diagram,
+namespace {
+
+/// A wire's source as it is written (`motor.speed`, not the inner `motor.w.y`).
+std::string written_source(const WireSpec& wire) {
+  return wire.written_from.empty() ? wire.from_block + "." + wire.from_port : wire.written_from;
+}
+
+/// A wire's sink as it is written (`motor.load`, not the inner `motor.inputs_mux.u2`).
+std::string written_sink(const WireSpec& wire) {
+  return wire.written_to.empty() ? wire.to_block + "." + wire.to_port : wire.written_to;
+}
+
+/// " (in subsystem ...)" for a message about something inside a subsystem, "" at the top.
+std::string in_trail(const std::string& trail) {
+  return trail.empty() ? std::string() : " (" + trail + ")";
+}
+
+/// Where `wire` is, for a message located at another place: its line if it is in `file`,
+/// else its whole location.
+std::string place_of(const WireSpec& wire, const std::string& file) {
+  return wire.location.file == file && wire.location.line > 0
+             ? "line " + std::to_string(wire.location.line)
+             : wire.location.str();
+}
+
+}  // namespace
+
+Connections resolve_wires(const FlatDiagram& flat, const CompiledDiagram& diagram,
                           Diagnostics& diagnostics) {
+  const std::vector<WireSpec>& wires = flat.wires;
   Connections c;
   c.driver.resize(diagram.blocks.size());
   c.wire.resize(diagram.blocks.size());
@@ -46,12 +76,16 @@ Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiag
         throw;
       }
       if (c.driver[to][in_port].block >= 0) {
+        // Named as this wire writes it; the first one's name for it too if that differs (a
+        // wire inside the subsystem to the port it exposes).
         const WireSpec& first = wires[c.wire[to][in_port]];
-        throw DiagramError(wire.location, "input '" + wire.to_block + "." + wire.to_port +
-                                              "' is driven twice: by " + first.from_block + "." +
-                                              first.from_port + " (line " +
-                                              std::to_string(first.location.line) + ") and by " +
-                                              wire.from_block + "." + wire.from_port);
+        const std::string first_sink = written_sink(first);
+        throw DiagramError(
+            wire.location,
+            "input '" + written_sink(wire) + "' is driven twice: by " + written_source(first) +
+                " (" + place_of(first, wire.location.file) +
+                (first_sink != written_sink(wire) ? ", into '" + first_sink + "'" : "") +
+                ") and by " + written_source(wire) + in_trail(wire.trail));
       }
       c.driver[to][in_port] = {from, out_port};
       c.wire[to][in_port] = static_cast<int>(w);
@@ -59,23 +93,53 @@ Connections resolve_wires(const std::vector<WireSpec>& wires, const CompiledDiag
       diagnostics.add(e);
     }
   }
+  // Undriven inputs, reported per block, except those a subsystem exposes: per instance, by
+  // the name its user writes (`motor.load`), at the instance (`motor:` in the user's file).
+  struct Undriven {
+    SourceLocation where;
+    std::string trail;
+    std::vector<std::string> names;
+  };
+  std::vector<Undriven> undriven;
+  std::unordered_map<std::string, std::size_t> by_owner;       // block or instance -> undriven
+  std::unordered_map<std::string, const std::string*> trails;  // filled at the first need
   for (std::size_t b = 0; b < diagram.blocks.size(); ++b) {
     if (diagnostics.wiring_incomplete || miswired.count(diagram.blocks[b].name) > 0 ||
         diagnostics.miswired_blocks.count(diagram.blocks[b].name) > 0)
       continue;
-    const auto& inputs = diagram.blocks[b].block->inputs();
-    std::vector<std::string> undriven;
-    for (std::size_t i = 0; i < inputs.size(); ++i)
-      if (c.driver[b][i].block < 0)
-        undriven.push_back("'" + diagram.blocks[b].name + "." + inputs[i].name + "'");
-    if (undriven.empty()) continue;
-    std::string names = undriven.front();
-    for (std::size_t i = 1; i < undriven.size(); ++i)
-      names += (i + 1 == undriven.size() ? " and " : ", ") + undriven[i];
-    diagnostics.add(DiagramError(diagram.blocks[b].location,
-                                 (undriven.size() == 1 ? "input " : "inputs ") + names +
-                                     (undriven.size() == 1 ? " is" : " are") +
-                                     " not driven by any wire"));
+    const CompiledBlock& block = diagram.blocks[b];
+    const auto& inputs = block.block->inputs();
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      if (c.driver[b][i].block >= 0) continue;
+      const std::string name = block.name + "." + inputs[i].name;
+      const auto exposed = flat.exposed_inputs.find(name);
+      std::string owner = block.name;
+      Undriven entry{block.location, {}, {}};
+      std::string shown = name;
+      if (exposed != flat.exposed_inputs.end()) {
+        owner = exposed->second.instance;
+        entry = {exposed->second.location, exposed->second.trail, {}};
+        shown = exposed->second.name;
+      } else {
+        if (trails.empty())
+          for (const auto& flat_block : flat.blocks) trails[flat_block.name] = &flat_block.trail;
+        if (const auto t = trails.find(block.name); t != trails.end()) entry.trail = *t->second;
+      }
+      auto [it, added] = by_owner.emplace(owner, undriven.size());
+      if (added) undriven.push_back(std::move(entry));
+      auto& names = undriven[it->second].names;
+      const std::string quoted = "'" + shown + "'";
+      if (std::find(names.begin(), names.end(), quoted) == names.end()) names.push_back(quoted);
+    }
+  }
+  for (const auto& entry : undriven) {
+    std::string names = entry.names.front();
+    for (std::size_t i = 1; i < entry.names.size(); ++i)
+      names += (i + 1 == entry.names.size() ? " and " : ", ") + entry.names[i];
+    diagnostics.add(
+        DiagramError(entry.where, (entry.names.size() == 1 ? "input " : "inputs ") + names +
+                                      (entry.names.size() == 1 ? " is" : " are") +
+                                      " not driven by any wire" + in_trail(entry.trail)));
   }
   return c;
 }

@@ -51,6 +51,13 @@ struct WireSpec {
   /// Where each end's port was named: the wire itself, or, for a wire of a flattened diagram
   /// that goes through a subsystem, the subsystem's `outputs:`/`inputs:` entry.
   SourceLocation from_location, to_location;
+  /// For a wire of a flattened diagram: its ends as the wire names them, with the full name of
+  /// its level (`motor.load` for the inner `motor.inputs_mux.u2`), so that messages name the
+  /// ports the user wrote; "" where that is from_block.from_port (to_block.to_port) itself.
+  std::string written_from{}, written_to{};
+  /// For a wire of a flattened diagram inside a subsystem: the subsystems it sits in, as
+  /// build errors give them ("in subsystem 'motor' included at outer.yaml:5:3"); "" at the top.
+  std::string trail{};
 };
 
 /// The `solver:` section.
@@ -99,6 +106,10 @@ struct DiagramParameter {
   std::string name;
   Value value;
   SourceLocation location;
+  /// The `--set` (or sweep value) that gave the value, if one did ("" file otherwise): a
+  /// message about a block value that uses the parameter names it, since that is where the
+  /// value was written.
+  SourceLocation set_by{};
 };
 
 /// A whole diagram file.
