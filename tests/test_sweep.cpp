@@ -13,6 +13,8 @@
 #include <sstream>
 
 #include "harness.hpp"
+#include "sweep_fingerprint.hpp"
+#include "tandem/embed/loader.hpp"
 #include "tandem/embed/sweep.hpp"
 
 namespace tandem {
@@ -96,6 +98,8 @@ TEST(Sweep, ResumeKeepsTheWholeRowsOfAPartialFileAndRunsOnlyTheOthers) {
   const std::string out = (testing::scratch_folder() / "resumed.csv").string();
   {
     std::ofstream partial(out + ".partial", std::ios::binary);
+    // OUT.partial starts with the sweep's fingerprint (test_sweep_resume.cpp).
+    partial << sweep_detail::sweep_fingerprint(sweep, load_diagram_file(sweep.diagram)).line();
     partial << row[0] << row[3] << row[1] << row[5].substr(0, 7);
   }
   SweepOptions options;
@@ -159,10 +163,11 @@ runs:
   std::getline(rows, good);
   std::getline(rows, typo);
   std::getline(rows, also_good);
-  EXPECT_EQ(good.rfind("0,good,1,ok,,10,60", 0), 0u) << good;
-  EXPECT_EQ(typo.rfind("1,typo,2,failed,", 0), 0u) << typo;
+  // No seed_parameter: nothing gets the seeds, the seed column is empty (test_sweep_seed.cpp).
+  EXPECT_EQ(good.rfind("0,good,,ok,,10,60", 0), 0u) << good;
+  EXPECT_EQ(typo.rfind("1,typo,,failed,", 0), 0u) << typo;
   EXPECT_NE(typo.find("has no parameter 'kk' (did you mean 'k'?)"), std::string::npos) << typo;
-  EXPECT_EQ(also_good.rfind("2,also_good,9,ok,", 0), 0u) << also_good;
+  EXPECT_EQ(also_good.rfind("2,also_good,,ok,", 0), 0u) << also_good;
 }
 
 TEST(Sweep, StudyIsSubjectsTimesConditionsTimesTrialsInABalancedLatinSquare) {

@@ -10,6 +10,12 @@ tandem=$1 source=$2 scratch=$3 faulty=$4
 rm -rf "$scratch" && mkdir -p "$scratch" && cd "$scratch" || exit 2
 source "$source/tests/faults/lib.sh"
 rows() { echo $(($(wc -l < "$1") - 1)); }
+# OUT.partial starts with the sweep's fingerprint line (# tandem resume ...), then the CSV.
+partial_rows() { echo $(($(wc -l < "$1") - 2)); }
+partial_whole_rows() {
+  grep -q '^# tandem resume sweep=' <(head -n 1 "$1") && tail -n +2 "$1" > "$1.csv" &&
+    whole_rows "$1.csv"
+}
 # Waits until FILE has at least N lines (at most 20 s).
 wait_lines() {
   for _ in $(seq 200); do [ -f "$1" ] && [ "$(wc -l < "$1")" -ge "$2" ] && return 0; sleep 0.1; done
@@ -30,12 +36,12 @@ check "uninterrupted sweep: 12 rows" test "$(rows ref.csv)" -eq 12
 # SIGKILL mid-sweep, then --resume.
 "$tandem" sweep grid.yaml --out killed.csv -j 2 >killed.txt 2>&1 &
 pid=$!
-wait_lines killed.csv.partial 4
+wait_lines killed.csv.partial 5
 kill -KILL "$pid"; wait "$pid" 2>/dev/null
 check "SIGKILL: no OUT" test ! -e killed.csv
-check "SIGKILL: OUT.partial has only whole rows ($(rows killed.csv.partial) of them)" whole_rows killed.csv.partial
-check "SIGKILL: some rows kept, not all" test "$(rows killed.csv.partial)" -ge 3 -a "$(rows killed.csv.partial)" -lt 12
-kept=$(rows killed.csv.partial)
+check "SIGKILL: OUT.partial has only whole rows ($(partial_rows killed.csv.partial) of them)" partial_whole_rows killed.csv.partial
+check "SIGKILL: some rows kept, not all" test "$(partial_rows killed.csv.partial)" -ge 3 -a "$(partial_rows killed.csv.partial)" -lt 12
+kept=$(partial_rows killed.csv.partial)
 "$tandem" sweep grid.yaml --out killed.csv -j 1 --resume >resume.txt 2>&1; code=$?
 check "--resume: exit 0 (got $code)" test "$code" -eq 0
 check "--resume: ran only the missing runs ($((12 - kept)))" grep -q "^run $((12 - kept))/$((12 - kept)) " resume.txt
@@ -62,12 +68,12 @@ for signal in INT TERM; do
   rm -f sig.csv sig.csv.partial
   "$tandem" sweep grid.yaml --out sig.csv -j 2 >sig.txt 2>sig.err &
   pid=$!
-  wait_lines sig.csv.partial 3
+  wait_lines sig.csv.partial 4
   kill -"$signal" "$pid"
   wait "$pid"; code=$?
   expected=$([ "$signal" = INT ] && echo 130 || echo 143)
   check "SIG$signal: exit $expected (got $code)" test "$code" -eq "$expected"
-  check "SIG$signal: whole rows kept in OUT.partial" whole_rows sig.csv.partial
+  check "SIG$signal: whole rows kept in OUT.partial" partial_whole_rows sig.csv.partial
   check "SIG$signal: the runs under way are marked interrupted" grep -q ",interrupted,interrupted by SIG$signal" sig.csv.partial
   check "SIG$signal: says what was kept and how to resume" grep -q "interrupted by SIG$signal: .* rows kept in sig.csv.partial.*--resume" sig.err
   "$tandem" sweep grid.yaml --out sig.csv -j 2 --resume >sig2.txt 2>&1; code=$?

@@ -15,6 +15,7 @@
 
 #include "isolated_run.hpp"
 #include "sweep_detail.hpp"
+#include "sweep_fingerprint.hpp"
 #include "sweep_resume.hpp"
 #include "sweep_table.hpp"
 #include "tandem/embed/compiler.hpp"
@@ -87,8 +88,10 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
   // The metric columns come from the base diagram's report, so that every shard writes the
   // same header even when all of its runs fail.
   sweep_detail::Columns columns;
+  sweep_detail::SweepFingerprint fingerprint;
   {
     DiagramSpec base = load_diagram_file(sweep.diagram);
+    fingerprint = sweep_detail::sweep_fingerprint(sweep, base);
     apply_sweep_settings(base, sweep);
     SimulatorOptions quiet;
     quiet.write_log = false;
@@ -130,13 +133,20 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
                    options.resume ? DurableFile::Existing::keep : DurableFile::Existing::discard);
   sweep_detail::FinishedRows finished =
       options.resume && !file.in_place()
-          ? sweep_detail::read_finished_rows(file, out, header, status_field, mine)
+          ? sweep_detail::read_finished_rows(
+                file, out, {sweep, columns, fingerprint, header, status_field, mine})
           : sweep_detail::FinishedRows(mine.size());
   outcome.kept = finished.kept;
   std::vector<std::optional<std::string>>& rows = finished.rows;  // finished rows (ok or failed)
   std::vector<bool>& failed = finished.failed;
   if (finished.partial_end == 0) {
     file.truncate(0);
+    // OUT.partial starts with what its rows are of, for a later --resume to check; OUT is
+    // written without it (plain CSV).
+    if (!file.in_place()) {
+      const std::string line = fingerprint.line();
+      file.write(line.data(), line.size());
+    }
     file.write(header.data(), header.size());
     for (const auto& row : rows)
       if (row) file.write(row->data(), row->size());

@@ -28,17 +28,14 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-/// FNV-1a, 64 bits: a shard's fingerprint of the sweep file, the same on every machine and
-/// build (which std::hash is not), so that --merge can tell shards of one sweep apart.
-std::uint64_t fnv1a(const std::string& bytes) {
-  std::uint64_t hash = 0xcbf29ce484222325ull;
-  for (unsigned char ch : bytes) hash = (hash ^ ch) * 0x100000001b3ull;
-  return hash;
-}
-
 }  // namespace
 
 namespace sweep_detail {
+
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t hash) {
+  for (unsigned char ch : bytes) hash = (hash ^ ch) * 0x100000001b3ull;
+  return hash;
+}
 
 std::vector<std::string> metric_columns(const Report& report) {
   std::vector<std::string> columns;
@@ -69,7 +66,9 @@ std::string row_text(const SweepSpec& sweep, const Columns& columns, const Sweep
     const auto it = run.labels.find(label);
     csv += "," + csv_field(it == run.labels.end() ? "" : it->second);
   }
-  csv += "," + std::to_string(run.seed) + "," +
+  // The seed is a value of the run only when it reaches the diagram (seed_parameter:); else
+  // the column stays empty, so that no one takes a number that nothing used for a seed.
+  csv += "," + (sweep.seed_parameter.empty() ? std::string() : std::to_string(run.seed)) + "," +
          (result.ok            ? "ok"
           : result.interrupted ? "interrupted"
                                : "failed") +
@@ -135,7 +134,8 @@ std::string sweep_shard_line(const SweepSpec& sweep, int shard, int shards) {
   std::stringstream text;
   text << in.rdbuf();
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(text.str())));
+  std::snprintf(hash, sizeof hash, "%016llx",
+                static_cast<unsigned long long>(sweep_detail::fnv1a(text.str())));
   return "# tandem sweep " + std::string(hash) + " runs=" + std::to_string(sweep.runs.size()) +
          " shard=" + std::to_string(shard) + "/" + std::to_string(shards);
 }

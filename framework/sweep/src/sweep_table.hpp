@@ -4,6 +4,7 @@
 /// back. sweep_shard_line() and merge_sweep_csv() (sweep.hpp) are defined with them.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct Columns {
   std::vector<std::string> metrics;
 };
 
+/// FNV-1a, 64 bits, of `bytes`, continuing from `hash`: the fingerprints of sweep files and
+/// diagrams, the same on every machine and build (which std::hash is not), so that --merge can
+/// tell shards of one sweep apart and --resume the rows of another sweep.
+std::uint64_t fnv1a(const std::string& bytes, std::uint64_t hash = 0xcbf29ce484222325ull);
+
 /// Column names of a report: a list value becomes name[0], name[1], ...
 std::vector<std::string> metric_columns(const Report& report);
 
@@ -27,7 +33,8 @@ std::vector<std::string> metric_columns(const Report& report);
 std::string header_text(const SweepSpec& sweep, const Columns& columns);
 
 /// The row of `run` under header_text(), line break included. A run that did not end ok has
-/// empty simulated time and metrics, so that a partial result is never read as a value.
+/// empty simulated time and metrics, so that a partial result is never read as a value; the
+/// seed is empty when the sweep has no `seed_parameter:` (nothing in the diagram gets it).
 std::string row_text(const SweepSpec& sweep, const Columns& columns, const SweepRun& run,
                      const SweepResult& result);
 

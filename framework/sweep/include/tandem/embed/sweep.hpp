@@ -47,8 +47,10 @@ struct SweepOptions {
   /// The logs' format: "csv" (LOG_DIR/<name>.csv) or "mat" (LOG_DIR/<name>.mat, MATLAB).
   std::string log_format = "csv";
   /// Keep the rows of runs that an earlier, interrupted sweep with the same `out` finished (in
-  /// OUT.partial, or in a complete OUT) and run only the others. Their header must be this
-  /// sweep's (else DiagramError).
+  /// OUT.partial, or in a complete OUT) and run only the others. They must be this sweep's:
+  /// OUT.partial's first line its fingerprint (the sweep file's and the diagram's bytes), a
+  /// complete OUT newer than those files, and every row with this sweep's header, run names,
+  /// seeds and overrides (else DiagramError saying what differs; nothing is written).
   bool resume = false;
   /// Each run in a child process of its own (fork), its row sent back through a pipe: a run
   /// that crashes (a plugin's segfault) fails with "killed by SIGSEGV" and the sweep goes on.
