@@ -12,7 +12,9 @@ target_compile_definitions(tandem_tests PRIVATE
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TANDEM_BINARY="$<TARGET_FILE:tandem>")
 add_dependencies(tandem_tests tandem)
 # test_figure8_direct.cpp compares the hand-written Figure 8 loop of the benchmarks with a run.
-target_sources(tandem_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/figure8_direct.cpp)
+# test_minor_steps.cpp does the same for impedance_friction.yaml.
+target_sources(tandem_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench/figure8_direct.cpp
+                                    ${PROJECT_SOURCE_DIR}/tools/bench/impedance_friction_direct.cpp)
 target_include_directories(tandem_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/bench)
 gtest_discover_tests(tandem_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,4 +1,5 @@
-add_executable(tandem_bench bench_simulator.cpp bench_sweep.cpp bench_fmu.cpp figure8_direct.cpp)
+add_executable(tandem_bench bench_simulator.cpp bench_sweep.cpp bench_fmu.cpp figure8_direct.cpp
+                            impedance_friction_direct.cpp)
 target_link_libraries(tandem_bench PRIVATE tandem_blocks_whole benchmark::benchmark Threads::Threads)
 # bench_fmu.cpp runs the test FMUs (tests/fmu).
 target_compile_definitions(tandem_bench PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

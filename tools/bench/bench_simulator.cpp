@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "figure8_direct.hpp"
+#include "impedance_friction_direct.hpp"
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/loader.hpp"
 #include "tandem/embed/scope_buffer.hpp"
@@ -327,6 +328,42 @@ void BM_Figure8Direct(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kSteps);
 }
 BENCHMARK(BM_Figure8Direct)->Unit(benchmark::kMillisecond);
+
+/// diagrams/examples/impedance_friction.yaml as written (ode4, 16 generic blocks, no log):
+/// at each RK stage only the plant's blocks are computed; the reference, the controller's
+/// holds and the tracking error run once per tick. Compare with BM_ImpedanceFrictionDirect.
+void BM_ImpedanceFriction(benchmark::State& state) {
+  const tandem::DiagramSpec spec = tandem::load_diagram_file(
+      std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/impedance_friction.yaml");
+  tandem::SimulatorOptions options;
+  options.write_log = false;
+  options.minor_steps_compute_all = state.range(0) != 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    tandem::Simulator sim(tandem::compile(spec), options);
+    sim.initialize();
+    state.ResumeTiming();
+    for (int i = 0; i < kSteps; ++i) sim.step();
+    benchmark::DoNotOptimize(sim.signal("x.y")(0));
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+// Arg 0: minor steps pruned (the default); 1: every continuous block at every stage.
+BENCHMARK(BM_ImpedanceFriction)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The same equations by hand (impedance_friction_direct.hpp), the same RK4 at the same step.
+void BM_ImpedanceFrictionDirect(benchmark::State& state) {
+  const tandem::DiagramSpec spec = tandem::load_diagram_file(
+      std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/impedance_friction.yaml");
+  tandem::bench::ImpedanceFrictionDirect direct(spec);
+  for (auto _ : state) {
+    direct.initialize();
+    for (int i = 0; i < kSteps; ++i) direct.step();
+    benchmark::DoNotOptimize(direct.position());
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+}
+BENCHMARK(BM_ImpedanceFrictionDirect)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

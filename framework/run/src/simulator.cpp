@@ -84,12 +84,15 @@ void Simulator::set_up() {
         Span{discrete_state_.data() + block.discrete_offset, blocks_[b]->discrete_state_size()},
         period);
   }
-  schedule_ = std::make_unique<TickSchedule>(diagram_, blocks_, contexts_);
+  schedule_ = std::make_unique<TickSchedule>(diagram_, blocks_, contexts_,
+                                             !options_.minor_steps_compute_all);
+  // The held outputs a multistep solver's history depends on: those the minor steps read.
   for (int b : diagram_.order) {
     const auto& block = diagram_.blocks[b];
     if (block.rate != Rate::kContinuous)
       for (std::size_t o = 0; o < block.output_offsets.size(); ++o)
-        held_ranges_.emplace_back(block.output_offsets[o], block.output_widths[o]);
+        if (schedule_->read_in_minor_steps(b, static_cast<int>(o)))
+          held_ranges_.emplace_back(block.output_offsets[o], block.output_widths[o]);
   }
   std::size_t held = 0;
   for (const auto& range : held_ranges_) held += static_cast<std::size_t>(range.second);
@@ -385,7 +388,7 @@ bool Simulator::evaluate_crossings(double t, const double* x, double* g) {
   const ScheduledCall* current = nullptr;
   const char* hook = "output";
   try {
-    for (const ScheduledCall& call : schedule_->continuous_outputs()) {
+    for (const ScheduledCall& call : schedule_->minor_outputs()) {
       current = &call;
       call.block->output(*call.context);
     }
@@ -571,7 +574,7 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
   const ScheduledCall* current = nullptr;
   const char* hook = "output";
   try {
-    for (const ScheduledCall& call : schedule_->continuous_outputs()) {
+    for (const ScheduledCall& call : schedule_->minor_outputs()) {
       current = &call;
       call.block->output(*call.context);
     }

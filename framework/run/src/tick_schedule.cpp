@@ -1,5 +1,6 @@
 #include "tick_schedule.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 namespace tandem {
@@ -10,7 +11,8 @@ constexpr std::int64_t kMaxScheduledCalls = std::int64_t{1} << 18;  // 6 MiB of 
 }  // namespace
 
 TickSchedule::TickSchedule(const CompiledDiagram& diagram, const std::vector<const Block*>& blocks,
-                           const std::vector<Context>& contexts) {
+                           const std::vector<Context>& contexts, bool prune_minor_steps)
+    : prune_minor_steps_(prune_minor_steps) {
   std::int64_t lcm = 1;
   for (int b : diagram.order) {
     const auto& block = diagram.blocks[static_cast<std::size_t>(b)];
@@ -50,6 +52,58 @@ TickSchedule::TickSchedule(const CompiledDiagram& diagram, const std::vector<con
       if (updates) updates_[static_cast<std::size_t>(phase)].push_back(call);
     }
   }
+  if (prune_minor_steps_)
+    find_minor_outputs(diagram, blocks);
+  else
+    minor_outputs_ = continuous_outputs_;
+}
+
+void TickSchedule::find_minor_outputs(const CompiledDiagram& diagram,
+                                      const std::vector<const Block*>& blocks) {
+  const std::size_t count = diagram.blocks.size();
+  // The drivers of each block's inputs, from the flattened wires.
+  std::vector<std::vector<CompiledWire>> drivers(count);
+  for (const CompiledWire& wire : diagram.wires)
+    if (wire.to_block >= 0 && wire.from_block >= 0)
+      drivers[static_cast<std::size_t>(wire.to_block)].push_back(wire);
+  // Backwards from what a minor step must produce: the derivatives of the blocks with
+  // continuous states and the zero-crossing functions read any of their inputs (and the
+  // blocks compute their own outputs, which their hooks may read). A continuous block whose
+  // output is needed needs the inputs its output reads (direct feedthrough); a discrete or
+  // constant block's output is held through the step and is not computed again.
+  std::vector<char> needed(count, 0);
+  std::vector<char> all_inputs(count, 0);
+  std::vector<int> pending;
+  for (std::size_t b = 0; b < count; ++b) {
+    const Block* block = blocks[b];
+    if (block->continuous_state_size() > 0 || block->zero_crossing_count() > 0) {
+      needed[b] = 1;
+      all_inputs[b] = 1;
+      pending.push_back(static_cast<int>(b));
+    }
+  }
+  while (!pending.empty()) {
+    const auto b = static_cast<std::size_t>(pending.back());
+    pending.pop_back();
+    const auto& inputs = blocks[b]->inputs();
+    for (const CompiledWire& wire : drivers[b]) {
+      const auto port = static_cast<std::size_t>(wire.to_port);
+      if (!all_inputs[b] && port < inputs.size() && !inputs[port].direct_feedthrough) continue;
+      minor_reads_.emplace_back(wire.from_block, wire.from_port);
+      const auto from = static_cast<std::size_t>(wire.from_block);
+      if (needed[from] || diagram.blocks[from].rate != Rate::kContinuous) continue;
+      needed[from] = 1;
+      pending.push_back(wire.from_block);
+    }
+  }
+  std::sort(minor_reads_.begin(), minor_reads_.end());
+  minor_reads_.erase(std::unique(minor_reads_.begin(), minor_reads_.end()), minor_reads_.end());
+  for (const ScheduledCall& call : continuous_outputs_)
+    if (needed[static_cast<std::size_t>(call.index)]) minor_outputs_.push_back(call);
+}
+
+bool TickSchedule::read_by_minor_steps(int b, int port) const {
+  return std::binary_search(minor_reads_.begin(), minor_reads_.end(), std::make_pair(b, port));
 }
 
 }  // namespace tandem

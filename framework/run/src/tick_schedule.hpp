@@ -28,9 +28,10 @@ struct ScheduledCall {
 class TickSchedule {
  public:
   /// `blocks[b]` is the run's block b and `contexts[b]` its context; they must outlive the
-  /// schedule.
+  /// schedule. `prune_minor_steps` false: minor_outputs() is every continuous block and every
+  /// held output counts as read (SimulatorOptions::minor_steps_compute_all).
   TickSchedule(const CompiledDiagram& diagram, const std::vector<const Block*>& blocks,
-               const std::vector<Context>& contexts);
+               const std::vector<Context>& contexts, bool prune_minor_steps = true);
 
   /// What computes outputs at t = 0: every block, constants included, in execution order.
   const std::vector<ScheduledCall>& initial_outputs() const { return initial_outputs_; }
@@ -43,20 +44,39 @@ class TickSchedule {
   const std::vector<ScheduledCall>& updates(std::int64_t tick) const {
     return updates_[static_cast<std::size_t>(tick % phases_)];
   }
-  /// Outputs of the continuous blocks, for each derivative evaluation of the solver.
+  /// Outputs of every continuous block, in execution order: what a major step (and an event)
+  /// computes of the continuous part.
   const std::vector<ScheduledCall>& continuous_outputs() const { return continuous_outputs_; }
+  /// Outputs of the continuous blocks that the derivatives and the zero-crossing functions
+  /// depend on: what a solver's minor step (an RK stage, an implicit residual) computes. A
+  /// continuous block whose outputs reach only discrete updates, logs, metrics and sinks is
+  /// left to the major step, as Simulink's minor time steps do.
+  const std::vector<ScheduledCall>& minor_outputs() const { return minor_outputs_; }
+  /// Whether the minor steps read output `port` of block `b` (a held output of a discrete or
+  /// constant block that changes must then restart a multistep solver).
+  bool read_in_minor_steps(int b, int port) const {
+    return !prune_minor_steps_ || read_by_minor_steps(b, port);
+  }
   /// Blocks with continuous states, whose derivatives() the solver needs.
   const std::vector<ScheduledCall>& derivatives() const { return derivatives_; }
   /// Number of per-tick lists (L, or 1 when the periods are tested per call).
   std::int64_t phases() const { return phases_; }
 
  private:
+  void find_minor_outputs(const CompiledDiagram& diagram, const std::vector<const Block*>& blocks);
+
+  bool prune_minor_steps_ = true;
+
   std::int64_t phases_ = 1;
   std::vector<ScheduledCall> initial_outputs_;
   std::vector<std::vector<ScheduledCall>> outputs_;
   std::vector<std::vector<ScheduledCall>> updates_;
   std::vector<ScheduledCall> continuous_outputs_;
+  std::vector<ScheduledCall> minor_outputs_;
   std::vector<ScheduledCall> derivatives_;
+  bool read_by_minor_steps(int b, int port) const;
+  /// (block, output port) pairs read by the blocks of the minor steps, sorted.
+  std::vector<std::pair<int, int>> minor_reads_;
 };
 
 }  // namespace tandem

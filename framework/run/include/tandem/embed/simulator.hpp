@@ -53,6 +53,11 @@ struct SimulatorOptions {
   int (*stop_check)(void* context) = nullptr;
   void* stop_check_context = nullptr;
   int stop_check_interval = 256;
+  /// Minor steps (RK stages, implicit residuals) compute every continuous block, not only
+  /// those the derivatives and zero-crossing functions depend on, and a multistep solver
+  /// restarts at every change of a held output. The results of a fixed-step solver are the
+  /// same bytes either way; this is the reference the tests compare the pruned schedule with.
+  bool minor_steps_compute_all = false;
 };
 
 /// Runs one compiled diagram. Construction allocates everything; initialize() and step()
