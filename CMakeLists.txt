@@ -52,6 +52,30 @@ else()
   target_include_directories(tandem_matio INTERFACE ${TANDEM_MATIO_INCLUDE_DIR})
 endif()
 
+# The framework does not link the libraries only some runs use: it loads them with dlopen when
+# a run needs them (framework/load: OptionalLibrary), so that a start does not pay for loading
+# HDF5's tree of libraries, or OpenSSL's. tandem_optional_soname(VAR lib) sets VAR to the
+# soname of library `lib` (what dlopen is given) as the linker would record it.
+function(tandem_optional_soname var library)
+  find_library(TANDEM_${var}_FILE NAMES ${library} REQUIRED)
+  execute_process(COMMAND objdump -p ${TANDEM_${var}_FILE} OUTPUT_VARIABLE dynamic
+                  RESULT_VARIABLE failed)
+  if(failed OR NOT dynamic MATCHES "SONAME +([^ \n]+)")
+    message(FATAL_ERROR "cannot read the soname of ${TANDEM_${var}_FILE}")
+  endif()
+  set(${var} ${CMAKE_MATCH_1} PARENT_SCOPE)
+endfunction()
+tandem_optional_soname(TANDEM_MATIO_SONAME matio)
+# libmatio's header and definitions only, for the framework's MAT logger (which loads it).
+add_library(tandem_matio_header INTERFACE)
+target_include_directories(tandem_matio_header INTERFACE ${MATIO_INCLUDE_DIRS}
+                           ${TANDEM_MATIO_INCLUDE_DIR})
+target_compile_definitions(tandem_matio_header INTERFACE
+                           TANDEM_MATIO_SONAME="${TANDEM_MATIO_SONAME}")
+if(MATIO_LIBRARIES MATCHES "hdf5")
+  target_compile_definitions(tandem_matio_header INTERFACE TANDEM_MATIO_HDF5=1)
+endif()
+
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329);
 # clang has no such warning (and warns about the option).
 add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
@@ -67,13 +91,17 @@ add_library(tandem_blocks STATIC ${TANDEM_BLOCK_SOURCES})
 # Position-independent: the Python module (a shared object) links the blocks too.
 set_target_properties(tandem_blocks PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The fmu block: libzip unpacks an FMU, pugixml reads its modelDescription.xml, dlopen loads it.
+# libzip is loaded when the first FMU is unpacked (OptionalLibrary); only its header is used here.
+tandem_optional_soname(TANDEM_LIBZIP_SONAME zip)
 target_link_libraries(tandem_blocks PUBLIC tandem_framework PRIVATE muparser::muparser
-                      PkgConfig::LIBZIP pugixml::pugixml spdlog::spdlog fmt::fmt ${CMAKE_DL_LIBS})
+                      pugixml::pugixml spdlog::spdlog fmt::fmt ${CMAKE_DL_LIBS})
+target_include_directories(tandem_blocks PRIVATE ${LIBZIP_INCLUDE_DIRS})
+target_compile_definitions(tandem_blocks PRIVATE TANDEM_LIBZIP_SONAME="${TANDEM_LIBZIP_SONAME}")
 target_include_directories(tandem_blocks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/blocks)
 add_library(tandem_blocks_whole INTERFACE)
 target_link_libraries(tandem_blocks_whole INTERFACE
   "$<LINK_LIBRARY:WHOLE_ARCHIVE,tandem_blocks>" muparser::muparser tandem_framework
-  PkgConfig::LIBZIP pugixml::pugixml spdlog::spdlog fmt::fmt ${CMAKE_DL_LIBS})
+  pugixml::pugixml spdlog::spdlog fmt::fmt ${CMAKE_DL_LIBS})
 
 # --- the command line
 file(GLOB TANDEM_CLI_SOURCES CONFIGURE_DEPENDS tools/tandem/*.cpp)

@@ -41,7 +41,7 @@ tandem_stage(compile DEPENDS model load)
 tandem_stage(solve DEPENDS model
              PRIVATE SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                      SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
-tandem_stage(record DEPENDS compile PRIVATE tandem_matio)
+tandem_stage(record DEPENDS compile PRIVATE tandem_matio_header)
 tandem_stage(realtime DEPENDS model)
 tandem_stage(run DEPENDS compile solve record realtime PRIVATE nlohmann_json::nlohmann_json)
 tandem_stage(sweep DEPENDS run load)
@@ -58,7 +58,7 @@ target_include_directories(tandem_framework PUBLIC $<INSTALL_INTERFACE:${CMAKE_I
 target_compile_features(tandem_framework PUBLIC cxx_std_20)
 target_link_libraries(tandem_framework
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json muparser::muparser tandem_matio
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json muparser::muparser
           SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared Threads::Threads
           ${CMAKE_DL_LIBS})

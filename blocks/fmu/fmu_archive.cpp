@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tandem/embed/optional_library.hpp"
+
 namespace tandem::fmu {
 
 namespace fs = std::filesystem;
@@ -24,6 +26,45 @@ std::string platform_folder(int fmi_version) {
 namespace {
 
 [[noreturn]] void fail(const std::string& message) { throw std::runtime_error(message); }
+
+/// libzip's functions, from the library loaded when the first FMU is unpacked
+/// (OptionalLibrary): a run without an FMU does not load libzip and the OpenSSL it links. The
+/// types are those of libzip's header.
+struct ZipFunctions {
+  decltype(&::zip_open) open;
+  decltype(&::zip_error_init_with_code) error_init_with_code;
+  decltype(&::zip_error_strerror) error_strerror;
+  decltype(&::zip_error_fini) error_fini;
+  decltype(&::zip_discard) discard;
+  decltype(&::zip_get_num_entries) get_num_entries;
+  decltype(&::zip_get_name) get_name;
+  decltype(&::zip_fopen_index) fopen_index;
+  decltype(&::zip_strerror) strerror;
+  decltype(&::zip_fread) fread;
+  decltype(&::zip_fclose) fclose;
+};
+
+/// The table, loading libzip at the first call (TANDEM_LIBZIP_SONAME, from CMake).
+const ZipFunctions& libzip() {
+  static OptionalLibrary library(TANDEM_LIBZIP_SONAME, "an fmu block (to unpack the FMU)");
+  static const ZipFunctions functions = [] {
+    ZipFunctions f{};
+    f.open = library.function<decltype(f.open)>("zip_open");
+    f.error_init_with_code =
+        library.function<decltype(f.error_init_with_code)>("zip_error_init_with_code");
+    f.error_strerror = library.function<decltype(f.error_strerror)>("zip_error_strerror");
+    f.error_fini = library.function<decltype(f.error_fini)>("zip_error_fini");
+    f.discard = library.function<decltype(f.discard)>("zip_discard");
+    f.get_num_entries = library.function<decltype(f.get_num_entries)>("zip_get_num_entries");
+    f.get_name = library.function<decltype(f.get_name)>("zip_get_name");
+    f.fopen_index = library.function<decltype(f.fopen_index)>("zip_fopen_index");
+    f.strerror = library.function<decltype(f.strerror)>("zip_strerror");
+    f.fread = library.function<decltype(f.fread)>("zip_fread");
+    f.fclose = library.function<decltype(f.fclose)>("zip_fclose");
+    return f;
+  }();
+  return functions;
+}
 
 /// A new private folder for one FMU's files (mkdtemp makes it mode 0700).
 std::string make_private_folder() {
@@ -51,22 +92,22 @@ bool safe_entry_name(const std::string& name) {
 /// Extracts every entry of the zip at `path` into `folder`.
 void extract(const std::string& path, const std::string& folder) {
   int code = 0;
-  zip_t* archive = zip_open(path.c_str(), ZIP_RDONLY, &code);
+  zip_t* archive = libzip().open(path.c_str(), ZIP_RDONLY, &code);
   if (archive == nullptr) {
     zip_error_t error;
-    zip_error_init_with_code(&error, code);
-    const std::string reason = zip_error_strerror(&error);
-    zip_error_fini(&error);
+    libzip().error_init_with_code(&error, code);
+    const std::string reason = libzip().error_strerror(&error);
+    libzip().error_fini(&error);
     fail("not an FMU: " + path + " is not a zip archive (" + reason + ")");
   }
   struct Closer {
     zip_t* archive;
-    ~Closer() { zip_discard(archive); }
+    ~Closer() { libzip().discard(archive); }
   } closer{archive};
-  const zip_int64_t count = zip_get_num_entries(archive, 0);
+  const zip_int64_t count = libzip().get_num_entries(archive, 0);
   std::vector<char> buffer(1 << 16);
   for (zip_int64_t i = 0; i < count; ++i) {
-    const char* raw_name = zip_get_name(archive, static_cast<zip_uint64_t>(i), 0);
+    const char* raw_name = libzip().get_name(archive, static_cast<zip_uint64_t>(i), 0);
     if (raw_name == nullptr) continue;
     const std::string name = raw_name;
     if (!safe_entry_name(name))
@@ -77,14 +118,14 @@ void extract(const std::string& path, const std::string& folder) {
       continue;
     }
     fs::create_directories(target.parent_path());
-    zip_file_t* entry = zip_fopen_index(archive, static_cast<zip_uint64_t>(i), 0);
+    zip_file_t* entry = libzip().fopen_index(archive, static_cast<zip_uint64_t>(i), 0);
     if (entry == nullptr)
-      fail("cannot read " + name + " in the FMU " + path + ": " + zip_strerror(archive));
+      fail("cannot read " + name + " in the FMU " + path + ": " + libzip().strerror(archive));
     std::ofstream out(target, std::ios::binary);
     zip_int64_t read = 0;
-    while ((read = zip_fread(entry, buffer.data(), buffer.size())) > 0)
+    while ((read = libzip().fread(entry, buffer.data(), buffer.size())) > 0)
       out.write(buffer.data(), static_cast<std::streamsize>(read));
-    zip_fclose(entry);
+    libzip().fclose(entry);
     if (read < 0 || !out) fail("cannot extract " + name + " from the FMU " + path);
   }
 }

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "tandem/embed/diagram_settings.hpp"
+#include "tandem/embed/optional_library.hpp"
 #include "tandem/error.hpp"
 
 #if MATIO_VERSION < 1517
@@ -30,6 +31,44 @@
 namespace tandem {
 
 namespace {
+
+/// libmatio's functions, from the library loaded the first time a MAT log is opened
+/// (OptionalLibrary): a run without a MAT log does not load libmatio, HDF5 and the libraries
+/// HDF5 links (curl, TLS, Kerberos), which would cost every start several milliseconds. The
+/// types are those of libmatio's own header, so a call that does not fit it does not compile.
+struct MatioFunctions {
+  decltype(&::Mat_CreateVer) create_ver;
+  decltype(&::Mat_Close) close;
+  decltype(&::Mat_LogInitFunc) log_init_func;
+  decltype(&::Mat_VarCreate) var_create;
+  decltype(&::Mat_VarFree) var_free;
+  decltype(&::Mat_VarWrite) var_write;
+  decltype(&::Mat_VarWriteAppend) var_write_append;
+#ifdef TANDEM_CALLS_HDF5
+  decltype(&::H5dont_atexit) h5_dont_atexit;  // HDF5's, found through libmatio's dependencies
+#endif
+};
+
+/// The table, loading libmatio at the first call (TANDEM_MATIO_SONAME, from CMake). Throws
+/// RuntimeFailure if it cannot be loaded.
+const MatioFunctions& matio() {
+  static OptionalLibrary library(TANDEM_MATIO_SONAME, "a MAT-file log");
+  static const MatioFunctions functions = [] {
+    MatioFunctions f{};
+    f.create_ver = library.function<decltype(f.create_ver)>("Mat_CreateVer");
+    f.close = library.function<decltype(f.close)>("Mat_Close");
+    f.log_init_func = library.function<decltype(f.log_init_func)>("Mat_LogInitFunc");
+    f.var_create = library.function<decltype(f.var_create)>("Mat_VarCreate");
+    f.var_free = library.function<decltype(f.var_free)>("Mat_VarFree");
+    f.var_write = library.function<decltype(f.var_write)>("Mat_VarWrite");
+    f.var_write_append = library.function<decltype(f.var_write_append)>("Mat_VarWriteAppend");
+#ifdef TANDEM_CALLS_HDF5
+    f.h5_dont_atexit = library.function<decltype(f.h5_dont_atexit)>("H5dont_atexit");
+#endif
+    return f;
+  }();
+  return functions;
+}
 
 /// Every libmatio call of the process is made under this lock: sweeps write several MAT files
 /// from several threads, and libmatio keeps its logging state in globals.
@@ -61,12 +100,12 @@ void capture_matio_messages() {
   // whose close failed (disk full) stays in HDF5's table of open files though it is freed,
   // and the clean-up would crash on it (HDF5 before 1.14.1, CVE-2020-10812). Every MAT file
   // is closed by its MatLogger; nothing is left for the clean-up to do.
-  static const bool no_cleanup_at_exit = [] { return H5dont_atexit() >= 0; }();
+  static const bool no_cleanup_at_exit = [] { return matio().h5_dont_atexit() >= 0; }();
   (void)no_cleanup_at_exit;
 #endif
   thread_local bool done = false;
   if (done) return;
-  Mat_LogInitFunc("tandem", collect_message);
+  matio().log_init_func("tandem", collect_message);
   done = true;
 }
 
@@ -99,13 +138,13 @@ int write_text(mat_t* mat, const char* name, const std::string& text) {
   std::size_t characters = 0;
   for (unsigned char ch : text) characters += (ch & 0xC0) != 0x80 ? 1 : 0;
   std::size_t dims[2] = {characters > 0 ? std::size_t{1} : std::size_t{0}, characters};
-  matvar_t* variable =
-      Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UTF8, 2, dims,
-                    text.empty() ? nullptr : const_cast<char*>(text.data()), MAT_F_DONT_COPY_DATA);
+  matvar_t* variable = matio().var_create(name, MAT_C_CHAR, MAT_T_UTF8, 2, dims,
+                                          text.empty() ? nullptr : const_cast<char*>(text.data()),
+                                          MAT_F_DONT_COPY_DATA);
   if (variable == nullptr) return MATIO_E_OUT_OF_MEMORY;
-  const int error = Mat_VarWrite(mat, variable, MAT_COMPRESSION_NONE);
+  const int error = matio().var_write(mat, variable, MAT_COMPRESSION_NONE);
   variable->data = nullptr;
-  Mat_VarFree(variable);
+  matio().var_free(variable);
   return error;
 }
 
@@ -177,10 +216,10 @@ MatLogger::MatLogger(const std::string& path, const std::vector<LoggedSignal>& s
   const std::lock_guard<std::mutex> lock(matio_mutex());
   capture_matio_messages();
   matio_messages().clear();
-  if (!options_.version5) mat_ = Mat_CreateVer(partial_path().c_str(), nullptr, MAT_FT_MAT73);
+  if (!options_.version5) mat_ = matio().create_ver(partial_path().c_str(), nullptr, MAT_FT_MAT73);
   if (mat_ == nullptr) {
     const std::string why = take_messages();
-    mat_ = Mat_CreateVer(partial_path().c_str(), nullptr, MAT_FT_MAT5);
+    mat_ = matio().create_ver(partial_path().c_str(), nullptr, MAT_FT_MAT5);
     if (mat_ == nullptr) {
       const std::string more = take_messages();
       throw RuntimeFailure("cannot create the MAT log '" + path + "'" +
@@ -215,7 +254,7 @@ MatLogger::MatLogger(const std::string& path, const std::vector<LoggedSignal>& s
       for (std::size_t k = 0; k < columns_.size(); ++k) {
         std::size_t dims[2] = {static_cast<std::size_t>(chunk_rows),
                                static_cast<std::size_t>(columns_[k].width)};
-        matvar_t* variable = Mat_VarCreate(
+        matvar_t* variable = matio().var_create(
             k == 0 ? "t" : variables_[k - 1].c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
             chunks_[0].data() + columns_[k].first * chunk_rows, MAT_F_DONT_COPY_DATA);
         if (variable == nullptr)
@@ -240,10 +279,10 @@ MatLogger::MatLogger(const std::string& path, const std::vector<LoggedSignal>& s
   } catch (...) {
     for (matvar_t* variable : matvars_) {
       variable->data = nullptr;
-      Mat_VarFree(variable);
+      matio().var_free(variable);
     }
     matvars_.clear();
-    Mat_Close(mat_);
+    matio().close(mat_);
     mat_ = nullptr;
     std::remove(partial_path().c_str());  // not a log: no half-written file left behind
     throw;
@@ -309,7 +348,7 @@ void MatLogger::append_chunk(std::int64_t rows) {
     variable->dims[0] = static_cast<std::size_t>(rows);
     variable->nbytes = static_cast<std::size_t>(rows * column.width) * sizeof(double);
     variable->data = first;
-    const int error = Mat_VarWriteAppend(mat_, variable, MAT_COMPRESSION_NONE, 1);
+    const int error = matio().var_write_append(mat_, variable, MAT_COMPRESSION_NONE, 1);
     // libmatio does not check every HDF5 call it makes (H5Dclose, which writes the data): an
     // error HDF5 reported is a failure too.
     if (error != MATIO_E_NO_ERROR || !matio_messages().empty())
@@ -336,12 +375,12 @@ void MatLogger::write_whole_version5() {
     std::size_t dims[2] = {rows, static_cast<std::size_t>(column.width)};
     const std::string& name = k == 0 ? std::string("t") : variables_[k - 1];
     matvar_t* variable =
-        Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
-                      values.empty() ? nullptr : values.data(), MAT_F_DONT_COPY_DATA);
+        matio().var_create(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+                           values.empty() ? nullptr : values.data(), MAT_F_DONT_COPY_DATA);
     if (variable == nullptr) fail("cannot create " + name);
-    const int error = Mat_VarWrite(mat_, variable, MAT_COMPRESSION_NONE);
+    const int error = matio().var_write(mat_, variable, MAT_COMPRESSION_NONE);
     variable->data = nullptr;
-    Mat_VarFree(variable);
+    matio().var_free(variable);
     if (error != MATIO_E_NO_ERROR)
       fail("cannot write " + name + " (libmatio error " + std::to_string(error) + ")");
   }
@@ -365,7 +404,7 @@ bool MatLogger::close() {
           variable->dims[0] = 0;
           variable->nbytes = 0;
           variable->data = nullptr;
-          if (Mat_VarWrite(mat_, variable, MAT_COMPRESSION_NONE) != MATIO_E_NO_ERROR)
+          if (matio().var_write(mat_, variable, MAT_COMPRESSION_NONE) != MATIO_E_NO_ERROR)
             fail("cannot write " + std::string(variable->name));
         }
       }
@@ -379,10 +418,10 @@ bool MatLogger::close() {
   row_in_chunk_ = 0;
   for (matvar_t* variable : matvars_) {
     variable->data = nullptr;
-    Mat_VarFree(variable);
+    matio().var_free(variable);
   }
   matvars_.clear();
-  if (Mat_Close(mat_) != MATIO_E_NO_ERROR) {
+  if (matio().close(mat_) != MATIO_E_NO_ERROR) {
     if (failure_.empty())
       failure_ = std::string("closing the MAT file failed: ") + std::strerror(errno);
     ok = false;
