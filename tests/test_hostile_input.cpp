@@ -240,13 +240,76 @@ TEST(HostileInput, AnAliasBombIsRefused) {
   }
   const std::string error = load_error(bomb + kBlock);
   EXPECT_EQ(error.rfind("test.yaml:6:", 0), 0u) << error;
-  EXPECT_NE(error.find("error: the document is too large with its aliases expanded (more than "
-                       "1048576 nodes): an alias bomb?"),
+  EXPECT_NE(error.find("error: the aliases expand to more than 1048576 nodes: an alias bomb?"),
             std::string::npos)
       << error;
   // A few aliases are fine.
   EXPECT_EQ(load_error("parameters: {a: &v [1, 2]}\nblocks:\n  c: {type: constant, value: *v}\n"),
             "");
+}
+
+/// A "billion laughs" of `levels` anchors, each a list of ten aliases of the one before: 10^levels
+/// nodes once expanded, in about 60 bytes a level; block style (`a3: &a3 [*a2, ...]`, a map
+/// under `parameters:`) or one flow list (a `--set` value).
+std::string laughs(int levels, bool flow) {
+  std::string text =
+      flow ? "[&a0 [x,x,x,x,x,x,x,x,x,x]" : "parameters:\n  a0: &a0 [x,x,x,x,x,x,x,x,x,x]\n";
+  for (int i = 1; i < levels; ++i) {
+    const std::string alias = "*a" + std::to_string(i - 1);
+    text += flow ? ", &a" : "  a";
+    text += std::to_string(i) + (flow ? " [" : ": &a" + std::to_string(i) + " [");
+    for (int k = 0; k < 10; ++k) text += (k ? "," : "") + alias;
+    text += flow ? "]" : "]\n";
+  }
+  return flow ? text + "]" : text;
+}
+
+TEST(HostileInput, AliasBombsAreRefusedAtTheAliasThatCrossesTheLimitInEveryRead) {
+  // 10^5 nodes is under the limit; 10^6 to 10^9 are refused at the alias that crosses it
+  // (line 7, the anchor a5, whose ninth alias crosses 2^20), before anything is expanded.
+  EXPECT_EQ(load_error(laughs(5, false) + kBlock), "");
+  for (int levels = 6; levels <= 9; ++levels)
+    EXPECT_EQ(load_error(laughs(levels, false) + kBlock),
+              "test.yaml:7:44: error: the aliases expand to more than 1048576 nodes: an alias "
+              "bomb?")
+        << levels;
+  // The same limits for a --set value (300 bytes) and a sweep's values.
+  for (int levels = 6; levels <= 9; ++levels) {
+    const std::string bomb = laughs(levels, true);
+    try {
+      parse_override_value(bomb, "c.value=" + bomb);
+      ADD_FAILURE() << "a --set alias bomb was accepted";
+    } catch (const DiagramError& e) {
+      EXPECT_EQ(std::string(e.what()), "--set c.value=" + bomb +
+                                           ": error: value is not valid YAML: the aliases expand "
+                                           "to more than 1048576 nodes: an alias bomb?");
+    }
+  }
+  write_scratch_file("laughs_diagram.yaml", kBlock);
+  const std::string sweep = write_scratch_file(
+      "laughs_sweep.yaml",
+      "diagram: laughs_diagram.yaml\nruns:\n  - {c.value: " + laughs(7, true) + "}\n");
+  try {
+    load_sweep(sweep);
+    ADD_FAILURE() << "a sweep's alias bomb was accepted";
+  } catch (const DiagramError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "error: the aliases expand to more than 1048576 nodes: an alias bomb?"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(HostileInput, ALargeHonestDiagramIsNotTakenForAnAliasBomb) {
+  // 2*10^5 blocks, 11 MB and about 2.2 million nodes, no alias: bounded by the size of the
+  // text, not by the limit on what aliases add.
+  std::string text = "blocks:\n";
+  text.reserve(12u << 20);
+  for (int b = 0; b < 200000; ++b)
+    text += "  block_" + std::to_string(b) + ": {type: constant, value: [1.0, 2.0, 3.0]}\n";
+  ASSERT_GT(text.size(), 10u << 20);
+  const DiagramSpec spec = load_diagram_text(text, "large.yaml");
+  EXPECT_EQ(spec.blocks.size(), 200000u);
 }
 
 TEST(HostileInput, AnOversizedDocumentIsRefusedAtOnce) {

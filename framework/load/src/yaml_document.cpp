@@ -3,6 +3,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <limits>
@@ -172,10 +173,16 @@ class DocumentReader : public YAML::EventHandler {
     leaf(mark, anchor, "~", 1, Value::scalar(Value::Kind::kNull, ""));
   }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    // Counted before anything is taken from the anchor: the alias bomb is refused at the alias
+    // that crosses the limit, whatever the size it would have expanded to.
     const auto it = sizes_.find(anchor);
+    const std::size_t size = it == sizes_.end() ? 1 : it->second;
+    if (size > limits_.max_alias_nodes - std::min(alias_nodes_, limits_.max_alias_nodes))
+      fail(mark, "the aliases expand to more than " + std::to_string(limits_.max_alias_nodes) +
+                     " nodes: an alias bomb?");
+    alias_nodes_ += size;
     const auto anchored = anchored_.find(anchor);
-    leaf(mark, 0, "*alias", it == sizes_.end() ? 1 : it->second,
-         anchored == anchored_.end() ? Value() : anchored->second, false);
+    leaf(mark, 0, "*alias", size, anchored == anchored_.end() ? Value() : anchored->second, false);
   }
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                 const std::string& value) override {
@@ -243,11 +250,9 @@ class DocumentReader : public YAML::EventHandler {
     throw DiagramError(location_of(file_, mark), message);
   }
 
-  void add(const YAML::Mark& mark, std::size_t size) {
-    total_ += size;
-    if (total_ > limits_.max_expanded_nodes)
-      fail(mark, "the document is too large with its aliases expanded (more than " +
-                     std::to_string(limits_.max_expanded_nodes) + " nodes): an alias bomb?");
+  /// Counts `size` nodes (one, or an alias's expansion, already checked) into the collection
+  /// being read, so that an anchor on it knows how many nodes an alias of it adds.
+  void add(std::size_t size) {
     if (!stack_.empty()) stack_.back().size += size;
   }
 
@@ -303,7 +308,7 @@ class DocumentReader : public YAML::EventHandler {
       sizes_[anchor] = size;
       anchored_[anchor] = value;
     }
-    add(mark, size);
+    add(size);
     place(std::move(value));
     completed();
   }
@@ -320,7 +325,6 @@ class DocumentReader : public YAML::EventHandler {
     frame.mark = mark;
     if (!stack_.empty() && stack_.back().map) frame.name = stack_.back().last_key;
     stack_.push_back(std::move(frame));
-    total_ += 1;
   }
 
   void close() {
@@ -344,9 +348,9 @@ class DocumentReader : public YAML::EventHandler {
   std::vector<Frame> stack_;
   std::map<YAML::anchor_t, std::size_t> sizes_;
   std::map<YAML::anchor_t, Value> anchored_;
-  std::size_t total_ = 0;
-  int documents_ = 0;   ///< documents started
-  int last_start_ = 0;  ///< where the last one started (byte offset)
+  std::size_t alias_nodes_ = 0;  ///< nodes the aliases so far added
+  int documents_ = 0;            ///< documents started
+  int last_start_ = 0;           ///< where the last one started (byte offset)
   Value root_;
 };
 

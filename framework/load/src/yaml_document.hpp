@@ -17,13 +17,16 @@ namespace tandem {
 struct YamlLimits {
   std::size_t max_bytes = 32u << 20;  ///< 32 MiB: about 500,000 one-line blocks
   int max_depth = 64;                 ///< nested maps and lists
-  /// Nodes of the document with every alias expanded (aliases are copied where `$name`s are
-  /// resolved, so a "billion laughs" document would otherwise expand exponentially).
-  std::size_t max_expanded_nodes = 1u << 20;
+  /// Nodes that aliases add, each `*name` counting every node of what it names: readers of
+  /// the value tree walk an alias as a copy (a `$name` resolved, a `--set` value placed), so a
+  /// "billion laughs" document would otherwise expand exponentially. The document's own nodes
+  /// are not counted here: max_bytes bounds them, and a large honest diagram has many.
+  std::size_t max_alias_nodes = 1u << 20;
 };
 
 /// Parses `text` (from `source`, for locations) into a value after checking: its size, that it
-/// is UTF-8, the nesting depth, the size with aliases expanded, and that no map has a key twice.
+/// is UTF-8, the nesting depth, the nodes its aliases add (counted at each alias, before it is
+/// expanded), and that no map has a key twice.
 /// Every failed check, and malformed YAML, is a DiagramError located in the text (a duplicate
 /// key at its second occurrence). Plain scalars are typed as YAML's core schema reads them
 /// (null, boolean, number, else string); quoted ones are strings. Only the first document is
