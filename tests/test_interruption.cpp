@@ -31,6 +31,42 @@ TEST(Interruption, FirstSignalAsksSecondEndsAtOnce) {
   EXPECT_EQ(interruption_exit_code(SIGTERM), 143);
 }
 
+TEST(Interruption, InAnImmediatePhaseTheFirstSignalEndsTheProcess) {
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    install_interruption_handlers();
+    const InterruptionPhase loading("loading");
+    {
+      const InterruptionPhase polled(nullptr);  // nested: only asks
+      std::raise(SIGTERM);
+      if (interruption_signal() != SIGTERM) _exit(1);
+    }
+    request_interruption(0);
+    std::raise(SIGINT);  // back in the immediate phase: ends here
+    _exit(2);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+}
+
+TEST(Interruption, ASignalBeforeAnImmediatePhaseEndsTheProcessAtItsStart) {
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    install_interruption_handlers();
+    std::raise(SIGTERM);  // asks only: nothing is immediate yet
+    const InterruptionPhase compiling("compiling");
+    _exit(2);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+}
+
 TEST(Interruption, ARequestStopsARunAtTheEndOfAStep) {
   auto sim = testing::simulate("duration: 10\nblocks:\n  c: {type: clock}\n");
   request_interruption(SIGINT);

@@ -82,7 +82,18 @@ const char* rate_text(tandem::Rate rate) {
   return "?";
 }
 
+/// 0, or, if SIGINT/SIGTERM came while the outputs were written (they are complete: nothing
+/// polls while writing them), its one line and 128 + signal.
+int exit_if_interrupted(const char* phase) {
+  const int signal = tandem::interruption_signal();
+  if (signal == 0) return 0;
+  fmt::print(stderr, "tandem: interrupted by {} while {}; the outputs were completed first\n",
+             signal == SIGINT ? "SIGINT" : "SIGTERM", phase);
+  return tandem::interruption_exit_code(signal);
+}
+
 int check(const DiagramOptions& options) {
+  const tandem::InterruptionPhase phase("checking the diagram");
   const tandem::CompiledDiagram diagram = compile_with_warnings(load(options));
   fmt::print("{}: {} blocks, {} continuous states, {} discrete states, base step {} s, solver {}\n",
              diagram.spec.name, diagram.blocks.size(), diagram.state_size,
@@ -107,13 +118,16 @@ int check(const DiagramOptions& options) {
 }
 
 int graph(const DiagramOptions& options, const std::string& output) {
+  std::optional<tandem::InterruptionPhase> phase(std::in_place,
+                                                 "loading and compiling the diagram");
   const std::string dot = tandem::to_dot(compile_with_warnings(load(options)));
+  phase.reset();  // the output is written whole, then the signal is answered
   if (output.empty()) {
     std::cout << dot;
   } else {
     tandem::write_file_durably(output, dot);
   }
-  return 0;
+  return exit_if_interrupted("writing the graph");
 }
 
 struct RunOptions {
@@ -153,6 +167,8 @@ std::vector<tandem::LoggedSignal> scope_signals(const tandem::CompiledDiagram& d
 }
 
 int run(const DiagramOptions& options, const RunOptions& run_options) {
+  // Loading and compiling write nothing and poll nothing: a signal ends the process at once.
+  const tandem::InterruptionPhase loading("loading and compiling the diagram");
   tandem::DiagramSpec spec = load(options);
   if (run_options.duration_given) {
     // CLI11's NonNegativeNumber lets nan through; a duration must be a finite number.
@@ -210,6 +226,8 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     fmt::print("scope: {}\n", scope->url());
     std::fflush(stdout);  // a program that started tandem reads the URL while it runs
   }
+  // From the log's creation on, a signal only asks: the run stops at its step, the log whole.
+  const tandem::InterruptionPhase running(nullptr);
   tandem::Simulator simulator(std::move(compiled), simulator_options);
 
   // Real-time scheduling last, for the thread that steps (the scope's threads stay normal).
@@ -258,14 +276,17 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     std::fflush(stdout);
     while (tandem::interruption_signal() == 0)
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return 0;
   }
-  return 0;
+  return exit_if_interrupted("writing the log and the summary");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   tandem::install_interruption_handlers();
+  // Until a command says otherwise, nothing is written: a signal ends the process at once.
+  const tandem::InterruptionPhase starting("starting");
   CLI::App app{"tandem: block diagrams from YAML, compiled and run at a fixed base rate"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tandem 0.1.0");

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "output_guard.hpp"
@@ -29,10 +30,15 @@ int sweep_command(const SweepCommandOptions& options) {
   if (options.out.empty())
     throw tandem::DiagramError({"tandem sweep", 0, 0}, "--out FILE.csv is required");
   if (!options.merge.empty()) {
+    // Written whole (a signal is answered once it is): a merge is short.
+    const tandem::InterruptionPhase merging(nullptr);
     tandem::merge_sweep_csv(options.merge, options.out);
     fmt::print("merged {} files into {}\n", options.merge.size(), options.out);
-    return 0;
+    const int signal = tandem::interruption_signal();
+    return signal == 0 ? 0 : tandem::interruption_exit_code(signal);
   }
+  // Loading the sweep and checking every run write nothing: a signal ends the process at once.
+  std::optional<tandem::InterruptionPhase> loading(std::in_place, "loading and checking the sweep");
   if (options.sweep_file.empty())
     throw tandem::DiagramError({"tandem sweep", 0, 0}, "give a sweep file, or --merge FILES");
   const tandem::SweepSpec sweep = tandem::load_sweep(options.sweep_file);
@@ -124,6 +130,8 @@ int sweep_command(const SweepCommandOptions& options) {
     std::fflush(stdout);
   };
   tandem::SweepOutcome outcome;
+  // From OUT.partial's creation on, a signal only asks: no new run starts, the rows are kept.
+  loading.emplace(nullptr);
   const int failed = tandem::run_sweep(sweep, run_options, options.out, &outcome);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

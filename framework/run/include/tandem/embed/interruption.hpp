@@ -3,7 +3,8 @@
 /// simulator to stop at the end of its current step (so logs keep only whole rows and the
 /// summary is written, marked interrupted); a second one ends the process at once, with exit
 /// code 128 + signal and no row torn (logs are written in whole rows into files that only take
-/// their names when complete: durable_file.hpp).
+/// their names when complete: durable_file.hpp). In a phase that writes nothing and polls
+/// nothing (loading, compiling: InterruptionPhase), the first signal ends the process at once.
 
 namespace tandem {
 
@@ -15,5 +16,25 @@ int interruption_signal();
 void request_interruption(int signal);
 /// 130 for SIGINT, 143 for SIGTERM: the shell's code of a process ended by that signal.
 int interruption_exit_code(int signal);
+
+/// What the first SIGINT/SIGTERM does while this lives (scopes nest; the innermost counts).
+/// With a phase name (a string literal, say "loading and compiling the diagram"), the work
+/// under way writes nothing and nothing polls interruption_signal(): the handler prints
+/// `tandem: interrupted by SIGTERM while PHASE; nothing was written` and ends the process
+/// with 128 + signal at once (within microseconds, however long loading a diagram takes). A
+/// signal that came before an immediate phase began ends the process at its start. With
+/// nullptr, the signal only asks (the work under way polls and stops cleanly: a run, a sweep).
+/// Only the handlers of install_interruption_handlers() read it: an embedder that installs
+/// none is never ended by it.
+class InterruptionPhase {
+ public:
+  explicit InterruptionPhase(const char* immediate_phase);
+  ~InterruptionPhase();
+  InterruptionPhase(const InterruptionPhase&) = delete;
+  InterruptionPhase& operator=(const InterruptionPhase&) = delete;
+
+ private:
+  const char* previous_;
+};
 
 }  // namespace tandem
