@@ -63,19 +63,147 @@ TEST(Extends, UnknownParameterIsLocatedInTheExtendingFile) {
   }
 }
 
-TEST(Extends, BlocksCannotBeAddedByAnExtension) {
+/// The error loading `variant` (written as variant.yaml beside base.yaml, kBase) throws.
+std::string variant_error(const std::string& variant) {
   testing::write_scratch_file("base.yaml", kBase);
-  const std::string path =
-      testing::write_scratch_file("variant.yaml", "extends: base.yaml\nblocks: {}\n");
+  const std::string path = testing::write_scratch_file("variant.yaml", variant);
   try {
-    load_diagram_file(path);
-    FAIL();
+    compile(load_diagram_file(path));
   } catch (const DiagramError& e) {
-    EXPECT_NE(std::string(e.what()).find(path + ":2:1: error: a diagram that extends another "
-                                                "cannot have 'blocks'"),
-              std::string::npos)
-        << e.what();
+    return e.what();
   }
+  return "";
+}
+
+/// The value of `signal` after initialization of the diagram `variant` extending kBase.
+double variant_value(const std::string& variant, const std::string& signal) {
+  testing::write_scratch_file("base.yaml", kBase);
+  const std::string path = testing::write_scratch_file("variant.yaml", variant);
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator sim(compile(load_diagram_file(path)), options);
+  sim.initialize();
+  return sim.signal(signal)(0);
+}
+
+TEST(ExtendsChanges, BlocksAddsNewBlocksAndChangesTheParametersOfExistingOnes) {
+  // `b` keeps its type and wires, with another value; `c` is new, wired in by `wires:`.
+  const std::string variant = R"(extends: base.yaml
+parameters: {choice: 1}
+blocks:
+  b: {value: 5}
+  c: {type: gain, k: 3}
+wires:
+  - pick.y -> c.u
+)";
+  EXPECT_EQ(variant_value(variant, "pick.y"), 5.0);
+  EXPECT_EQ(variant_value(variant, "c.y"), 15.0);
+  // The same type may be said again; a value of the variant is located in the variant.
+  const std::string path = (testing::scratch_folder() / "variant.yaml").string();
+  EXPECT_EQ(variant_error("extends: base.yaml\nblocks:\n  b: {type: constant, value: [x]}\n"),
+            path +
+                ":3:30: error: block 'b', parameter 'value': element 0: expected a number, got "
+                "'x'");
+}
+
+TEST(ExtendsChanges, RemoveDropsBlocksWithTheirWiresAndSignalsAndWires) {
+  // `a` goes with its wire into pick.u1, and from the log; an `a` of another type takes its
+  // place.
+  const std::string variant = R"(extends: base.yaml
+remove: [a]
+blocks:
+  a: {type: step, time: 0, after: 4}
+wires:
+  - a.y -> pick.u1
+)";
+  EXPECT_EQ(variant_value(variant, "pick.y"), 4.0);
+  testing::write_scratch_file("base.yaml", std::string(kBase) + "log: {signals: [a.y, pick.y]}\n");
+  const std::string path = testing::write_scratch_file(
+      "variant.yaml",
+      "extends: base.yaml\nremove: [a, \"b.y -> pick.u2\"]\nblocks:\n"
+      "  c: {type: constant, value: 1}\n  d: {type: constant, value: 9}\n"
+      "wires:\n  - c.y -> pick.u1\n  - d.y -> pick.u2\n");
+  const DiagramSpec spec = load_diagram_file(path);
+  ASSERT_EQ(spec.log.signals.size(), 1u);
+  EXPECT_EQ(spec.log.signals[0].block, "pick");
+  EXPECT_EQ(spec.wires.size(), 2u);
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator sim(compile(spec), options);
+  sim.initialize();
+  EXPECT_EQ(sim.signal("pick.y")(0), 1.0);
+}
+
+TEST(ExtendsChanges, AWireIntoADrivenInputReplacesOnlyWhenAsked) {
+  const std::string path = (testing::scratch_folder() / "variant.yaml").string();
+  const std::string base = (testing::scratch_folder() / "base.yaml").string();
+  // Asked: the old wire into pick.u1 goes.
+  EXPECT_EQ(variant_value("extends: base.yaml\nreplace_wires:\n  - b.y -> pick.u1\n", "pick.y"),
+            7.0);
+  // Not asked: driven twice, naming the old wire and how to replace it.
+  EXPECT_EQ(variant_error("extends: base.yaml\nwires:\n  - b.y -> pick.u1\n"),
+            path + ":3:5: error: input 'pick.u1' is driven twice: by a.y (" + base +
+                ":9:5) and by b.y; to replace the extended diagram's wire, list this one under "
+                "'replace_wires:' (or remove the old one: remove: ['a.y -> pick.u1'])");
+  // A replacement that replaces nothing.
+  EXPECT_EQ(variant_error("extends: base.yaml\nreplace_wires:\n  - b.y -> pick.u3\n"),
+            path +
+                ":3:5: error: wire 'b.y -> pick.u3' replaces nothing: no wire of the extended "
+                "diagram " +
+                base + " drives 'pick.u3'; add it under 'wires:'");
+}
+
+TEST(ExtendsChanges, WhatDoesNotExistIsRefusedWithDidYouMean) {
+  const std::string path = (testing::scratch_folder() / "variant.yaml").string();
+  const std::string base = (testing::scratch_folder() / "base.yaml").string();
+  EXPECT_EQ(variant_error("extends: base.yaml\nremove: [pik, \"a.y -> pick.u2\", b, b]\n"),
+            path + ":2:10: error: the extended diagram " + base +
+                " has no block 'pik' (did you mean 'pick'?)\n" + path +
+                ":2:15: error: the extended diagram " + base +
+                " has no wire 'a.y -> pick.u2' (did you mean 'a.y -> pick.u1'?)\n" + path +
+                ":2:36: error: block 'b' is removed twice");
+  EXPECT_EQ(variant_error("extends: base.yaml\nblocks:\n  bb: {value: 1}\n"),
+            path + ":3:3: error: the extended diagram " + base +
+                " has no block 'bb' to change (did you mean 'b'?); a new block needs a 'type:'");
+  EXPECT_EQ(variant_error("extends: base.yaml\nblocks:\n  b: {type: step}\n"),
+            path + ":3:13: error: block 'b' of " + base +
+                " is a 'constant': an entry of 'blocks:' with its name sets its parameters, not "
+                "its type; to put another block in its place, remove it first (remove: [b]) and "
+                "add it anew");
+  // A parameter the block's type does not have is the usual error, in the variant.
+  const std::string unknown = variant_error("extends: base.yaml\nblocks:\n  b: {valeu: 1}\n");
+  EXPECT_EQ(unknown.rfind(path + ":3:7: error: block 'b' (constant) has no parameter 'valeu'", 0),
+            0u)
+      << unknown;
+}
+
+TEST(ExtendsChanges, OnlyAVariantMayRemoveOrReplace) {
+  const std::string error = testing::compile_error(
+      "blocks:\n  a: {type: constant, value: 1}\nremove: [a]\nreplace_wires: []\n");
+  EXPECT_EQ(error,
+            "test.yaml:3:1: error: 'remove' changes the diagram another one extends: it needs "
+            "'extends:'\ntest.yaml:4:1: error: 'replace_wires' changes the diagram another one "
+            "extends: it needs 'extends:'");
+  // What a variant still cannot have.
+  const std::string rate = variant_error("extends: base.yaml\nrate: 100\n");
+  EXPECT_NE(rate.find("variant.yaml:2:1: error: a diagram that extends another cannot have "
+                      "'rate'"),
+            std::string::npos)
+      << rate;
+}
+
+TEST(ExtendsChanges, TheExampleVariantOfTheMassSpringDamper) {
+  // diagrams/examples/msd_position_control.yaml: the step of force removed, a P controller on
+  // the position added, the damper's gain changed: 2 x'' + 41 x' + 500 x = 450 * 0.1.
+  const DiagramSpec spec = load_diagram_file(std::string(TANDEM_SOURCE_DIR) +
+                                             "/diagrams/examples/msd_position_control.yaml");
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator sim(compile(spec), options);
+  EXPECT_EQ(sim.diagram().find_block("force"), -1);
+  sim.run();
+  EXPECT_NEAR(sim.signal("x.y")(0), 0.09, 1e-6);
+  EXPECT_EQ(sim.signal("damper.y")(0), 41.0 * sim.signal("v.y")(0));
 }
 
 TEST(Extends, ACycleNamesTheChainOfFiles) {

@@ -136,6 +136,17 @@ solver: {method: cvode-bdf}
 parameters: {k: 3}
 log: {signals: [x.y]}
 """),
+    ("a variant that changes the blocks and wires", """
+extends: base.yaml
+remove: [force, "x.y -> spring.u"]
+blocks:
+  target: {type: step, time: 1, after: 0.1}
+  damper: {k: 40}
+wires:
+  - target.y -> accel.u1
+replace_wires:
+  - v.y -> spring.u
+"""),
 ]
 
 # Diagrams that must fail: (what, where the error is, YAML).
@@ -172,8 +183,14 @@ WRONG = [
     ("unknown solver setting", "/solver", "solver: {tol: 1}\nblocks: {g: {type: gain, k: 1}}"),
     ("parameter name not an identifier", "/parameters",
      "parameters: {1k: 2}\nblocks: {g: {type: gain, k: 1}}"),
-    ("variant with blocks", "",
-     "extends: base.yaml\nblocks: {g: {type: gain, k: 1}}"),
+    ("variant with plugins", "",
+     "extends: base.yaml\nplugins: [libmy.so]"),
+    ("variant adding a block of an unknown type", "/blocks/g",
+     "extends: base.yaml\nblocks: {g: {type: gian, k: 1}}"),
+    ("remove without extends", "",
+     "blocks: {g: {type: gain, k: 1}}\nremove: [g]"),
+    ("replace_wires entry without an arrow", "/replace_wires/0",
+     "extends: base.yaml\nreplace_wires: [g.y]"),
     ("variant with a rate", "", "extends: base.yaml\nrate: 100"),
     ("subsystem without file", "/blocks/role",
      "blocks: {role: {type: subsystem, condition: 1}}"),

@@ -326,7 +326,8 @@ Json port_schema(const char* text) {
 
 std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
   const std::string extension_rule =
-      "a diagram that extends another may set only name, duration, solver, parameters and log";
+      "a diagram that extends another may set only name, duration, solver, parameters, log and "
+      "metrics, and change the blocks and wires with blocks, wires, remove and replace_wires";
   Json properties = object(
       {{"name", object({{"type", "string"}, {"description", "the diagram's name"}})},
        {"rate", setting_schema(*diagram_declaration().find("rate"))},
@@ -346,6 +347,23 @@ std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
                          {"items", object({{"type", "string"},
                                            {"pattern", kWire},
                                            {"description", "from.port -> to.port"}})}})},
+       {"remove",
+        object({{"type", "array"},
+                {"description",
+                 "in a diagram that extends another: blocks (with the wires, logged signals and "
+                 "metrics that name them) and wires of the extended diagram to leave out"},
+                {"items", object({{"type", "string"},
+                                  {"anyOf", array({object({{"pattern", kIdentifier}}),
+                                                   object({{"pattern", kWire}})})},
+                                  {"description", "a block name or \"from.port -> to.port\""}})}})},
+       {"replace_wires",
+        object({{"type", "array"},
+                {"description",
+                 "in a diagram that extends another: wires that replace the extended diagram's "
+                 "wire into the same input"},
+                {"items", object({{"type", "string"},
+                                  {"pattern", kWire},
+                                  {"description", "from.port -> to.port"}})}})},
        {"log", log_schema()},
        {"metrics", metrics_schema(registry)},
        {"extends",
@@ -379,21 +397,41 @@ std::string diagram_schema_json(const BlockRegistry& registry, bool closed) {
 
   // A variant may have only these sections; `errorMessage` is the language server's message.
   Json extension_sections = Json::object();
-  for (const char* key : {"name", "duration", "solver", "parameters", "log", "metrics", "extends"})
+  for (const char* key : {"name", "duration", "solver", "parameters", "log", "metrics", "extends",
+                          "blocks", "wires", "remove", "replace_wires"})
     extension_sections[key] = true;
   // Which block schema applies depends on `plugins:`; not offered as completions twice.
   auto blocks_of = [](const char* block) {
     return object({{"properties", object({{"blocks", object({{"additionalProperties", ref(block)},
                                                              {"doNotSuggest", true}})}})}});
   };
+  // A variant's `blocks:` entry is a new block or, without `type:`, new parameters of one of
+  // the extended diagram's blocks (whose type the schema cannot know).
+  const Json change = object({{"type", "object"},
+                              {"description", "new parameters of a block of the extended diagram"},
+                              {"not", object({{"required", array({"type"})}})}});
+  const Json variant_blocks =
+      object({{"properties",
+               object({{"blocks", object({{"additionalProperties",
+                                           object({{"anyOf", array({ref("block"), change})}})},
+                                          {"doNotSuggest", true}})}})}});
+  const Json not_a_variant = object(
+      {{"required", array({"blocks"})},
+       {"not", object({{"anyOf", array({object({{"required", array({"remove"})}}),
+                                        object({{"required", array({"replace_wires"})}})})}})},
+       {"errorMessage",
+        "remove and replace_wires change a diagram that this one extends: they "
+        "need extends"}});
   Json rules = array({object({{"if", object({{"required", array({"extends"})}})},
                               {"then", object({{"properties", std::move(extension_sections)},
                                                {"additionalProperties", false},
                                                {"errorMessage", extension_rule}})},
-                              {"else", object({{"required", array({"blocks"})}})}}),
-                      object({{"if", object({{"required", array({"plugins"})}})},
-                              {"then", blocks_of("plugin_block")},
-                              {"else", blocks_of("block")}})});
+                              {"else", not_a_variant}}),
+                      object({{"if", object({{"required", array({"extends"})}})},
+                              {"then", variant_blocks},
+                              {"else", object({{"if", object({{"required", array({"plugins"})}})},
+                                               {"then", blocks_of("plugin_block")},
+                                               {"else", blocks_of("block")}})}})});
 
   Json schema = object(
       {{"$schema", "https://json-schema.org/draft/2020-12/schema"},

@@ -22,8 +22,11 @@ const std::vector<std::string> kTopLevelKeys = {
     "name", "rate",    "duration", "solver",  "parameters", "blocks", "wires",
     "log",  "metrics", "extends",  "plugins", "inputs",     "outputs"};
 /// What a diagram that `extends:` another may say besides.
-const std::vector<std::string> kExtensionKeys = {"name", "duration", "solver", "parameters",
-                                                 "log",  "metrics",  "extends"};
+const std::vector<std::string> kExtensionKeys = {"name",  "duration", "solver",       "parameters",
+                                                 "log",   "metrics",  "extends",      "blocks",
+                                                 "wires", "remove",   "replace_wires"};
+/// The sections that change the blocks and wires of an extended diagram, and only that.
+const std::vector<std::string> kChangeKeys = {"remove", "replace_wires"};
 /// The value of `key` in map `node`, or a null value.
 const Value& at(const Value& node, std::string_view key) {
   static const Value null;
@@ -83,7 +86,12 @@ class Reader {
         if (extension &&
             std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) != kTopLevelKeys.end())
           fail(entry.key, "a diagram that extends another cannot have '" + key +
-                              "'; it may set only name, duration, solver, parameters and log");
+                              "'; it may set only name, duration, solver, parameters, log and "
+                              "metrics, and change the blocks and wires with blocks, wires, "
+                              "remove and replace_wires");
+        if (std::find(kChangeKeys.begin(), kChangeKeys.end(), key) != kChangeKeys.end())
+          fail(entry.key,
+               "'" + key + "' changes the diagram another one extends: it needs 'extends:'");
         fail(entry.key, "unknown section '" + key + "'" + did_you_mean(key, kTopLevelKeys));
       });
     }
@@ -199,7 +207,190 @@ class Reader {
         *it = parameter;
       }
     }
+    // The wiring changed in this order: what is removed goes first (so that a block can be
+    // put back with another type, an input wired anew), then blocks, replaced and added wires.
+    collect([&] {
+      if (has(root, "remove")) remove_from(spec, at(root, "remove"), base_file);
+    });
+    collect([&] {
+      if (has(root, "blocks")) change_blocks(spec, at(root, "blocks"), base_file);
+    });
+    collect([&] {
+      if (has(root, "replace_wires")) replace_wires(spec, at(root, "replace_wires"), base_file);
+    });
+    collect([&] {
+      if (has(root, "wires")) add_wires(spec, at(root, "wires"));
+    });
+    spec.block_index.clear();
+    for (std::size_t b = 0; b < spec.blocks.size(); ++b)
+      spec.block_index.emplace(spec.blocks[b].name, b);
     return spec;
+  }
+
+  /// A wire as `from.port -> to.port`, the form messages quote.
+  static std::string wire_text(const WireSpec& wire) {
+    return wire.from_block + "." + wire.from_port + " -> " + wire.to_block + "." + wire.to_port;
+  }
+
+  /// Whether signal `block` (a block, or a path into a subsystem) is `removed` or inside it.
+  static bool within(const std::string& block, const std::string& removed) {
+    return block == removed ||
+           (block.size() > removed.size() && block.compare(0, removed.size(), removed) == 0 &&
+            block[removed.size()] == '.');
+  }
+
+  /// `remove:` of an extension: blocks (with every wire, logged signal and metric that names
+  /// them) and wires of the extended diagram `base`, each of which must be there.
+  void remove_from(DiagramSpec& spec, const Value& node, const std::string& base) const {
+    if (!node.is_list())
+      fail(node,
+           "'remove' must be a list of block names and wires (\"block.port -> "
+           "block.port\")");
+    std::set<std::string> removed;
+    for (const auto& entry : node.elements())
+      collect([&] {
+        const std::string text = scalar(entry, "remove entry");
+        if (text.find("->") != std::string::npos) {
+          const WireSpec wire = read_wire(entry);
+          const std::string written = wire_text(wire);
+          std::vector<std::string> texts;
+          for (const auto& existing : spec.wires) texts.push_back(wire_text(existing));
+          const auto before = spec.wires.size();
+          spec.wires.erase(
+              std::remove_if(spec.wires.begin(), spec.wires.end(),
+                             [&](const WireSpec& w) { return wire_text(w) == written; }),
+              spec.wires.end());
+          if (spec.wires.size() == before)
+            fail(entry,
+                 (removed.count(written) ? "wire '" + written + "' is removed twice"
+                                         : "the extended diagram " + base + " has no wire '" +
+                                               written + "'" + did_you_mean(written, texts)));
+          removed.insert(written);
+          return;
+        }
+        const auto it = std::find_if(spec.blocks.begin(), spec.blocks.end(),
+                                     [&](const BlockSpec& b) { return b.name == text; });
+        if (it == spec.blocks.end()) {
+          if (removed.count(text)) fail(entry, "block '" + text + "' is removed twice");
+          std::vector<std::string> names;
+          for (const auto& block : spec.blocks) names.push_back(block.name);
+          fail(entry, "the extended diagram " + base + " has no block '" + text + "'" +
+                          did_you_mean(text, names));
+        }
+        spec.blocks.erase(it);
+        removed.insert(text);
+        auto touches = [&](const WireSpec& w) {
+          return w.from_block == text || w.to_block == text;
+        };
+        spec.wires.erase(std::remove_if(spec.wires.begin(), spec.wires.end(), touches),
+                         spec.wires.end());
+        auto& signals = spec.log.signals;
+        signals.erase(std::remove_if(signals.begin(), signals.end(),
+                                     [&](const LogSignalSpec& s) { return within(s.block, text); }),
+                      signals.end());
+        spec.metrics.erase(
+            std::remove_if(spec.metrics.begin(), spec.metrics.end(),
+                           [&](const MetricSpec& m) { return within(m.block, text); }),
+            spec.metrics.end());
+      });
+  }
+
+  /// `blocks:` of an extension: a name the extended diagram `base` has sets that block's
+  /// parameters (as --set does, its type and subsystem file stay); any other name is a new
+  /// block, written as in any diagram.
+  void change_blocks(DiagramSpec& spec, const Value& node, const std::string& base) const {
+    if (!node.is_map()) fail(node, "'blocks' must be a map of block names to {type: ...}");
+    std::unordered_set<std::string> names;
+    for (const auto& block : spec.blocks) names.insert(block.name);
+    for (const auto& entry : node.entries())
+      collect([&] {
+        const std::string& name = entry.key.text();
+        const auto it = std::find_if(spec.blocks.begin(), spec.blocks.end(),
+                                     [&](const BlockSpec& b) { return b.name == name; });
+        const Value& body = entry.value;
+        if (it == spec.blocks.end()) {
+          if (body.is_map() && !has(body, "type")) {
+            std::vector<std::string> known;
+            for (const auto& block : spec.blocks) known.push_back(block.name);
+            fail(entry.key, "the extended diagram " + base + " has no block '" + name +
+                                "' to change" + did_you_mean(name, known) +
+                                "; a new block needs a 'type:'");
+          }
+          spec.blocks.push_back(read_block(entry, names));
+          return;
+        }
+        BlockSpec& block = *it;
+        if (!body.is_map())
+          fail(body.is_null() ? entry.key : body,
+               "block '" + name + "' of " + base +
+                   " is changed by a map of its parameters ({k: 2}), got " +
+                   (body.is_null() ? std::string("nothing") : "'" + body.flow_text() + "'"));
+        const std::string again =
+            "; to put another block in its place, remove it first "
+            "(remove: [" +
+            name + "]) and add it anew";
+        if (has(body, "type") && at(body, "type").text() != block.type)
+          fail(at(body, "type"), "block '" + name + "' of " + base + " is a '" + block.type +
+                                     "': an entry of 'blocks:' with its name sets its "
+                                     "parameters, not its type" +
+                                     again);
+        if (has(body, "file") && !block.subsystem.empty())
+          fail(at(body, "file"),
+               "the file of subsystem '" + name + "' of " + base + " cannot be changed" + again);
+        for (const auto& parameter : body.entries())
+          if (parameter.key.text() != "type") block.parameters.set(parameter.key, parameter.value);
+      });
+  }
+
+  /// `replace_wires:` of an extension: each wire takes the place of the wires of the extended
+  /// diagram `base` into its input, of which there must be one.
+  void replace_wires(DiagramSpec& spec, const Value& node, const std::string& base) const {
+    if (!node.is_list())
+      fail(node, "'replace_wires' must be a list of \"block.port -> block.port\"");
+    for (const auto& entry : node.elements())
+      collect([&] {
+        const WireSpec wire = read_wire(entry);
+        auto same_input = [&](const WireSpec& w) {
+          return w.to_block == wire.to_block && w.to_port == wire.to_port &&
+                 w.location.file != file_;
+        };
+        const auto first = std::find_if(spec.wires.begin(), spec.wires.end(), same_input);
+        if (first == spec.wires.end())
+          fail(entry, "wire '" + wire_text(wire) +
+                          "' replaces nothing: no wire of the extended "
+                          "diagram " +
+                          base + " drives '" + wire.to_block + "." + wire.to_port +
+                          "'; add it under 'wires:'");
+        *first = wire;
+        spec.wires.erase(std::remove_if(first + 1, spec.wires.end(), same_input), spec.wires.end());
+      });
+  }
+
+  /// `wires:` of an extension, added to those of the extended diagram: a wire into an input
+  /// that one of those drives is the "driven twice" error, which says how to replace it.
+  void add_wires(DiagramSpec& spec, const Value& node) const {
+    const std::vector<WireSpec> added = read_wires(node);
+    const std::size_t inherited = spec.wires.size();
+    for (const auto& wire : added) {
+      for (std::size_t w = 0; w < inherited; ++w) {
+        const WireSpec& old = spec.wires[w];
+        if (old.location.file == file_ || old.to_block != wire.to_block ||
+            old.to_port != wire.to_port)
+          continue;
+        collect([&] {
+          throw DiagramError(wire.location,
+                             "input '" + wire.to_block + "." + wire.to_port +
+                                 "' is driven twice: by " + old.from_block + "." + old.from_port +
+                                 " (" + old.location.str() + ") and by " + wire.from_block + "." +
+                                 wire.from_port +
+                                 "; to replace the extended diagram's wire, list this one under "
+                                 "'replace_wires:' (or remove the old one: remove: ['" +
+                                 wire_text(old) + "'])");
+        });
+        break;
+      }
+      spec.wires.push_back(wire);
+    }
   }
 
   /// Runs `read`, keeping a DiagramError it throws for throw_collected().
