@@ -105,12 +105,21 @@ target_link_libraries(tandem_blocks_whole INTERFACE
 
 # --- the command line
 file(GLOB TANDEM_CLI_SOURCES CONFIGURE_DEPENDS tools/tandem/*.cpp)
+list(REMOVE_ITEM TANDEM_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/tandem/scope_server.cpp)
 add_executable(tandem ${TANDEM_CLI_SOURCES})
 target_link_libraries(tandem PRIVATE tandem_blocks_whole CLI11::CLI11 spdlog::spdlog fmt::fmt
-                                     nlohmann_json::nlohmann_json PkgConfig::HTTPLIB Threads::Threads)
+                                     nlohmann_json::nlohmann_json Threads::Threads)
+# The live scope's HTTP server: a module of its own, loaded by `tandem run --scope` only, so that
+# cpp-httplib and OpenSSL are not loaded at every start (tools/tandem/live_scope.hpp).
+add_library(tandem_scope MODULE tools/tandem/scope_server.cpp)
+target_link_libraries(tandem_scope PRIVATE tandem_framework fmt::fmt nlohmann_json::nlohmann_json
+                                           PkgConfig::HTTPLIB Threads::Threads)
+set_target_properties(tandem_scope PROPERTIES PREFIX "lib" INSTALL_RPATH "$ORIGIN")
+add_dependencies(tandem tandem_scope)
 # Installed, bin/tandem finds the framework in ../lib (the build tree uses absolute paths).
 file(RELATIVE_PATH TANDEM_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
 set_target_properties(tandem PROPERTIES INSTALL_RPATH "$ORIGIN/${TANDEM_BIN_TO_LIB}")
+target_compile_definitions(tandem PRIVATE TANDEM_BIN_TO_LIB="${TANDEM_BIN_TO_LIB}")
 # `tandem plot` runs tools/tandem_plot.py: installed as <prefix>/share/tandem/tandem_plot.py,
 # found from bin/tandem by this relative path; in the build tree, at its source path.
 file(RELATIVE_PATH TANDEM_BIN_TO_DATA ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
@@ -156,6 +165,7 @@ set(TANDEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tandem)
 install(TARGETS tandem_framework tandem EXPORT tandemTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS tandem_scope LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(stage ${TANDEM_STAGES})
   install(DIRECTORY framework/${stage}/include/tandem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()

@@ -23,7 +23,7 @@
 #include "fmu_command.hpp"
 #include "output_guard.hpp"
 #include "plot_command.hpp"
-#include "scope_server.hpp"
+#include "live_scope.hpp"
 #include "sweep_command.hpp"
 #include "tandem/embed/block_catalog.hpp"
 #include "tandem/embed/compiler.hpp"
@@ -203,7 +203,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
 
   // The scope: the loop pushes into the buffer, the server drains it (both outlive the run).
   std::unique_ptr<tandem::ScopeBuffer> scope_buffer;
-  std::unique_ptr<tandem_cli::ScopeServer> scope;
+  std::unique_ptr<tandem_cli::LiveScope> scope;
   if (run_options.scope_port >= 0) {
     tandem_cli::ScopeSettings settings;
     settings.diagram = compiled.spec.name;
@@ -222,7 +222,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     simulator_options.scope = scope_buffer.get();
     simulator_options.scope_signals = settings.signals;
     simulator_options.scope_events = settings.events;
-    scope = std::make_unique<tandem_cli::ScopeServer>(*scope_buffer, settings);
+    scope = tandem_cli::start_live_scope(*scope_buffer, settings);
     fmt::print("scope: {}\n", scope->url());
     std::fflush(stdout);  // a program that started tandem reads the URL while it runs
   }

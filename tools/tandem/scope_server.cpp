@@ -56,20 +56,6 @@ struct ScopeServer::Stream {
   std::uint64_t next = 0;  ///< sequence number of the first batch it has not been sent
 };
 
-std::string scope_asset_folder() {
-  std::error_code error;
-  const fs::path program = fs::read_symlink("/proc/self/exe", error);
-  const fs::path folder =
-      (error ? fs::current_path() : program.parent_path()) / TANDEM_SCOPE_RELATIVE_TO_BIN;
-  for (const char* file : {"scope.html", "scope.js", "uplot.iife.min.js", "uplot.min.css"})
-    if (!fs::exists(folder / file))
-      throw tandem::RuntimeFailure(
-          "the scope's page is not installed: '" + (folder / file).lexically_normal().string() +
-          "' is missing (uPlot is installed by tools/install-dependencies.sh into "
-          "tools/scope/node_modules; then rebuild)");
-  return folder.lexically_normal().string();
-}
-
 ScopeServer::ScopeServer(tandem::ScopeBuffer& buffer, ScopeSettings settings)
     : buffer_(buffer), settings_(std::move(settings)) {
   for (const auto& signal : settings_.signals)
@@ -322,3 +308,9 @@ ScopeStatistics ScopeServer::statistics() const {
 }
 
 }  // namespace tandem_cli
+
+/// The module's entry point, looked up by start_live_scope() (live_scope.cpp).
+extern "C" __attribute__((visibility("default"))) tandem_cli::LiveScope* tandem_start_live_scope(
+    tandem::ScopeBuffer* buffer, const tandem_cli::ScopeSettings* settings) {
+  return new tandem_cli::ScopeServer(*buffer, *settings);
+}

@@ -1,7 +1,7 @@
 #pragma once
-/// The live scope of `tandem run --scope`: an HTTP server on 127.0.0.1 that drains the
-/// simulator's ScopeBuffer on a thread of its own, decimates what it drains and streams it to
-/// the page (tools/scope/scope.html) as Server-Sent Events.
+/// The live scope's server (the module libtandem_scope, loaded by start_live_scope()): an HTTP
+/// server on 127.0.0.1 that drains the simulator's ScopeBuffer on a thread of its own, decimates
+/// what it drains and streams it to the page (tools/scope/scope.html) as Server-Sent Events.
 
 #include <atomic>
 #include <chrono>
@@ -14,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "live_scope.hpp"
 #include "tandem/embed/compiled_diagram.hpp"
 #include "tandem/embed/scope_buffer.hpp"
 
@@ -22,35 +23,6 @@ class Server;
 }
 
 namespace tandem_cli {
-
-/// What the scope shows and how often.
-struct ScopeSettings {
-  std::string diagram;                        ///< the diagram's name, the page's title
-  std::vector<tandem::LoggedSignal> signals;  ///< in the order of a frame's values (after t)
-  /// Frames end with the event count and the latest event's time (SimulatorOptions::
-  /// scope_events): the page marks each event.
-  bool events = false;
-  double rate = 1000.0;              ///< the diagram's base rate, Hz
-  double window = 5.0;               ///< simulated seconds the page shows, s
-  int port = 8765;                   ///< 0: any free port
-  std::string asset_folder;          ///< scope.html, scope.js and uPlot (scope_asset_folder())
-  int max_points = 2000;             ///< per signal element in one window
-  double updates_per_second = 60.0;  ///< most batches per wall-clock second
-};
-
-/// Counts of a scope's life, for the line `tandem run` prints at the end.
-struct ScopeStatistics {
-  std::uint64_t frames = 0;   ///< frames drained from the buffer
-  std::uint64_t dropped = 0;  ///< frames the buffer dropped because it was full
-  std::uint64_t points = 0;   ///< frames kept after decimation and sent
-  std::uint64_t batches = 0;  ///< batches (Server-Sent Events) published
-  std::uint64_t pages = 0;    ///< event streams opened (pages, reloads)
-};
-
-/// The folder of the scope's page next to the running program: `../share/tandem/scope` from
-/// its `bin/`, both in the build tree and in an install prefix. Throws RuntimeFailure if a file
-/// of the page is missing there (uPlot comes from npm: tools/install-dependencies.sh).
-std::string scope_asset_folder();
 
 /// Serves the scope's page on http://127.0.0.1:PORT/ and streams the frames of `buffer` to it
 /// while the run goes on: a drain thread moves them out of the buffer every few milliseconds,
@@ -62,27 +34,27 @@ std::string scope_asset_folder();
 ///
 /// Routes: `/` (scope.html), `/scope.js`, `/uplot.iife.min.js`, `/uplot.min.css` and
 /// `/events` (text/event-stream: `config` once, then `batch` events, then `end`).
-class ScopeServer {
+class ScopeServer final : public LiveScope {
  public:
   /// Reads the page's files, binds the port and starts serving. Throws RuntimeFailure if the
   /// files are missing or the port cannot be bound.
   ScopeServer(tandem::ScopeBuffer& buffer, ScopeSettings settings);
   /// Stops serving at once (what finish() has not sent is lost).
-  ~ScopeServer();
+  ~ScopeServer() override;
   ScopeServer(const ScopeServer&) = delete;
   ScopeServer& operator=(const ScopeServer&) = delete;
 
   /// http://127.0.0.1:PORT/ with the port actually bound.
-  const std::string& url() const { return url_; }
+  const std::string& url() const override { return url_; }
 
   /// The run is over (nothing more will be pushed): drains the buffer, publishes the last
   /// batch and the `end` event, and waits until every open page has been sent them (at most
   /// `timeout`: a page that stopped reading does not hold the program).
-  void finish(std::chrono::milliseconds timeout = std::chrono::seconds(3));
+  void finish(std::chrono::milliseconds timeout = std::chrono::seconds(3)) override;
   /// Stops serving: closes the event streams and the listening socket.
-  void stop();
+  void stop() override;
   /// The counts so far.
-  ScopeStatistics statistics() const;
+  ScopeStatistics statistics() const override;
 
  private:
   struct Batch {
