@@ -1,4 +1,4 @@
-# A 1 kHz sampled impedance controller moving a mass that slides with Coulomb friction:
+# A 1 kHz sampled impedance controller (18 generic blocks) moving a mass that slides with Coulomb friction:
 #   m v' = F_ctrl + F_push - Fc tanh(v / vs) - b v,   x' = v,
 #   F_ctrl = K (x_d - x[k]) + D (v_d - v[k])   (sampled and held every 1 ms),
 # with the reference x_d = A sin(2 pi f t), v_d = 2 pi f A cos(2 pi f t), and a push of 5 N
@@ -32,7 +32,9 @@ blocks:
   f_ctrl:    {type: sum, signs: "++"}
   # The plant.
   push:      {type: step, time: 4.0, after: 5.0}
-  coulomb:   {type: expression, expr: "$Fc*tanh(u1/$vs)"}
+  slip:      {type: gain, k: 1/$vs}
+  slip_tanh: {type: math_function, function: tanh}
+  coulomb:   {type: gain, k: $Fc}
   viscous:   {type: gain, k: $b}
   net:       {type: sum, signs: "++--"}
   inv_m:     {type: gain, k: 1/$m}
@@ -60,7 +62,9 @@ wires:
   - net.y -> inv_m.u
   - inv_m.y -> v.u
   - v.y -> x.u
-  - v.y -> coulomb.u1
+  - v.y -> slip.u
+  - slip.y -> slip_tanh.u
+  - slip_tanh.y -> coulomb.u
   - v.y -> viscous.u
   - x_ref.y -> tracking_error.u1
   - x.y -> tracking_error.u2

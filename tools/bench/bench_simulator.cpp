@@ -329,15 +329,19 @@ void BM_Figure8Direct(benchmark::State& state) {
 }
 BENCHMARK(BM_Figure8Direct)->Unit(benchmark::kMillisecond);
 
-/// diagrams/examples/impedance_friction.yaml as written (ode4, 16 generic blocks, no log):
-/// at each RK stage only the plant's blocks are computed; the reference, the controller's
-/// holds and the tracking error run once per tick. Compare with BM_ImpedanceFrictionDirect.
+/// diagrams/examples/impedance_friction.yaml (ode4, 16 generic blocks and the tracking error,
+/// no log): at each RK stage only the plant's blocks are computed; the reference, the
+/// controller's holds and the tracking error run once per tick. Arg 0: as written, minor steps
+/// pruned (the default); 1: every continuous block at every stage; 2: without its three
+/// metrics, which the hand-written loop does not compute (the same equations). Compare with
+/// BM_ImpedanceFrictionDirect.
 void BM_ImpedanceFriction(benchmark::State& state) {
-  const tandem::DiagramSpec spec = tandem::load_diagram_file(
+  tandem::DiagramSpec spec = tandem::load_diagram_file(
       std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/impedance_friction.yaml");
+  if (state.range(0) == 2) spec.metrics.clear();
   tandem::SimulatorOptions options;
   options.write_log = false;
-  options.minor_steps_compute_all = state.range(0) != 0;
+  options.minor_steps_compute_all = state.range(0) == 1;
   for (auto _ : state) {
     state.PauseTiming();
     tandem::Simulator sim(tandem::compile(spec), options);
@@ -348,8 +352,7 @@ void BM_ImpedanceFriction(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * kSteps);
 }
-// Arg 0: minor steps pruned (the default); 1: every continuous block at every stage.
-BENCHMARK(BM_ImpedanceFriction)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImpedanceFriction)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 /// The same equations by hand (impedance_friction_direct.hpp), the same RK4 at the same step.
 void BM_ImpedanceFrictionDirect(benchmark::State& state) {

@@ -31,7 +31,7 @@ void ImpedanceFrictionDirect::initialize() {
 }
 
 double ImpedanceFrictionDirect::acceleration(double v, double held_force) const {
-  return (held_force - coulomb_ * std::tanh(v / velocity_scale_) - b_ * v) * (1.0 / m_);
+  return (held_force - coulomb_ * std::tanh(v * (1.0 / velocity_scale_)) - b_ * v) * (1.0 / m_);
 }
 
 void ImpedanceFrictionDirect::step() {
