@@ -137,6 +137,55 @@ TEST(ParameterExpressions, SetReEvaluatesWhatDependsOnTheParameter) {
   EXPECT_NEAR(x4, undamped(4.0), 0.1 * undamped(4.0));
 }
 
+TEST(ParameterExpressions, ABadFormulaIsQuotedAsWrittenPointedIntoAndSaidOnce) {
+  // A diagram parameter's formula that cannot be evaluated: one error at the formula (the
+  // column of the failure, here its end), however many blocks use it and however (the whole
+  // value, in a formula, in a vector), never the text with the numbers put in.
+  EXPECT_EQ(compile_error("parameters:\n  m: 9.99\n  zeta: 0.7\n  wn: ($m/(2*$zeta))^2 +\n"
+                          "blocks:\n  a: {type: constant, value: $wn}\n"
+                          "  b: {type: constant, value: 2*$wn}\n"
+                          "  c: {type: constant, value: [1, $wn]}\n"),
+            "test.yaml:4:25: error: diagram parameter 'wn': cannot evaluate '($m/(2*$zeta))^2 +': "
+            "Unexpected end of expression");
+  // A parameter standing for another is followed to the formula at fault.
+  EXPECT_EQ(compile_error("parameters: {m: 2, k: $w, w: 1/$m +}\n"
+                          "blocks:\n  a: {type: constant, value: $k}\n"),
+            "test.yaml:1:36: error: diagram parameter 'w': cannot evaluate '1/$m +': Unexpected "
+            "end of expression");
+  // A block's formula: the column of the token muParser stopped at, in the text as written
+  // (after a quote, and in an element of a vector).
+  EXPECT_EQ(
+      compile_error("parameters: {m: 2}\nblocks:\n  c: {type: constant, value: 2*$m + * 3}\n"),
+      "test.yaml:3:37: error: block 'c', parameter 'value': cannot evaluate '2*$m + * 3': "
+      "Unexpected operator \"*\" found");
+  EXPECT_EQ(compile_error("parameters: {m: 2}\nblocks:\n  c: {type: constant, value: \"$m*(\"}\n"),
+            "test.yaml:3:35: error: block 'c', parameter 'value': cannot evaluate '$m*(': "
+            "Unexpected end of expression");
+  EXPECT_EQ(
+      compile_error("parameters: {m: 2}\nblocks:\n  c: {type: constant, value: [1, $m foo]}\n"),
+      "test.yaml:3:37: error: block 'c', parameter 'value': cannot evaluate '$m foo': Unexpected "
+      "token \"foo\" found");
+  EXPECT_EQ(compile_error("parameters: {m: 2}\nblocks:\n  c: {type: constant, value: 1/($m-$m)}\n"),
+            "test.yaml:3:30: error: block 'c', parameter 'value': '1/($m-$m)' is not a finite "
+            "number");
+  // A formula a --set gave is located at the --set, quoted as typed.
+  DiagramSpec spec = load_diagram_text(
+      "parameters: {m: 2, w: 1}\nblocks:\n  c: {type: constant, value: $w}\n", "test.yaml");
+  apply_override(spec, "w=2*$m+");
+  try {
+    compile(spec);
+    ADD_FAILURE() << "a bad formula was accepted";
+  } catch (const DiagramError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--set w=2*$m+: error: diagram parameter 'w': cannot evaluate '2*$m+': Unexpected "
+              "end of expression");
+  }
+  // A string parameter is not a formula: `$gain*u1` is an expression block's text.
+  EXPECT_EQ(compile_error("parameters: {gain: 3}\nblocks:\n  c: {type: constant, value: 2}\n"
+                          "  f: {type: expression, expr: $gain*u1}\nwires:\n  - c.y -> f.u1\n"),
+            "");
+}
+
 TEST(ParameterExpressions, UnusedDiagramParameterIsAWarning) {
   const std::string file = testing::write_scratch_file(
       "unused.yaml", "parameters: {k: 2, spare: 3}\nblocks:\n  c: {type: constant, value: $k}\n");

@@ -72,7 +72,14 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
     }
     try {
       // Keys are unique (the document's are checked; a --set replaces the value in its map).
-      values.emplace_back(key, flat.scope->resolve(entry.value, where));
+      Value resolved = flat.scope->resolve(entry.value, where);
+      // A formula that cannot be evaluated is quoted as written, not with its numbers put in.
+      const ParameterKind kind = declaration.find(key)->kind();
+      if (kind == ParameterKind::kNumber || kind == ParameterKind::kInteger ||
+          kind == ParameterKind::kVector || kind == ParameterKind::kMatrix)
+        flat.scope->check_formulas(entry.value, resolved, where,
+                                   "block '" + flat.name + "', parameter '" + key + "'");
+      values.emplace_back(key, std::move(resolved));
       locations[key] = where;
     } catch (const DiagramError& e) {
       errors.push_back(e);

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 
+#include "formula_error.hpp"
 #include "tandem/parameter_declaration.hpp"
+#include "tandem/parameter_expression.hpp"
 #include "tandem/suggest.hpp"
 
 namespace tandem::passes {
@@ -95,11 +97,13 @@ Value ParameterScope::resolve(const Value& node, const SourceLocation& where,
 }
 
 std::string ParameterScope::substitute(const std::string& text, const SourceLocation& where,
-                                       std::vector<std::string>& chain) {
+                                       std::vector<std::string>& chain,
+                                       std::vector<std::size_t>* origins) {
   std::string out;
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text[i] != '$') {
       out += text[i];
+      if (origins != nullptr) origins->push_back(i);
       continue;
     }
     std::size_t end = i + 1;
@@ -108,9 +112,45 @@ std::string ParameterScope::substitute(const std::string& text, const SourceLoca
       throw DiagramError(where, "'$' must be followed by a parameter name in '" + text + "'");
     // In parentheses, so that `-$a` with a = -1 reads -(-1).
     out += "(" + format_number(number(text.substr(i + 1, end - i - 1), where, chain)) + ")";
+    if (origins != nullptr) origins->resize(out.size(), i);  // the number is the `$name`
     i = end - 1;
   }
   return out;
+}
+
+void ParameterScope::check_formulas(const Value& written, const Value& resolved,
+                                    const SourceLocation& where, const std::string& what) {
+  if (written.is_list() && resolved.is_list() && written.size() == resolved.size()) {
+    for (std::size_t i = 0; i < written.size(); ++i) {
+      // An element written in the file is located at itself; one of a --set at the --set.
+      const SourceLocation own = written[i].location();
+      check_formulas(written[i], resolved[i], own.line > 0 && own.file == where.file ? own : where,
+                     what);
+    }
+    return;
+  }
+  if (!written.is_string() || !resolved.is_string()) return;
+  const std::string& text = written.text();
+  if (whole_reference(text) && !written.quoted()) {
+    // The parameter's own formula is at fault: said there, once, however many use it.
+    const DiagramParameter* parameter = nullptr;
+    for (const auto& candidate : parameters_)
+      if (candidate.name == text.substr(1)) parameter = &candidate;
+    if (parameter != nullptr && parameter->value.text() != text)
+      check_formulas(parameter->value, resolved, located(*parameter, where),
+                     "diagram parameter '" + parameter->name + "'");
+    return;
+  }
+  std::string error;
+  if (scalar_value(resolved, error) || error.empty()) return;  // a number, or a word
+  FormulaFailure failure;
+  if (evaluate_formula(resolved.text(), failure)) return;
+  std::vector<std::size_t> origins;
+  if (text.find('$') != std::string::npos) {
+    std::vector<std::string> chain;
+    substitute(text, where, chain, &origins);  // succeeded once already: numbers are known
+  }
+  throw formula_error(written, where, origins, failure, what);
 }
 
 Value ParameterScope::value_of(const std::string& name, const SourceLocation& where,
@@ -158,6 +198,12 @@ double ParameterScope::number(const std::string& name, const SourceLocation& whe
   const Value value = value_of(name, where, chain);
   std::string error;
   const auto number = scalar_value(value, error);
+  if (!number && !error.empty()) {
+    // A formula that cannot be evaluated is the parameter's error, said at its formula.
+    const DiagramParameter& parameter = find(name, where);
+    check_formulas(parameter.value, value, located(parameter, where),
+                   "diagram parameter '" + name + "'");
+  }
   if (!number) {
     const std::string written = value.is_scalar() ? "'" + value.text() + "'"
                                 : value.is_null() ? "empty"

@@ -32,6 +32,15 @@ class ParameterScope {
   /// them.
   const std::vector<SourceLocation>& origins() const { return origins_; }
 
+  /// Throws, if a formula in `written` (a value of a parameter that reads numbers, or part of
+  /// one) cannot be evaluated, a DiagramError that quotes it as written and points into it
+  /// (formula_error.hpp); `resolved` is resolve(written). A `$name` standing for a formula is
+  /// followed to that parameter, and its formula's error is located there, so that it is the
+  /// same error, said once, for every block that uses it. `what` names the value ("block 'g',
+  /// parameter 'k'"); `where` is where it was given.
+  void check_formulas(const Value& written, const Value& resolved, const SourceLocation& where,
+                      const std::string& what);
+
   std::vector<DiagramParameter>& parameters() { return parameters_; }
   /// The parameters no value referred to, in declaration order.
   std::vector<const DiagramParameter*> unused() const;
@@ -46,8 +55,11 @@ class ParameterScope {
   /// The value of parameter `name` as a number (its formula evaluated).
   double number(const std::string& name, const SourceLocation& where,
                 std::vector<std::string>& chain);
+  /// `text` with each `$name` replaced by the parameter's number; `origins`, if given, gets
+  /// for each character of the result the offset in `text` it came from.
   std::string substitute(const std::string& text, const SourceLocation& where,
-                         std::vector<std::string>& chain);
+                         std::vector<std::string>& chain,
+                         std::vector<std::size_t>* origins = nullptr);
 
   /// Notes that `parameter` was used, with its origin if a `--set` or sweep gave it.
   void use(const DiagramParameter& parameter);
