@@ -110,9 +110,13 @@ std::vector<LocatedMessage> check_run(const DiagramSpec& base, const SweepSpec& 
       break;
     }
     const OverrideSource& source = list[*culprit].source;
-    errors.emplace_back(
-        names_nothing(error->message(), list[*culprit].text) ? source.name : source.value,
-        error->message());
+    // The compiler names the --set a value came from; here that is the sweep's value, where
+    // the message is located.
+    std::string message = error->message();
+    const std::string note = " (the value comes from --set " + list[*culprit].text + ")";
+    if (const auto at = message.find(note); at != std::string::npos) message.erase(at, note.size());
+    errors.emplace_back(names_nothing(message, list[*culprit].text) ? source.name : source.value,
+                        message);
     active[*culprit] = false;
   }
   return errors;
