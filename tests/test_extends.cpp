@@ -192,6 +192,28 @@ TEST(ExtendsChanges, OnlyAVariantMayRemoveOrReplace) {
       << rate;
 }
 
+TEST(ExtendsChanges, TheCommandLineRefusesWithExit2AndWritesNothing) {
+  fs::remove(testing::scratch_folder() / "variant.csv");  // of an earlier run of the test
+  testing::write_scratch_file("base.yaml", kBase);
+  testing::write_scratch_file("variant.yaml",
+                              "extends: base.yaml\nname: variant\nremove: [pick.u1]\n"
+                              "log: {signals: [pick.y]}\n");
+  const auto result = testing::run_tandem("run variant.yaml");
+  EXPECT_EQ(result.code, 2);
+  EXPECT_EQ(result.err,
+            "variant.yaml:3:10: error: 'pick.u1' is not a block of the extended diagram "
+            "base.yaml: 'remove:' takes its blocks ('pick') and its wires (\"a.y -> b.u\")\n");
+  EXPECT_FALSE(fs::exists(testing::scratch_folder() / "variant.csv"));
+  // Fixed, it runs.
+  testing::write_scratch_file("variant.yaml",
+                              "extends: base.yaml\nname: variant\nremove: [\"a.y -> pick.u1\"]\n"
+                              "replace_wires: []\nwires: [b.y -> pick.u1]\n"
+                              "log: {signals: [pick.y]}\n");
+  const auto fixed = testing::run_tandem("run variant.yaml");
+  EXPECT_EQ(fixed.code, 0) << fixed.err;
+  EXPECT_TRUE(fs::exists(testing::scratch_folder() / "variant.csv"));
+}
+
 TEST(ExtendsChanges, TheExampleVariantOfTheMassSpringDamper) {
   // diagrams/examples/msd_position_control.yaml: the step of force removed, a P controller on
   // the position added, the damper's gain changed: 2 x'' + 41 x' + 500 x = 450 * 0.1.

@@ -390,6 +390,27 @@ wires:
   }
 }
 
+TEST(SubsystemErrors, TheCommandLineNamesTheSetAsTypedAndExits2) {
+  fs::remove(testing::scratch_folder() / "user.csv");  // of an earlier run of the test, if any
+  testing::write_scratch_file("dc_motor.yaml", kDcMotor);
+  std::string text = kMotorUser;
+  text += "log: {file: user.csv, signals: [motor.speed]}\n";
+  testing::write_scratch_file("user.yaml", text);
+  const auto result = testing::run_tandem("run user.yaml --duration 0.01 --set motor.kt=abc");
+  EXPECT_EQ(result.code, 2) << result.err;
+  EXPECT_EQ(result.err,
+            "dc_motor.yaml:4:27: error: block 'motor.torque', parameter 'k': expected "
+            "a number, got 'abc' (the value comes from --set motor.kt=abc) (in "
+            "subsystem 'motor' included at user.yaml:5:3)\n");
+  EXPECT_FALSE(fs::exists(testing::scratch_folder() / "user.csv"));
+  // Without the wire into motor.load.
+  text.erase(text.find("  - l.y -> motor.load\n"), 21);
+  testing::write_scratch_file("user.yaml", text);
+  const auto undriven = testing::run_tandem("check user.yaml");
+  EXPECT_EQ(undriven.code, 2);
+  EXPECT_EQ(undriven.err, "user.yaml:5:3: error: input 'motor.load' is not driven by any wire\n");
+}
+
 TEST(Subsystem, GraphDrawsSubsystemsAsClusters) {
   testing::write_scratch_file("affine.yaml", kAffine);
   const std::string outer = testing::write_scratch_file("outer.yaml", kTwoInstances);

@@ -272,6 +272,14 @@ class Reader {
                                      [&](const BlockSpec& b) { return b.name == text; });
         if (it == spec.blocks.end()) {
           if (removed.count(text)) fail(entry, "block '" + text + "' is removed twice");
+          // `pick.u1`, `role.sharing`: a port or a block inside a subsystem, neither of which
+          // can go on its own.
+          const std::string head = text.substr(0, text.find('.'));
+          if (head != text && std::any_of(spec.blocks.begin(), spec.blocks.end(),
+                                          [&](const BlockSpec& b) { return b.name == head; }))
+            fail(entry, "'" + text + "' is not a block of the extended diagram " + base +
+                            ": 'remove:' takes its blocks ('" + head +
+                            "') and its wires (\"a.y -> b.u\")");
           std::vector<std::string> names;
           for (const auto& block : spec.blocks) names.push_back(block.name);
           fail(entry, "the extended diagram " + base + " has no block '" + text + "'" +
