@@ -27,6 +27,7 @@
 #include "sweep_command.hpp"
 #include "tandem/embed/block_catalog.hpp"
 #include "tandem/embed/compiler.hpp"
+#include "tandem/embed/crash_report.hpp"
 #include "tandem/embed/diagram_schema.hpp"
 #include "tandem/embed/durable_file.hpp"
 #include "tandem/embed/graph_writer.hpp"
@@ -285,6 +286,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
 
 int main(int argc, char** argv) {
   tandem::install_interruption_handlers();
+  tandem::install_crash_handlers();  // a plugin's segfault names its block, hook and time
   // Until a command says otherwise, nothing is written: a signal ends the process at once.
   const tandem::InterruptionPhase starting("starting");
   CLI::App app{"tandem: block diagrams from YAML, compiled and run at a fixed base rate"};

@@ -35,6 +35,15 @@ CsvLogger::CsvLogger(const std::string& path, const std::vector<LoggedSignal>& s
   pending_size_ = header.size();
   const std::size_t rows = std::max<std::size_t>(256, kQueueBytes / (columns * sizeof(double)));
   queue_ = std::make_unique<RowQueue>(columns, rows);
+  // What a crash report needs, formatted now: the handler may not allocate.
+  open_log_ = std::make_unique<OpenLog>();
+  const std::string crashed = file_->in_place() ? "" : crashed_log_name(path_);
+  if (file_->partial_path().size() < OpenLog::kPathBytes && crashed.size() < OpenLog::kPathBytes) {
+    std::memcpy(open_log_->partial, file_->partial_path().c_str(), file_->partial_path().size());
+    std::memcpy(open_log_->crashed, crashed.c_str(), crashed.size());
+    open_log_->published = &queue_->published();
+    register_open_log(open_log_.get());
+  }
   writer_ = std::thread([this] { write_rows(); });
 }
 
@@ -70,34 +79,47 @@ void CsvLogger::write_rows() {
           if (queue_->front() == nullptr) return;  // rows queued before closing_ was set
           continue;
         }
+        // Caught up: the rows go to the kernel now (at most one write(2) per idle
+        // millisecond), where a crash of the process does not lose them.
+        write_pending();
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
+      const double t = row[0];
       const std::size_t size = format_row(row);
       queue_->pop();
       // Only whole rows leave the buffer, so the file never ends inside a number.
-      if (pending_size_ + size > pending_.size()) {
-        file_->write(pending_.data(), pending_size_);
-        pending_size_ = 0;
-      }
+      if (pending_size_ + size > pending_.size()) write_pending();
       std::memcpy(pending_.data() + pending_size_, row_.data(), size);
       pending_size_ += size;
+      ++pending_rows_;
+      pending_last_time_ = t;
     }
   } catch (const std::exception& e) {
     failure_ = e.what();
     failed_.store(true, std::memory_order_release);
+    open_log_->failed.store(true);
   }
+}
+
+void CsvLogger::write_pending() {
+  if (pending_size_ == 0) return;
+  file_->write(pending_.data(), pending_size_);
+  pending_size_ = 0;
+  open_log_->last_time.store(pending_last_time_);
+  open_log_->written.fetch_add(pending_rows_);
+  pending_rows_ = 0;
 }
 
 bool CsvLogger::close() {
   if (!file_) return true;
   closing_.store(true, std::memory_order_release);
   if (writer_.joinable()) writer_.join();
+  unregister_open_log(open_log_.get());
   bool ok = !failed_.load(std::memory_order_acquire);
   if (ok) {
     try {
-      file_->write(pending_.data(), pending_size_);
-      pending_size_ = 0;
+      write_pending();
       file_->commit();
     } catch (const RuntimeFailure& e) {
       failure_ = e.what();

@@ -35,6 +35,9 @@ class RowQueue {
     head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release);
   }
 
+  /// Rows published so far, for a fatal-signal handler to tell when all have been written.
+  const std::atomic<std::uint64_t>& published() const { return head_; }
+
   /// The oldest row not yet popped, or nullptr if there is none.
   const double* front() const {
     const std::uint64_t tail = tail_.load(std::memory_order_relaxed);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "crossing_locator.hpp"
+#include "running_call.hpp"
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/interruption.hpp"
 #include "tandem/embed/log_writer.hpp"
@@ -198,7 +199,7 @@ void Simulator::finish() {
 void Simulator::compute_outputs(const std::vector<ScheduledCall>& calls) {
   point_.state = state_.data();
   point_.derivative = derivative_.data();
-  const ScheduledCall* current = nullptr;
+  RunningCall current(this, &kOutputHook);  // what a fatal signal names (crash_report.cpp)
   try {
     for (const ScheduledCall& call : calls) {
       current = &call;
@@ -316,7 +317,7 @@ void Simulator::initialize() {
 void Simulator::step() {
   if (!initialized_) initialize();
   if (pacer_) pacer_->begin_step();
-  const ScheduledCall* current = nullptr;
+  RunningCall current(this, &kUpdateHook);  // what a fatal signal names (crash_report.cpp)
   try {
     for (const ScheduledCall& call : schedule_->updates(tick_)) {
       current = &call;
@@ -325,6 +326,7 @@ void Simulator::step() {
   } catch (...) {
     block_failed(current->index, "update");
   }
+  current = nullptr;  // the updates are done: a crash in the solver is none of theirs
   const double t_next = static_cast<double>(tick_ + 1) / diagram_.spec.rate;
   if (crossing_count_ > 0) {
     if (compare_held_inputs_ && held_inputs_changed()) {
@@ -385,14 +387,15 @@ void Simulator::advance_to(double t) {
 bool Simulator::evaluate_crossings(double t, const double* x, double* g) {
   point_.time = t;
   point_.state = x;
-  const ScheduledCall* current = nullptr;
   const char* hook = "output";
+  RunningCall current(this, &hook);  // what a fatal signal names (crash_report.cpp)
   try {
     for (const ScheduledCall& call : schedule_->minor_outputs()) {
       current = &call;
       call.block->output(*call.context);
     }
     hook = "zero_crossings";
+    current = nullptr;
     for (const auto& event : event_blocks_)
       blocks_[event.index]->zero_crossings(contexts_[event.index], g + event.offset);
   } catch (...) {
@@ -571,8 +574,8 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
   point_.time = t;
   point_.state = x;
   point_.derivative = xdot;
-  const ScheduledCall* current = nullptr;
   const char* hook = "output";
+  RunningCall current(this, &hook);  // what a fatal signal names (crash_report.cpp)
   try {
     for (const ScheduledCall& call : schedule_->minor_outputs()) {
       current = &call;

@@ -5,7 +5,10 @@
 /// queue (RowQueue, at most kQueueBytes); a writer thread formats the rows and writes them. If
 /// the writer falls behind, the loop waits for room; rows are never dropped. Rows reach the
 /// file only whole, through a DurableFile: an interrupted or killed run leaves no torn row,
-/// and the file takes its name only when closed.
+/// and the file takes its name only when closed. Whenever it has nothing queued, the writer
+/// hands the rows it formatted to the kernel, so that a crash of the process (a plugin's
+/// segfault) keeps every row up to the last whole step: the fatal-signal handler waits for the
+/// writer to catch up and renames the partial file (open_logs.hpp).
 
 #include <atomic>
 #include <memory>
@@ -16,6 +19,7 @@
 #include "tandem/embed/compiled_diagram.hpp"
 #include "tandem/embed/durable_file.hpp"
 #include "tandem/embed/log_writer.hpp"
+#include "tandem/embed/open_logs.hpp"
 
 namespace tandem {
 
@@ -44,6 +48,8 @@ class CsvLogger final : public LogWriter {
  private:
   /// The writer thread: formats queued rows until the queue is empty and closing_ is set.
   void write_rows();
+  /// Writes the rows formatted so far (pending_) to the file and counts them in open_log_.
+  void write_pending();
   /// Formats one queued row (t, then the logged values) into row_; returns its length.
   std::size_t format_row(const double* row);
 
@@ -52,7 +58,10 @@ class CsvLogger final : public LogWriter {
   std::vector<char> row_;
   std::vector<char> pending_;  ///< whole rows not yet written (preallocated)
   std::size_t pending_size_ = 0;
+  std::size_t pending_rows_ = 0;    ///< rows in pending_
+  double pending_last_time_ = 0.0;  ///< t of the last of them
   std::unique_ptr<DurableFile> file_;
+  std::unique_ptr<OpenLog> open_log_;  ///< what a fatal-signal handler sees of this log
   std::unique_ptr<class RowQueue> queue_;
   std::atomic<bool> closing_{false};
   std::atomic<bool> failed_{false};  ///< the writer could not write; failure_ says why
