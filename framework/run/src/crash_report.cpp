@@ -18,7 +18,7 @@
 
 namespace tandem {
 
-thread_local RunningCallSite running_call_site __attribute__((tls_model("initial-exec")));
+constinit thread_local RunningCallSite running_call_site __attribute__((tls_model("initial-exec")));
 
 namespace {
 

@@ -18,8 +18,10 @@ struct RunningCallSite {
   const char* const* hook = nullptr;    ///< the hook's name: "output", "update", ...
 };
 
-/// The calling thread's site.
-extern thread_local RunningCallSite running_call_site __attribute__((tls_model("initial-exec")));
+/// The calling thread's site. constinit: read without the call to a thread-local initialiser
+/// that an `extern thread_local` of a class type costs at every access.
+extern thread_local constinit RunningCallSite running_call_site
+    __attribute__((tls_model("initial-exec")));
 
 /// The hooks' names, for the loops whose hook does not change.
 inline constexpr const char* kOutputHook = "output";
