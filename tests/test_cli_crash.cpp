@@ -52,6 +52,9 @@ Ended tandem_run(const std::vector<std::string>& arguments) {
 
 /// A 1 kHz diagram whose `boom` block crashes in `hook` by `how` from t = 0.25 s on.
 std::string crash_diagram(const std::string& hook, const std::string& how) {
+  // The scratch folder outlives a test: nothing of an earlier run stays.
+  for (const char* name : {"crash.csv", "crash.csv.partial", "crash.crashed.csv"})
+    fs::remove(tandem::testing::scratch_folder() / name);
   return tandem::testing::write_scratch_file(
       "crash.yaml", "duration: 1\nplugins: [" + std::string(TANDEM_TEST_PLUGIN_DIR) +
                         "/libtandem_test_plugin_crash.so]\nblocks:\n"
