@@ -8,7 +8,9 @@
 name: figure8
 rate: 1000
 duration: 240              # upper bound; the run stops when the course is complete
-solver: {method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}
+# RK4 with two substeps per tick: the cheapest solver whose metrics stay within 1e-4 of CVODE at
+# rtol 1e-10 in all three conditions (tools/compare-solvers; README, Solvers of the diagrams).
+solver: {method: ode4, substeps: 2}
 parameters:
   condition: 1
   # Parking configurations (x m, y m, phi rad): start, p1..p4, back to the start.

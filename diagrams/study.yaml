@@ -13,13 +13,12 @@
 # either side of the default 1 s). Conditions set nothing but the robot's role allocation:
 # every subject is the same human in all three.
 #
-# The solver is RK4 at the base rate: at this wrist-sensor stiffness its metrics agree with
-# CVODE BDF within 0.3 % (README, Benchmarks) and it is about 18x faster.
+# The solver is figure8.yaml's, RK4 with two substeps: its metrics stay within 1e-4 of a tight
+# CVODE reference (tools/compare-solvers), at about 1/35 of CVODE's cost at rtol 1e-6.
 #
 # Run: build/bin/tandem sweep diagrams/study.yaml --out study.csv   (or tools/run-study)
 diagram: figure8.yaml
 seed_parameter: human_seed
-solver: {method: arkode-erk, order: 4, substeps: 1}
 study:
   subjects: 18
   trials: 3

@@ -32,7 +32,7 @@ std::string log_of(DiagramSpec spec, double duration, const std::string& name) {
 /// The mass-spring-damper of diagrams/examples/mass_spring_damper.yaml, written in code.
 DiagramBuilder mass_spring_damper() {
   DiagramBuilder b("mass_spring_damper");
-  b.rate(1000).duration(10).solver("ode4");
+  b.rate(1000).duration(10).solver("ode2");
   b.parameter("m", 2.0).parameter("k", 50.0).parameter("c", 1.0);
   b.block("force", "step", {{"time", 1.0}, {"after", 1.0}});
   b.block("accel", "sum", {{"signs", "+--"}});
@@ -76,7 +76,8 @@ TEST(DiagramBuilder, AMetricIsMeasuredAsInAFile) {
                  (std::cos(wd * tau) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * tau)));
   ASSERT_EQ(report.size(), 1u);
   EXPECT_EQ(report[0].name, "final_x");
-  EXPECT_NEAR(report[0].values.at(0), expected, 1e-8);
+  // ode2, as the example file: 1e-6 m of 0.019 m (tools/compare-solvers picked it within 1e-4).
+  EXPECT_NEAR(report[0].values.at(0), expected, 1e-6);
 }
 
 /// A builder that makes the calls a diagram file's sections say, section by section: how

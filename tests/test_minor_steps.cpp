@@ -159,7 +159,9 @@ TEST(MinorSteps, CvodeRestartsOnlyForHeldOutputsTheDerivativesRead) {
 }
 
 TEST(MinorSteps, TheHandWrittenImpedanceLoopFollowsTheDiagram) {
-  const DiagramSpec spec = load_diagram_file(kExamples + "impedance_friction.yaml");
+  // The loop is RK4, as the benchmark runs the diagram (its own solver is ode2).
+  const DiagramSpec spec =
+      with_solver(load_diagram_file(kExamples + "impedance_friction.yaml"), "{method: ode4}");
   SimulatorOptions options;
   options.write_log = false;
   Simulator sim(compile(spec), options);

@@ -58,8 +58,16 @@ TEST(MassSpringDamper, CvodeBdfMatchesClosedForm) {
 }
 
 TEST(MassSpringDamper, TheExamplesOwnSolverMatchesClosedForm) {
+  // The example's ode2 (Heun, the cheapest within 1e-4 of a tight CVODE: tools/compare-solvers)
+  // at h = 1 ms on omega = 5 rad/s: global error ~ (h omega)^2 of the 0.04 m response over
+  // 10 s, 1e-6 m (2.5e-5 relative); twice the order of ode1's (about 1e-3 m).
+  EXPECT_LT(max_msd_error(""), 1e-6);
+  EXPECT_GT(max_msd_error("{method: ode1}"), 1e-4);
+}
+
+TEST(MassSpringDamper, Ode4MatchesClosedForm) {
   // ode4 at h = 1 ms on omega = 5 rad/s: local error ~ (h omega)^5, far below 1e-9 m.
-  EXPECT_LT(max_msd_error(""), 1e-9);
+  EXPECT_LT(max_msd_error("{method: ode4}"), 1e-9);
 }
 
 TEST(MassSpringDamper, ArkodeErkOrder4MatchesClosedForm) {
@@ -216,7 +224,8 @@ TEST(Override, SetChangesDiagramAndBlockParameters) {
   options.write_log = false;
   Simulator sim(compile(spec), options);
   sim.run();
-  EXPECT_NEAR(sim.signal("x.y")(0), msd_position(20.0, 2.0, 200.0, 1.0, 3.0, 1.0), 1e-7);
+  // The example's ode2 on the stiffer spring (omega = 10 rad/s): 1e-6 m of 0.015 m.
+  EXPECT_NEAR(sim.signal("x.y")(0), msd_position(20.0, 2.0, 200.0, 1.0, 3.0, 1.0), 1e-6);
   EXPECT_GT(std::abs(sim.signal("x.y")(0) - msd_position(20.0, 2.0, 50.0, 1.0, 1.0, 1.0)), 1e-3);
 }
 

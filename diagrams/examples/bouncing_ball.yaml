@@ -7,7 +7,7 @@
 name: bouncing_ball
 rate: 1000                 # base rate, Hz
 duration: 2                # s
-solver: {method: ode4}     # exact for a parabola: the impacts are where the closed form says
+solver: {method: ode2}     # exact for a parabola: the impacts are where the closed form says
 parameters:
   h0: 1                    # drop height, m
   e: 0.7                   # coefficient of restitution

@@ -7,7 +7,7 @@
 name: impedance_friction
 rate: 1000
 duration: 10
-solver: {method: ode4}     # RK4 at the base step: the tanh is smooth at vs = 0.01 m/s (see README)
+solver: {method: ode2}     # Heun at the base step: within 1e-4 of a tight CVODE (tools/compare-solvers)
 parameters:
   m: 1.5          # kg
   b: 2.0          # N s/m, viscous friction

@@ -3,7 +3,7 @@
 name: mass_spring_damper
 rate: 1000                 # base rate, Hz
 duration: 10               # simulated seconds
-solver: {method: ode4}     # classical RK4 at the base step: the plant is not stiff
+solver: {method: ode2}     # Heun at the base step: within 1e-4 of a tight CVODE (tools/compare-solvers)
 parameters: {m: 2.0, k: 50.0, c: 1.0}
 blocks:
   force: {type: step, time: 1.0, after: 1.0}

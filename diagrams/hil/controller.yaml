@@ -9,7 +9,7 @@
 name: hil_controller
 rate: 1000
 duration: 240              # upper bound; the run stops when the course is complete
-solver: {method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}  # unused: every block here is discrete
+solver: {method: ode4, substeps: 2}  # unused: every block here is discrete
 parameters:
   condition: 1
   course: [[1.5, 1.2, 0.0], [1.5, 5.0, 0.0], [4.6, 6.0, -1.5708], [6.0, 3.2, 0.0],

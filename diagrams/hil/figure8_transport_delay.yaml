@@ -6,7 +6,7 @@
 name: figure8_transport_delay
 rate: 1000
 duration: 240
-solver: {method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}
+solver: {method: ode4, substeps: 2}  # as figure8.yaml (tools/compare-solvers)
 parameters:
   condition: 1
   course: [[1.5, 1.2, 0.0], [1.5, 5.0, 0.0], [4.6, 6.0, -1.5708], [6.0, 3.2, 0.0],

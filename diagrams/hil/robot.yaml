@@ -5,7 +5,7 @@
 name: hil_robot
 rate: 1000
 duration: 240              # upper bound; the run stops when the controller says the course is done
-solver: {method: cvode-bdf, rtol: 1.0e-6, atol: 1.0e-8}
+solver: {method: ode4, substeps: 2}  # the plants of figure8.yaml, on its solver
 parameters:
   course: [[1.5, 1.2, 0.0], [1.5, 5.0, 0.0], [4.6, 6.0, -1.5708], [6.0, 3.2, 0.0],
            [4.0, 1.6, -1.5708], [1.5, 1.2, 0.0]]

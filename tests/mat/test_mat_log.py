@@ -106,7 +106,7 @@ class Figure8MatLog(unittest.TestCase):
 
     def test_metadata(self):
         self.assertEqual(self.mat["tandem_diagram"], "figure8_wpra")
-        self.assertEqual(self.mat["tandem_solver"], "cvode-bdf rtol 1e-6 atol 1e-8")
+        self.assertEqual(self.mat["tandem_solver"], "ode4 substeps 2")
         parameters = dict(entry.split("=", 1)
                           for entry in self.mat["tandem_parameters"].split(";"))
         with open(SOURCE / "diagrams" / "figure8.yaml") as file:

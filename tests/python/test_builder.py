@@ -10,7 +10,7 @@ from conftest import MSD, SOURCE
 
 def msd_builder():
     b = tandem.Builder("mass_spring_damper", rate=1000).duration(10)
-    b.solver("ode4").parameter("m", 2.0).parameter("k", 50.0).parameter("c", 1.0)
+    b.solver("ode2").parameter("m", 2.0).parameter("k", 50.0).parameter("c", 1.0)
     b.block("force", "step", time=1.0, after=1.0).block("accel", "sum", signs="+--")
     b.block("inv_m", "gain", k="1/$m").block("v", "integrator", x0=0.0)
     b.block("x", "integrator", x0=0.0).block("spring", "gain", k="$k").block("damper", "gain", k="$c")

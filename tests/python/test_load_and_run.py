@@ -124,7 +124,7 @@ def test_diagram_describes_itself():
     assert diagram.parameters == {"m": 2.0, "k": 50.0, "c": 1.0}
     assert diagram.logged == ["x.y", "v.y"]
     assert diagram.outputs["accel.y"] == 1
-    assert (diagram.rate, diagram.duration, diagram.solver) == (1000.0, 10.0, "ode4")
+    assert (diagram.rate, diagram.duration, diagram.solver) == (1000.0, 10.0, "ode2")
     assert "duration" in tandem.Diagram.run.__doc__
     assert "10001 rows" in repr(diagram.run())
 

@@ -329,7 +329,7 @@ void BM_Figure8Direct(benchmark::State& state) {
 }
 BENCHMARK(BM_Figure8Direct)->Unit(benchmark::kMillisecond);
 
-/// diagrams/examples/impedance_friction.yaml (ode4, 16 generic blocks and the tracking error,
+/// diagrams/examples/impedance_friction.yaml on ode4 (18 generic blocks and the tracking error,
 /// no log): at each RK stage only the plant's blocks are computed; the reference, the
 /// controller's holds and the tracking error run once per tick. Arg 0: as written, minor steps
 /// pruned (the default); 1: every continuous block at every stage; 2: without its three
@@ -338,6 +338,8 @@ BENCHMARK(BM_Figure8Direct)->Unit(benchmark::kMillisecond);
 void BM_ImpedanceFriction(benchmark::State& state) {
   tandem::DiagramSpec spec = tandem::load_diagram_file(
       std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/impedance_friction.yaml");
+  // RK4, as the hand-written loop (the diagram's own solver is ode2).
+  spec.solver = tandem::load_diagram_text("blocks: {}\nsolver: {method: ode4}", "solver").solver;
   if (state.range(0) == 2) spec.metrics.clear();
   tandem::SimulatorOptions options;
   options.write_log = false;
