@@ -390,6 +390,44 @@ wires:
   }
 }
 
+TEST(SubsystemErrors, AMistakeInTheSubsystemsFileNamesTheInstanceThatLedThere) {
+  const std::string user = (testing::scratch_folder() / "user.yaml").string();
+  const std::string motor = (testing::scratch_folder() / "dc_motor.yaml").string();
+  const std::string trail = " (in subsystem 'motor' included at " + user + ":5:3)";
+  // An exposed input naming a block, or a port, the subsystem does not have.
+  std::string inner = kDcMotor;
+  inner.replace(inner.find("load: inputs_mux.u2"), 19, "load: inputs_mx.u2");
+  EXPECT_EQ(
+      motor_error(kMotorUser, {}, inner),
+      motor + ":10:3: error: unknown block 'motor.inputs_mx' (did you mean 'inputs_mux'?)" + trail);
+  inner = kDcMotor;
+  inner.replace(inner.find("load: inputs_mux.u2"), 19, "load: inputs_mux.u3");
+  EXPECT_EQ(motor_error(kMotorUser, {}, inner),
+            motor +
+                ":10:3: error: block 'motor.inputs_mux' (sum) has no input port 'u3' (did you "
+                "mean 'u1'?); its inputs are: u1, u2" +
+                trail);
+  // A wire inside it, two subsystems deep: the whole path, outermost first.
+  inner = kDcMotor;
+  inner.replace(inner.find("inv_j.y -> w.u"), 14, "inv_j.y -> w.uu");
+  const std::string drive = testing::write_scratch_file("drive.yaml", R"(blocks:
+  m: {type: subsystem, file: dc_motor.yaml}
+inputs: {i: m.current, tl: m.load}
+)");
+  EXPECT_EQ(motor_error(R"(blocks:
+  c: {type: constant, value: 1}
+  drive: {type: subsystem, file: drive.yaml}
+wires:
+  - c.y -> drive.i
+  - c.y -> drive.tl
+)",
+                        {}, inner),
+            motor +
+                ":16:5: error: block 'drive.m.w' (integrator) has no input port 'uu' (did you "
+                "mean 'u'?); its inputs are: u (in subsystem 'drive' included at " +
+                user + ":3:3, in subsystem 'drive.m' included at " + drive + ":2:3)");
+}
+
 TEST(SubsystemErrors, TheCommandLineNamesTheSetAsTypedAndExits2) {
   fs::remove(testing::scratch_folder() / "user.csv");  // of an earlier run of the test, if any
   testing::write_scratch_file("dc_motor.yaml", kDcMotor);

@@ -4,6 +4,7 @@
 
 #include "parameter_references.hpp"
 #include "passes.hpp"
+#include "subsystem_trail.hpp"
 #include "tandem/suggest.hpp"
 
 namespace tandem::passes {
@@ -45,15 +46,14 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
         else if (!scope->origins().empty())
           target->set_by = scope->origins().front();
       } catch (const DiagramError& e) {
-        diagnostics.add(with_origins(e, where, scope->origins()));
+        diagnostics.add(within_subsystem(with_origins(e, where, scope->origins()), trail));
       }
     }
     flat.scopes.push_back(std::move(inner_scope));
     const std::string instance = prefix + block.name;
     flatten(inner, instance + ".", &flat.scopes.back(),
-            trail + (trail.empty() ? "" : ", ") + "in subsystem '" + instance + "' included at " +
-                block.location.str(),
-            flat, diagnostics);
+            trail + (trail.empty() ? "" : ", ") + subsystem_step(instance, block.location), flat,
+            diagnostics);
     // The inner inputs each exposed input feeds, named as the user of the subsystem writes
     // them; after the inner levels, so that the outermost name is the one kept.
     for (const auto& exposed : inner.inputs)
@@ -73,7 +73,8 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
     try {
       sinks = resolve_inputs(spec, prefix, wire.to_block, wire.to_port, wire.location);
     } catch (const DiagramError& e) {
-      diagnostics.add(e);
+      // A wire inside a subsystem's file: which instance of it, as for its blocks.
+      diagnostics.add(within_subsystem(e, trail));
       diagnostics.wiring_incomplete = true;
       continue;
     }
@@ -93,7 +94,7 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
         flat.wires.push_back(std::move(flat_wire));
       }
     } catch (const DiagramError& e) {
-      diagnostics.add(e);
+      diagnostics.add(within_subsystem(e, trail));
       for (const auto& sink : sinks) diagnostics.miswired_blocks.insert(sink.block);
     }
   }

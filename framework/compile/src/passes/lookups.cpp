@@ -3,6 +3,7 @@
 #include <set>
 
 #include "passes.hpp"
+#include "subsystem_trail.hpp"
 #include "tandem/suggest.hpp"
 
 namespace tandem::passes {
@@ -60,7 +61,12 @@ Endpoint resolve_output(const DiagramSpec& spec, const std::string& prefix, cons
   const DiagramSpec& inner = block.subsystem.front();
   const ExposedPortSpec& out = exposed(inner.outputs, prefix + name, inner, port, "output", where);
   const auto& [inner_block, inner_port] = out.targets.front();
-  return resolve_output(inner, prefix + name + ".", inner_block, inner_port, out.location);
+  try {
+    return resolve_output(inner, prefix + name + ".", inner_block, inner_port, out.location);
+  } catch (const DiagramError& e) {
+    // Located in the subsystem's file, which may be included many times: say which instance.
+    throw within_subsystem(e, subsystem_step(prefix + name, block.location));
+  }
 }
 
 std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string& prefix,
@@ -71,10 +77,14 @@ std::vector<Endpoint> resolve_inputs(const DiagramSpec& spec, const std::string&
   const DiagramSpec& inner = block.subsystem.front();
   const ExposedPortSpec& in = exposed(inner.inputs, prefix + name, inner, port, "input", where);
   std::vector<Endpoint> sinks;
-  for (const auto& [inner_block, inner_port] : in.targets)
-    for (auto& sink :
-         resolve_inputs(inner, prefix + name + ".", inner_block, inner_port, in.location))
-      sinks.push_back(std::move(sink));
+  try {
+    for (const auto& [inner_block, inner_port] : in.targets)
+      for (auto& sink :
+           resolve_inputs(inner, prefix + name + ".", inner_block, inner_port, in.location))
+        sinks.push_back(std::move(sink));
+  } catch (const DiagramError& e) {
+    throw within_subsystem(e, subsystem_step(prefix + name, block.location));  // as above
+  }
   return sinks;
 }
 
@@ -153,8 +163,14 @@ Endpoint compiled_output(const CompiledDiagram& diagram, const DiagramSpec& leve
   const DiagramSpec& inner = *subsystem;
   const ExposedPortSpec& out = exposed(inner.outputs, prefix + name, inner, port, "output", where);
   const auto& [inner_block, inner_port] = out.targets.front();
-  return compiled_output(diagram, inner, prefix + name + ".", inner_block, inner_port,
-                         out.location);
+  try {
+    return compiled_output(diagram, inner, prefix + name + ".", inner_block, inner_port,
+                           out.location);
+  } catch (const DiagramError& e) {
+    // As resolve_output() says it; the outline keeps the instance's location.
+    throw within_subsystem(
+        e, subsystem_step(prefix + name, level.blocks[level.block_index.at(name)].location));
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "passes.hpp"
+#include "subsystem_trail.hpp"
 
 namespace tandem::passes {
 
@@ -45,6 +46,14 @@ Connections resolve_wires(const FlatDiagram& flat, const CompiledDiagram& diagra
     c.driver[b].assign(diagram.blocks[b].block->inputs().size(), PortRef{});
     c.wire[b].assign(diagram.blocks[b].block->inputs().size(), -1);
   }
+  // The subsystems each block sits in, for messages (filled at the first need).
+  std::unordered_map<std::string, const std::string*> trails;
+  auto trail_of = [&](const std::string& block) -> std::string {
+    if (trails.empty())
+      for (const auto& flat_block : flat.blocks) trails[flat_block.name] = &flat_block.trail;
+    const auto it = trails.find(block);
+    return it == trails.end() ? std::string() : *it->second;
+  };
   // Blocks with a bad wire into them: their undriven inputs follow from that error.
   std::set<std::string> miswired;
   for (std::size_t w = 0; w < wires.size(); ++w) {
@@ -70,10 +79,17 @@ Connections resolve_wires(const FlatDiagram& flat, const CompiledDiagram& diagra
       try {
         out_port = find_port(source, source.block->outputs(), wire.from_port, "output",
                              wire.from_location);
-        in_port = find_port(sink, sink.block->inputs(), wire.to_port, "input", wire.to_location);
-      } catch (const DiagramError&) {
+      } catch (const DiagramError& e) {
         miswired.insert(wire.to_block);
-        throw;
+        // Named where the block is: the wire's file, or the file of the subsystem whose
+        // exposed port names it.
+        throw within_subsystem(e, trail_of(wire.from_block));
+      }
+      try {
+        in_port = find_port(sink, sink.block->inputs(), wire.to_port, "input", wire.to_location);
+      } catch (const DiagramError& e) {
+        miswired.insert(wire.to_block);
+        throw within_subsystem(e, trail_of(wire.to_block));
       }
       if (c.driver[to][in_port].block >= 0) {
         // Named as this wire writes it; the first one's name for it too if that differs (a
@@ -101,8 +117,7 @@ Connections resolve_wires(const FlatDiagram& flat, const CompiledDiagram& diagra
     std::vector<std::string> names;
   };
   std::vector<Undriven> undriven;
-  std::unordered_map<std::string, std::size_t> by_owner;       // block or instance -> undriven
-  std::unordered_map<std::string, const std::string*> trails;  // filled at the first need
+  std::unordered_map<std::string, std::size_t> by_owner;  // block or instance -> undriven
   for (std::size_t b = 0; b < diagram.blocks.size(); ++b) {
     if (diagnostics.wiring_incomplete || miswired.count(diagram.blocks[b].name) > 0 ||
         diagnostics.miswired_blocks.count(diagram.blocks[b].name) > 0)
@@ -121,9 +136,7 @@ Connections resolve_wires(const FlatDiagram& flat, const CompiledDiagram& diagra
         entry = {exposed->second.location, exposed->second.trail, {}};
         shown = exposed->second.name;
       } else {
-        if (trails.empty())
-          for (const auto& flat_block : flat.blocks) trails[flat_block.name] = &flat_block.trail;
-        if (const auto t = trails.find(block.name); t != trails.end()) entry.trail = *t->second;
+        entry.trail = trail_of(block.name);
       }
       auto [it, added] = by_owner.emplace(owner, undriven.size());
       if (added) undriven.push_back(std::move(entry));
