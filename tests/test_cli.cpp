@@ -196,6 +196,71 @@ TEST(Cli, CheckPrintsTheExecutionOrderAndRates) {
   EXPECT_NE(r.out.find("discrete 0.001 s"), std::string::npos) << r.out;
 }
 
+/// A diagram with formulas: of diagram parameters, of block parameters, in a vector, passed to
+/// a subsystem instance, and a block parameter left at its default.
+void write_formula_diagram() {
+  tandem::testing::write_scratch_file(
+      "formula_inner.yaml",
+      "parameters:\n  gain: 1\ninputs: {u: g.u}\noutputs: {y: g.y}\n"
+      "blocks:\n  g: {type: gain, k: 2*$gain}\n");
+  tandem::testing::write_scratch_file(
+      "formula.yaml",
+      "name: formula\nparameters:\n  stiffness: 100\n  wn: sqrt($stiffness/4)\n  mode: fast\n"
+      "blocks:\n  step: {type: step, after: 2}\n  plant: {type: gain, k: 4*$stiffness}\n"
+      "  mix: {type: constant, value: [1, $wn]}\n"
+      "  inner: {type: subsystem, file: formula_inner.yaml, gain: $wn}\n"
+      "wires:\n  - step.y -> plant.u\n  - plant.y -> inner.u\n");
+}
+
+TEST(Cli, CheckParametersListsEveryValueEvaluatedWithItsFormula) {
+  write_formula_diagram();
+  const Result r = tandem("check formula.yaml --parameters");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "formula: 4 blocks, 0 continuous states, 0 discrete states, base step 0.001 s, solver "
+            "cvode-bdf\n"
+            "diagram parameters:\n"
+            "  stiffness = 100\n"
+            "  wn = 5  (= sqrt($stiffness/4))\n"
+            "  mode = fast\n"
+            "  inner.gain = 5  (= $wn)\n"
+            "block parameters:\n"
+            "  step.after = 2\n"
+            "  step.time = 1  (default)\n"
+            "  step.before = 0  (default)\n"
+            "  plant.k = 400  (= 4*$stiffness)\n"
+            "  mix.value = [1, 5]  (= [1, $wn])\n"
+            "  inner.g.k = 10  (= 2*$gain)\n");
+  // A --set is evaluated into everything that depends on it.
+  const Result set = tandem("check formula.yaml --parameters --set stiffness=400");
+  EXPECT_EQ(set.code, 0) << set.err;
+  EXPECT_NE(set.out.find("  wn = 10  (= sqrt($stiffness/4))\n"), std::string::npos) << set.out;
+  EXPECT_NE(set.out.find("  plant.k = 1600  (= 4*$stiffness)\n"), std::string::npos) << set.out;
+  EXPECT_NE(set.out.find("  inner.g.k = 20  (= 2*$gain)\n"), std::string::npos) << set.out;
+}
+
+TEST(Cli, RunSummaryRecordsTheEvaluatedParametersAndTheirFormulas) {
+  write_formula_diagram();
+  const Result r =
+      tandem("run formula.yaml --duration 0.01 --no-log --set stiffness=400 --summary p.json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(
+      tandem::testing::read_file(tandem::testing::scratch_folder() / "p.json"));
+  EXPECT_EQ(summary["diagram_parameters"],
+            nlohmann::json::parse(R"j({"stiffness": 400, "wn": 10, "mode": "fast",
+                                      "inner.gain": 10})j"))
+      << summary.dump();
+  EXPECT_EQ(summary["block_parameters"],
+            nlohmann::json::parse(R"j({"step.after": 2, "step.time": 1, "step.before": 0,
+                                      "plant.k": 1600, "mix.value": [1, 10], "inner.g.k": 20})j"))
+      << summary.dump();
+  EXPECT_EQ(summary["formulas"],
+            nlohmann::json::parse(R"j({"wn": "sqrt($stiffness/4)", "inner.gain": "$wn",
+                                      "plant.k": "4*$stiffness", "mix.value": "[1, $wn]",
+                                      "inner.g.k": "2*$gain"
+})j")) << summary.dump();
+}
+
 TEST(Cli, GraphIsValidDotThatGraphvizRenders) {
   const Result r = tandem("graph " + kExample + " -o msd.dot");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -21,15 +21,16 @@
 #include <thread>
 
 #include "fmu_command.hpp"
+#include "live_scope.hpp"
 #include "output_guard.hpp"
 #include "plot_command.hpp"
-#include "live_scope.hpp"
 #include "sweep_command.hpp"
 #include "tandem/embed/block_catalog.hpp"
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/crash_report.hpp"
 #include "tandem/embed/diagram_schema.hpp"
 #include "tandem/embed/durable_file.hpp"
+#include "tandem/embed/evaluated_parameters.hpp"
 #include "tandem/embed/graph_writer.hpp"
 #include "tandem/embed/interruption.hpp"
 #include "tandem/embed/loader.hpp"
@@ -93,12 +94,27 @@ int exit_if_interrupted(const char* phase) {
   return tandem::interruption_exit_code(signal);
 }
 
-int check(const DiagramOptions& options) {
+int check(const DiagramOptions& options, bool parameters) {
   const tandem::InterruptionPhase phase("checking the diagram");
   const tandem::CompiledDiagram diagram = compile_with_warnings(load(options));
   fmt::print("{}: {} blocks, {} continuous states, {} discrete states, base step {} s, solver {}\n",
              diagram.spec.name, diagram.blocks.size(), diagram.state_size,
              diagram.discrete_state_size, diagram.step, diagram.spec.solver.method);
+  if (parameters) {
+    // The values the diagram runs with, each with its formula as written.
+    fmt::memory_buffer list;
+    bool blocks = false;
+    fmt::format_to(std::back_inserter(list), "diagram parameters:\n");
+    for (const auto& parameter : tandem::evaluated_parameters(diagram)) {
+      if (parameter.of_block && !blocks) {
+        fmt::format_to(std::back_inserter(list), "block parameters:\n");
+        blocks = true;
+      }
+      fmt::format_to(std::back_inserter(list), "  {}\n", tandem::parameter_line(parameter));
+    }
+    std::fwrite(list.data(), 1, list.size(), stdout);
+    return 0;
+  }
   // One write for the whole table: a diagram may have 10^5 blocks.
   fmt::memory_buffer table;
   fmt::format_to(std::back_inserter(table), "{:>5}  {:<24} {:<20} {}\n", "order", "block", "type",
@@ -379,6 +395,10 @@ int main(int argc, char** argv) {
   CLI::App* check_command =
       app.add_subcommand("check", "check a diagram and print its execution order");
   add_diagram(check_command);
+  bool check_parameters = false;
+  check_command->add_flag("--parameters", check_parameters,
+                          "list every diagram and block parameter, evaluated, with its formula "
+                          "(instead of the execution order)");
   CLI::App* graph_command = app.add_subcommand("graph", "print the wiring as Graphviz DOT");
   add_diagram(graph_command);
   graph_command->add_option("-o,--output", graph_output, "write DOT to FILE instead of stdout");
@@ -466,7 +486,7 @@ int main(int argc, char** argv) {
     if (*plot_app) return plot_command(plot_app->remaining());
     if (*run_command) return run(diagram, run_options);
     if (*sweep_app) return sweep_command(sweep_options);
-    if (*check_command) return check(diagram);
+    if (*check_command) return check(diagram, check_parameters);
     if (*fmu_info_app) return tandem::fmu_info_command(fmu_file, fmu_json);
     if (*graph_command) return graph(diagram, graph_output);
     for (const auto& plugin : extra_plugins) {

@@ -82,6 +82,7 @@ CompiledDiagram compile(const DiagramSpec& spec, BlockRegistry& registry, PhaseC
   passes::lay_out_signals(connections, out);
   passes::resolve_logged_signals(spec, out);
   out.warnings = passes::unused_parameters(flat);
+  passes::evaluate_diagram_parameters(spec, flat, out);
   lap(clock, "lay_out_signals, logged signals");
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "tandem/embed/evaluated_parameters.hpp"
 #include "tandem/embed/interruption.hpp"
 #include "tandem/embed/simulator.hpp"
 
@@ -23,6 +24,31 @@ std::string values_text(const std::vector<double>& values) {
   for (std::size_t i = 0; i < values.size(); ++i)
     text += (i ? " " : "") + printed("%.6g", values[i]);
   return text;
+}
+
+/// A parameter's value as JSON: numbers, booleans and strings as such, lists as arrays, maps
+/// as objects.
+nlohmann::ordered_json json_of(const Value& value) {
+  switch (value.kind()) {
+    case Value::Kind::kNull:
+      return nullptr;
+    case Value::Kind::kBool:
+      return value.boolean();
+    case Value::Kind::kNumber:
+      return value.number();
+    case Value::Kind::kString:
+      return value.text();
+    case Value::Kind::kList: {
+      auto list = nlohmann::ordered_json::array();
+      for (const auto& element : value.elements()) list.push_back(json_of(element));
+      return list;
+    }
+    case Value::Kind::kMap:
+      break;
+  }
+  auto map = nlohmann::ordered_json::object();
+  for (const auto& entry : value.entries()) map[entry.key.text()] = json_of(entry.value);
+  return map;
 }
 
 }  // namespace
@@ -71,6 +97,9 @@ RunSummary summarize(const Simulator& simulator, double wall_time, bool log_writ
     summary.events.push_back(
         {block.name, function, event.time, event.direction > 0 ? "rising" : "falling"});
   }
+  // The compiled diagram's parameters are this run's unless the run has blocks of its own,
+  // built with other values (a sweep's run on a shared structure): then they are not known here.
+  if (&settings == &diagram.spec) summary.parameters = evaluated_parameters(diagram);
   for (const auto& signal : diagram.logged) {
     const auto value = simulator.value(signal);
     summary.final_values.emplace_back(
@@ -195,6 +224,19 @@ std::string RunSummary::json() const {
                         {"pages", scope->pages},
                         {"dropped", scope->dropped}};
   if (!interrupted.empty()) summary["interrupted"] = interrupted;
+  // The values the run had, and the formulas they came from, for the record of the run.
+  Json diagram_parameters = Json::object(), block_parameters = Json::object();
+  Json formulas = Json::object();
+  for (const auto& parameter : parameters) {
+    (parameter.of_block ? block_parameters : diagram_parameters)[parameter.name] =
+        json_of(parameter.value);
+    if (!parameter.formula.empty()) formulas[parameter.name] = parameter.formula;
+  }
+  if (!parameters.empty()) {
+    summary["diagram_parameters"] = std::move(diagram_parameters);
+    summary["block_parameters"] = std::move(block_parameters);
+    summary["formulas"] = std::move(formulas);
+  }
   return summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 

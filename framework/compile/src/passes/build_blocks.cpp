@@ -3,6 +3,7 @@
 
 #include "parameter_references.hpp"
 #include "passes.hpp"
+#include "tandem/embed/evaluated_parameters.hpp"
 #include "tandem/suggest.hpp"
 
 namespace tandem::passes {
@@ -49,6 +50,7 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   std::map<std::string, SourceLocation> locations;
   std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
   std::set<std::string> unresolved;
+  std::vector<std::pair<std::string, std::string>> formulas;  // CompiledBlock::formulas
   // The `--set`s and sweep values behind each value (where it is, its origins), for the
   // messages about it: they are located at the value in the file, which did not say it.
   std::vector<std::pair<SourceLocation, std::vector<SourceLocation>>> origins;
@@ -79,6 +81,7 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
           kind == ParameterKind::kVector || kind == ParameterKind::kMatrix)
         flat.scope->check_formulas(entry.value, resolved, where,
                                    "block '" + flat.name + "', parameter '" + key + "'");
+      if (written_as_formula(entry.value)) formulas.emplace_back(key, formula_text(entry.value));
       values.emplace_back(key, std::move(resolved));
       locations[key] = where;
     } catch (const DiagramError& e) {
@@ -109,6 +112,7 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       build_instance(*entry, parameters, flat.name, block_spec.type, block_spec.location);
   compiled.entry = entry;
   compiled.parameters = parameters;
+  compiled.formulas = std::move(formulas);
   if (parameters.has("period")) compiled.period_location = parameters.location("period");
   return compiled;
 }

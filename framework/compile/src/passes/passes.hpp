@@ -119,6 +119,11 @@ std::unique_ptr<Block> build_instance(const BlockRegistry::Entry& entry,
 /// A warning for each diagram parameter that no value refers to.
 std::vector<DiagramWarning> unused_parameters(const FlatDiagram& flat);
 
+/// Fills CompiledDiagram::diagram_parameters: each scope's diagram parameters, evaluated, named
+/// by their subsystem instance. After unused_parameters() (resolving marks them used).
+/// `spec` gives the values as written at each subsystem instance.
+void evaluate_diagram_parameters(const DiagramSpec& spec, FlatDiagram& flat, CompiledDiagram& out);
+
 /// Connects each wire of `flat` to the ports it names; every input must be driven exactly
 /// once. Wires touching a broken block are left out without a word; every other bad wire is an
 /// error. An input inside a subsystem is named as the wires name it: an exposed input by its

@@ -52,6 +52,8 @@ class Parameters {
                                            const std::set<std::string>& unresolved = {}) const;
 
   const std::string& block_name() const { return given_->block_name; }
+  /// The values given, in the order written (their `$name`s resolved).
+  const Values& given() const { return given_->values; }
   /// Whether the diagram gives parameter `name`.
   bool has(const std::string& name) const;
   /// Whether parameter `name` is absent and declared optional without a default (so there is

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "tandem/block.hpp"
@@ -38,6 +39,20 @@ struct CompiledBlock {
   Rate rate = Rate::kContinuous;
   std::int64_t period_ticks = 1;   ///< kDiscrete: runs when tick % period_ticks == 0
   SourceLocation period_location;  ///< where `period:` was given (line 0 if it was not)
+  /// (parameter, value as written) for the parameters given as a formula or with a `$name`
+  /// (`parameters` holds them resolved): for the lists of evaluated parameters.
+  std::vector<std::pair<std::string, std::string>> formulas;
+};
+
+/// One parameter as a diagram was compiled with it (evaluated_parameters.hpp lists them).
+struct EvaluatedParameter {
+  /// `stiffness` (a diagram parameter), `motor.j` (one of subsystem instance `motor`), or
+  /// `plant.k` (parameter `k` of block `plant`).
+  std::string name;
+  bool of_block = false;          ///< a block's parameter, else a diagram parameter
+  Value value;                    ///< its value, every formula in it evaluated
+  std::string formula;            ///< as written, if it was a formula or named a diagram parameter
+  bool declared_default = false;  ///< a block parameter not given: its type's default
 };
 
 /// A signal named in the diagram's `log:` section (or found by find_signal()), resolved to its
@@ -74,6 +89,9 @@ struct CompiledDiagram {
   std::vector<CompiledWire> wires;
   /// Remarks that do not stop the run (diagram parameters nothing uses).
   std::vector<DiagramWarning> warnings;
+  /// The diagram parameters of the diagram and of each subsystem instance, evaluated (the
+  /// blocks' are listed from their parameters: evaluated_parameters.hpp).
+  std::vector<EvaluatedParameter> diagram_parameters;
 
   /// "block.port" of each output slice, for messages (outputs in signal-buffer order).
   std::string signal_name(int offset) const;

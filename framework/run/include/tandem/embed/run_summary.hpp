@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "tandem/embed/compiled_diagram.hpp"
 #include "tandem/embed/realtime_pacer.hpp"
 #include "tandem/embed/realtime_scheduling.hpp"
 #include "tandem/embed/solver.hpp"
@@ -58,6 +59,10 @@ struct RunSummary {
   std::vector<std::pair<std::string, std::vector<double>>> final_values;  ///< logged signals
   std::int64_t event_count = 0;      ///< events of the run (located zero crossings)
   std::vector<EventSummary> events;  ///< the first EventLog::kCapacity of them
+  /// The diagram and block parameters the run had, evaluated (evaluated_parameters.hpp): in
+  /// the JSON only (`diagram_parameters`, `block_parameters`, `formulas`). Empty for a run
+  /// with blocks of its own on a shared compiled diagram (a sweep's), whose values are its own.
+  std::vector<EvaluatedParameter> parameters;
 
   /// Simulated time over wall time (0 when no time passed).
   double realtime_factor() const { return wall_time > 0 ? simulated_time / wall_time : 0.0; }
