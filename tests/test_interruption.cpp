@@ -36,7 +36,7 @@ TEST(Interruption, InAnImmediatePhaseTheFirstSignalEndsTheProcess) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     install_interruption_handlers();
-    const InterruptionPhase loading("loading");
+    const InterruptionPhase loading("loading; nothing was written");
     {
       const InterruptionPhase polled(nullptr);  // nested: only asks
       std::raise(SIGTERM);
@@ -58,7 +58,7 @@ TEST(Interruption, ASignalBeforeAnImmediatePhaseEndsTheProcessAtItsStart) {
   if (child == 0) {
     install_interruption_handlers();
     std::raise(SIGTERM);  // asks only: nothing is immediate yet
-    const InterruptionPhase compiling("compiling");
+    const InterruptionPhase compiling("compiling; nothing was written");
     _exit(2);
   }
   int status = 0;

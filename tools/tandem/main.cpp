@@ -95,7 +95,7 @@ int exit_if_interrupted(const char* phase) {
 }
 
 int check(const DiagramOptions& options, bool parameters) {
-  const tandem::InterruptionPhase phase("checking the diagram");
+  const tandem::InterruptionPhase phase("checking the diagram; nothing was written");
   const tandem::CompiledDiagram diagram = compile_with_warnings(load(options));
   fmt::print("{}: {} blocks, {} continuous states, {} discrete states, base step {} s, solver {}\n",
              diagram.spec.name, diagram.blocks.size(), diagram.state_size,
@@ -135,8 +135,8 @@ int check(const DiagramOptions& options, bool parameters) {
 }
 
 int graph(const DiagramOptions& options, const std::string& output) {
-  std::optional<tandem::InterruptionPhase> phase(std::in_place,
-                                                 "loading and compiling the diagram");
+  std::optional<tandem::InterruptionPhase> phase(
+      std::in_place, "loading and compiling the diagram; nothing was written");
   const std::string dot = tandem::to_dot(compile_with_warnings(load(options)));
   phase.reset();  // the output is written whole, then the signal is answered
   if (output.empty()) {
@@ -185,7 +185,7 @@ std::vector<tandem::LoggedSignal> scope_signals(const tandem::CompiledDiagram& d
 
 int run(const DiagramOptions& options, const RunOptions& run_options) {
   // Loading and compiling write nothing and poll nothing: a signal ends the process at once.
-  const tandem::InterruptionPhase loading("loading and compiling the diagram");
+  const tandem::InterruptionPhase loading("loading and compiling the diagram; nothing was written");
   tandem::DiagramSpec spec = load(options);
   if (run_options.duration_given) {
     // CLI11's NonNegativeNumber lets nan through; a duration must be a finite number.
@@ -244,7 +244,7 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
     std::fflush(stdout);  // a program that started tandem reads the URL while it runs
   }
   // From the log's creation on, a signal only asks: the run stops at its step, the log whole.
-  const tandem::InterruptionPhase running(nullptr);
+  tandem::InterruptionPhase running(nullptr);
   tandem::Simulator simulator(std::move(compiled), simulator_options);
 
   // Real-time scheduling last, for the thread that steps (the scope's threads stay normal).
@@ -266,6 +266,10 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (scope) scope->finish();
+  // run() closed the log. Summing up a large diagram takes a while and writes nothing: unless
+  // the run was interrupted (a summary is what that signal asked for), a signal ends it now.
+  if (!simulator.interrupted())
+    running.become("summing up the run; its log is complete, no summary was written");
   tandem::RunSummary summary = tandem::summarize(simulator, wall, !run_options.no_log);
   summary.scheduling = scheduling;
   if (scope) {
@@ -275,8 +279,10 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
         static_cast<std::int64_t>(figures.batches), static_cast<std::int64_t>(figures.pages),
         static_cast<std::int64_t>(figures.dropped)};
   }
+  const std::string json = run_options.summary.empty() ? "" : summary.json();
+  running.become(nullptr);  // the summary is written whole, then a signal is answered
   fmt::print("{}", summary.text());
-  if (!run_options.summary.empty()) tandem::write_file_durably(run_options.summary, summary.json());
+  if (!run_options.summary.empty()) tandem::write_file_durably(run_options.summary, json);
   if (simulator.interrupted()) {
     const int signal = simulator.interruption();
     std::string kept;
@@ -295,7 +301,10 @@ int run(const DiagramOptions& options, const RunOptions& run_options) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
     return 0;
   }
-  return exit_if_interrupted("writing the log and the summary");
+  const int code = exit_if_interrupted("writing the log and the summary");
+  // Freeing a large run's memory takes a while, and the outputs are complete: not waited for.
+  if (code == 0) running.become("freeing the run's memory; its outputs are complete");
+  return code;
 }
 
 }  // namespace
@@ -304,7 +313,7 @@ int main(int argc, char** argv) {
   tandem::install_interruption_handlers();
   tandem::install_crash_handlers();  // a plugin's segfault names its block, hook and time
   // Until a command says otherwise, nothing is written: a signal ends the process at once.
-  const tandem::InterruptionPhase starting("starting");
+  const tandem::InterruptionPhase starting("starting; nothing was written");
   CLI::App app{"tandem: block diagrams from YAML, compiled and run at a fixed base rate"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "tandem 0.1.0");

@@ -38,7 +38,8 @@ int sweep_command(const SweepCommandOptions& options) {
     return signal == 0 ? 0 : tandem::interruption_exit_code(signal);
   }
   // Loading the sweep and checking every run write nothing: a signal ends the process at once.
-  std::optional<tandem::InterruptionPhase> loading(std::in_place, "loading and checking the sweep");
+  std::optional<tandem::InterruptionPhase> loading(
+      std::in_place, "loading and checking the sweep; nothing was written");
   if (options.sweep_file.empty())
     throw tandem::DiagramError({"tandem sweep", 0, 0}, "give a sweep file, or --merge FILES");
   const tandem::SweepSpec sweep = tandem::load_sweep(options.sweep_file);

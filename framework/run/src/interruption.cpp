@@ -27,7 +27,7 @@ void say(const char* text) {
   say(signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal");
   say(" while ");
   say(phase);
-  say("; nothing was written\n");
+  say("\n");
   ::_exit(128 + signal);
 }
 
@@ -64,6 +64,12 @@ int interruption_exit_code(int signal) { return 128 + signal; }
 InterruptionPhase::InterruptionPhase(const char* immediate_phase)
     : previous_(immediate.exchange(immediate_phase)) {
   // A signal that came while nothing polled it (between phases): this phase would not.
+  if (immediate_phase != nullptr && handlers_installed && requested.load() != 0)
+    end_in_phase(requested.load(), immediate_phase);
+}
+
+void InterruptionPhase::become(const char* immediate_phase) {
+  immediate.store(immediate_phase);
   if (immediate_phase != nullptr && handlers_installed && requested.load() != 0)
     end_in_phase(requested.load(), immediate_phase);
 }

@@ -92,7 +92,7 @@ int run_sweep(const SweepSpec& sweep, const SweepOptions& options, const std::st
   {
     // Nothing is written yet, and nothing polls while a large diagram compiles: the tandem
     // command's signal handlers end the process at once.
-    const InterruptionPhase compiling("compiling the sweep's diagram");
+    const InterruptionPhase compiling("compiling the sweep's diagram; nothing was written");
     DiagramSpec base = load_diagram_file(sweep.diagram);
     fingerprint = sweep_detail::sweep_fingerprint(sweep, base);
     apply_sweep_settings(base, sweep);

@@ -18,18 +18,23 @@ void request_interruption(int signal);
 int interruption_exit_code(int signal);
 
 /// What the first SIGINT/SIGTERM does while this lives (scopes nest; the innermost counts).
-/// With a phase name (a string literal, say "loading and compiling the diagram"), the work
-/// under way writes nothing and nothing polls interruption_signal(): the handler prints
-/// `tandem: interrupted by SIGTERM while PHASE; nothing was written` and ends the process
-/// with 128 + signal at once (within microseconds, however long loading a diagram takes). A
-/// signal that came before an immediate phase began ends the process at its start. With
-/// nullptr, the signal only asks (the work under way polls and stops cleanly: a run, a sweep).
+/// With a phase (a string literal naming it and what became of the outputs, say "loading and
+/// compiling the diagram; nothing was written"), the work under way writes nothing and
+/// nothing polls interruption_signal(): the handler prints `tandem: interrupted by SIGTERM
+/// while PHASE` and ends the process with 128 + signal at once (within microseconds, however
+/// long loading a diagram takes). A signal that came before an immediate phase began ends the
+/// process at its start. With nullptr, the signal only asks (the work under way polls and
+/// stops cleanly: a run, a sweep).
 /// Only the handlers of install_interruption_handlers() read it: an embedder that installs
 /// none is never ended by it.
 class InterruptionPhase {
  public:
   explicit InterruptionPhase(const char* immediate_phase);
+  /// Puts back the phase that was before.
   ~InterruptionPhase();
+  /// This scope's phase becomes `immediate_phase` from now on, as if constructed with it
+  /// (once a run's outputs are complete, freeing its memory need not be waited for).
+  void become(const char* immediate_phase);
   InterruptionPhase(const InterruptionPhase&) = delete;
   InterruptionPhase& operator=(const InterruptionPhase&) = delete;
 
