@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -190,6 +191,48 @@ TEST(ExtendsChanges, OnlyAVariantMayRemoveOrReplace) {
                       "'rate'"),
             std::string::npos)
       << rate;
+}
+
+TEST(ExtendsChanges, LongListsAreAppliedInLinearTime) {
+  // 20000 blocks replaced, each with its wire: a quadratic pass would take minutes.
+  const int n = 20000;
+  std::string base = "blocks:\n", variant = "extends: base.yaml\nremove:\n", blocks = "blocks:\n",
+              replace = "replace_wires:\n", wires = "wires:\n";
+  for (int i = 0; i < n; ++i) {
+    const std::string k = std::to_string(i);
+    base += "  c" + k + ": {type: constant, value: 1}\n  g" + k + ": {type: gain, k: 1}\n";
+    variant += "  - c" + k + "\n";
+    blocks += "  d" + k + ": {type: constant, value: 2}\n  e" + k + ": {type: gain, k: 3}\n";
+    replace += "  - d" + k + ".y -> g" + k + ".u\n";
+    wires += "  - g" + k + ".y -> e" + k + ".u\n";
+  }
+  base += "wires:\n";
+  for (int i = 0; i < n; ++i)
+    base += "  - c" + std::to_string(i) + ".y -> g" + std::to_string(i) + ".u\n";
+  testing::write_scratch_file("base.yaml", base);
+  // Removing the blocks takes their wires: wire g_i.u anew by replace_wires, which must then
+  // find nothing to replace; so the replacement goes to a variant of a variant.
+  testing::write_scratch_file("middle.yaml", "extends: base.yaml\n" + blocks + replace);
+  const std::string path =
+      testing::write_scratch_file("variant.yaml", "extends: middle.yaml\n" + wires);
+  const auto start = std::chrono::steady_clock::now();
+  const DiagramSpec spec = load_diagram_file(path);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(spec.blocks.size(), 4u * n);
+  EXPECT_EQ(spec.wires.size(), 2u * n);
+  EXPECT_EQ(spec.wires[0].from_block, "d0");
+  EXPECT_LT(seconds, 10.0);
+  // And removing them all at once.
+  const std::string removed = testing::write_scratch_file("removed.yaml", variant);
+  EXPECT_EQ(load_diagram_file(removed).blocks.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(load_diagram_file(removed).wires.size(), 0u);
+}
+
+TEST(ExtendsChanges, AnInputIsReplacedOnce) {
+  const std::string path = (testing::scratch_folder() / "variant.yaml").string();
+  EXPECT_EQ(variant_error("extends: base.yaml\nreplace_wires: [b.y -> pick.u1, a.y -> pick.u1]\n"),
+            path + ":2:33: error: input 'pick.u1' is replaced twice");
 }
 
 TEST(ExtendsChanges, TheCommandLineRefusesWithExit2AndWritesNothing) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "tandem/embed/diagram_settings.hpp"
@@ -239,68 +240,80 @@ class Reader {
             block[removed.size()] == '.');
   }
 
+  /// How many of a section's mistakes get a "did you mean", which compares with every name of
+  /// the base: a few are helped, and a hostile list of 10^5 of them stays linear.
+  static constexpr int kSuggestions = 20;
+
   /// `remove:` of an extension: blocks (with every wire, logged signal and metric that names
-  /// them) and wires of the extended diagram `base`, each of which must be there.
+  /// them) and wires of the extended diagram `base`, each of which must be there. One pass
+  /// over the base's wires and blocks, whatever the length of the list.
   void remove_from(DiagramSpec& spec, const Value& node, const std::string& base) const {
     if (!node.is_list())
       fail(node,
            "'remove' must be a list of block names and wires (\"block.port -> "
            "block.port\")");
-    std::set<std::string> removed;
+    std::unordered_set<std::string> blocks, wires;  // of the base
+    for (const auto& block : spec.blocks) blocks.insert(block.name);
+    for (const auto& wire : spec.wires) wires.insert(wire_text(wire));
+    std::unordered_set<std::string> gone_blocks, gone_wires;  // what the list removes
+    int suggested = 0;
+    auto suggestion = [&](const std::string& text, bool wire) {
+      if (++suggested > kSuggestions) return std::string();
+      std::vector<std::string> names;
+      if (wire)
+        for (const auto& w : spec.wires) names.push_back(wire_text(w));
+      else
+        for (const auto& b : spec.blocks) names.push_back(b.name);
+      return did_you_mean(text, names);
+    };
     for (const auto& entry : node.elements())
       collect([&] {
         const std::string text = scalar(entry, "remove entry");
         if (text.find("->") != std::string::npos) {
-          const WireSpec wire = read_wire(entry);
-          const std::string written = wire_text(wire);
-          std::vector<std::string> texts;
-          for (const auto& existing : spec.wires) texts.push_back(wire_text(existing));
-          const auto before = spec.wires.size();
-          spec.wires.erase(
-              std::remove_if(spec.wires.begin(), spec.wires.end(),
-                             [&](const WireSpec& w) { return wire_text(w) == written; }),
-              spec.wires.end());
-          if (spec.wires.size() == before)
-            fail(entry,
-                 (removed.count(written) ? "wire '" + written + "' is removed twice"
-                                         : "the extended diagram " + base + " has no wire '" +
-                                               written + "'" + did_you_mean(written, texts)));
-          removed.insert(written);
+          const std::string written = wire_text(read_wire(entry));
+          if (wires.count(written) == 0)
+            fail(entry, "the extended diagram " + base + " has no wire '" + written + "'" +
+                            suggestion(written, true));
+          if (!gone_wires.insert(written).second)
+            fail(entry, "wire '" + written + "' is removed twice");
           return;
         }
-        const auto it = std::find_if(spec.blocks.begin(), spec.blocks.end(),
-                                     [&](const BlockSpec& b) { return b.name == text; });
-        if (it == spec.blocks.end()) {
-          if (removed.count(text)) fail(entry, "block '" + text + "' is removed twice");
+        if (blocks.count(text) == 0) {
           // `pick.u1`, `role.sharing`: a port or a block inside a subsystem, neither of which
           // can go on its own.
           const std::string head = text.substr(0, text.find('.'));
-          if (head != text && std::any_of(spec.blocks.begin(), spec.blocks.end(),
-                                          [&](const BlockSpec& b) { return b.name == head; }))
+          if (head != text && blocks.count(head) > 0)
             fail(entry, "'" + text + "' is not a block of the extended diagram " + base +
                             ": 'remove:' takes its blocks ('" + head +
                             "') and its wires (\"a.y -> b.u\")");
-          std::vector<std::string> names;
-          for (const auto& block : spec.blocks) names.push_back(block.name);
           fail(entry, "the extended diagram " + base + " has no block '" + text + "'" +
-                          did_you_mean(text, names));
+                          suggestion(text, false));
         }
-        spec.blocks.erase(it);
-        removed.insert(text);
-        auto touches = [&](const WireSpec& w) {
-          return w.from_block == text || w.to_block == text;
-        };
-        spec.wires.erase(std::remove_if(spec.wires.begin(), spec.wires.end(), touches),
-                         spec.wires.end());
-        auto& signals = spec.log.signals;
-        signals.erase(std::remove_if(signals.begin(), signals.end(),
-                                     [&](const LogSignalSpec& s) { return within(s.block, text); }),
-                      signals.end());
-        spec.metrics.erase(
-            std::remove_if(spec.metrics.begin(), spec.metrics.end(),
-                           [&](const MetricSpec& m) { return within(m.block, text); }),
-            spec.metrics.end());
+        if (!gone_blocks.insert(text).second) fail(entry, "block '" + text + "' is removed twice");
       });
+    if (gone_blocks.empty() && gone_wires.empty()) return;
+    auto gone = [&](const std::string& block) { return gone_blocks.count(block) > 0; };
+    // A signal path `role.sharing` is gone with `role`.
+    auto gone_path = [&](const std::string& path) {
+      return gone(path) || gone(path.substr(0, path.find('.')));
+    };
+    auto& all = spec.blocks;
+    all.erase(
+        std::remove_if(all.begin(), all.end(), [&](const BlockSpec& b) { return gone(b.name); }),
+        all.end());
+    spec.wires.erase(std::remove_if(spec.wires.begin(), spec.wires.end(),
+                                    [&](const WireSpec& w) {
+                                      return gone(w.from_block) || gone(w.to_block) ||
+                                             gone_wires.count(wire_text(w)) > 0;
+                                    }),
+                     spec.wires.end());
+    auto& signals = spec.log.signals;
+    signals.erase(std::remove_if(signals.begin(), signals.end(),
+                                 [&](const LogSignalSpec& s) { return gone_path(s.block); }),
+                  signals.end());
+    spec.metrics.erase(std::remove_if(spec.metrics.begin(), spec.metrics.end(),
+                                      [&](const MetricSpec& m) { return gone_path(m.block); }),
+                       spec.metrics.end());
   }
 
   /// `blocks:` of an extension: a name the extended diagram `base` has sets that block's
@@ -308,35 +321,41 @@ class Reader {
   /// block, written as in any diagram.
   void change_blocks(DiagramSpec& spec, const Value& node, const std::string& base) const {
     if (!node.is_map()) fail(node, "'blocks' must be a map of block names to {type: ...}");
+    std::unordered_map<std::string, std::size_t> index;  // of the blocks as they are now
     std::unordered_set<std::string> names;
-    for (const auto& block : spec.blocks) names.insert(block.name);
+    for (std::size_t b = 0; b < spec.blocks.size(); ++b) {
+      index.emplace(spec.blocks[b].name, b);
+      names.insert(spec.blocks[b].name);
+    }
+    const std::size_t inherited = spec.blocks.size();
+    int suggested = 0;
     for (const auto& entry : node.entries())
       collect([&] {
         const std::string& name = entry.key.text();
-        const auto it = std::find_if(spec.blocks.begin(), spec.blocks.end(),
-                                     [&](const BlockSpec& b) { return b.name == name; });
+        const auto found = index.find(name);
         const Value& body = entry.value;
-        if (it == spec.blocks.end()) {
+        if (found == index.end() || found->second >= inherited) {
           if (body.is_map() && !has(body, "type")) {
             std::vector<std::string> known;
-            for (const auto& block : spec.blocks) known.push_back(block.name);
+            if (++suggested <= kSuggestions)
+              for (std::size_t b = 0; b < inherited; ++b) known.push_back(spec.blocks[b].name);
             fail(entry.key, "the extended diagram " + base + " has no block '" + name +
                                 "' to change" + did_you_mean(name, known) +
                                 "; a new block needs a 'type:'");
           }
           spec.blocks.push_back(read_block(entry, names));
+          index.emplace(name, spec.blocks.size() - 1);
           return;
         }
-        BlockSpec& block = *it;
+        BlockSpec& block = spec.blocks[found->second];
         if (!body.is_map())
           fail(body.is_null() ? entry.key : body,
                "block '" + name + "' of " + base +
                    " is changed by a map of its parameters ({k: 2}), got " +
                    (body.is_null() ? std::string("nothing") : "'" + body.flow_text() + "'"));
         const std::string again =
-            "; to put another block in its place, remove it first "
-            "(remove: [" +
-            name + "]) and add it anew";
+            "; to put another block in its place, remove it first (remove: [" + name +
+            "]) and add it anew";
         if (has(body, "type") && at(body, "type").text() != block.type)
           fail(at(body, "type"), "block '" + name + "' of " + base + " is a '" + block.type +
                                      "': an entry of 'blocks:' with its name sets its "
@@ -350,41 +369,56 @@ class Reader {
       });
   }
 
+  /// The inherited wires (not written in this file) into each input `block.port`, by index.
+  std::unordered_map<std::string, std::vector<std::size_t>> inherited_inputs(
+      const DiagramSpec& spec) const {
+    std::unordered_map<std::string, std::vector<std::size_t>> inputs;
+    for (std::size_t w = 0; w < spec.wires.size(); ++w)
+      if (spec.wires[w].location.file != file_)
+        inputs[spec.wires[w].to_block + "." + spec.wires[w].to_port].push_back(w);
+    return inputs;
+  }
+
   /// `replace_wires:` of an extension: each wire takes the place of the wires of the extended
   /// diagram `base` into its input, of which there must be one.
   void replace_wires(DiagramSpec& spec, const Value& node, const std::string& base) const {
     if (!node.is_list())
       fail(node, "'replace_wires' must be a list of \"block.port -> block.port\"");
+    const auto inputs = inherited_inputs(spec);
+    std::vector<bool> dropped(spec.wires.size(), false);
+    std::unordered_set<std::string> replaced;
     for (const auto& entry : node.elements())
       collect([&] {
         const WireSpec wire = read_wire(entry);
-        auto same_input = [&](const WireSpec& w) {
-          return w.to_block == wire.to_block && w.to_port == wire.to_port &&
-                 w.location.file != file_;
-        };
-        const auto first = std::find_if(spec.wires.begin(), spec.wires.end(), same_input);
-        if (first == spec.wires.end())
+        const std::string input = wire.to_block + "." + wire.to_port;
+        const auto found = inputs.find(input);
+        if (found == inputs.end())
           fail(entry, "wire '" + wire_text(wire) +
-                          "' replaces nothing: no wire of the extended "
-                          "diagram " +
-                          base + " drives '" + wire.to_block + "." + wire.to_port +
-                          "'; add it under 'wires:'");
-        *first = wire;
-        spec.wires.erase(std::remove_if(first + 1, spec.wires.end(), same_input), spec.wires.end());
+                          "' replaces nothing: no wire of the extended diagram " + base +
+                          " drives '" + input + "'; add it under 'wires:'");
+        if (!replaced.insert(input).second) fail(entry, "input '" + input + "' is replaced twice");
+        // In the place of the first, so that the order of the wires stays the base's.
+        spec.wires[found->second.front()] = wire;
+        for (std::size_t i = 1; i < found->second.size(); ++i) dropped[found->second[i]] = true;
       });
+    std::size_t kept = 0;
+    for (std::size_t w = 0; w < spec.wires.size(); ++w) {
+      if (dropped[w]) continue;
+      if (kept != w) spec.wires[kept] = std::move(spec.wires[w]);  // not onto itself
+      ++kept;
+    }
+    spec.wires.resize(kept);
   }
 
   /// `wires:` of an extension, added to those of the extended diagram: a wire into an input
   /// that one of those drives is the "driven twice" error, which says how to replace it.
   void add_wires(DiagramSpec& spec, const Value& node) const {
     const std::vector<WireSpec> added = read_wires(node);
-    const std::size_t inherited = spec.wires.size();
+    const auto inputs = inherited_inputs(spec);
     for (const auto& wire : added) {
-      for (std::size_t w = 0; w < inherited; ++w) {
-        const WireSpec& old = spec.wires[w];
-        if (old.location.file == file_ || old.to_block != wire.to_block ||
-            old.to_port != wire.to_port)
-          continue;
+      const auto found = inputs.find(wire.to_block + "." + wire.to_port);
+      if (found != inputs.end()) {
+        const WireSpec& old = spec.wires[found->second.front()];
         collect([&] {
           throw DiagramError(wire.location,
                              "input '" + wire.to_block + "." + wire.to_port +
@@ -395,7 +429,6 @@ class Reader {
                                  "'replace_wires:' (or remove the old one: remove: ['" +
                                  wire_text(old) + "'])");
         });
-        break;
       }
       spec.wires.push_back(wire);
     }
