@@ -48,7 +48,10 @@ class CallCounter final : public Block {
 /// The whole signal buffer at t = 0 and at every major step of a run of `spec`.
 std::vector<double> trajectory(const DiagramSpec& spec, bool compute_all, int ticks) {
   auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
-  SignalRecorder recorder({{"all", 0, compiled->signal_size}}, ticks + 1);
+  LoggedSignal all;
+  all.name = "all";
+  all.width = compiled->signal_size;
+  SignalRecorder recorder({all}, ticks + 1);
   SimulatorOptions options;
   options.write_log = false;
   options.minor_steps_compute_all = compute_all;

@@ -58,16 +58,26 @@ struct SpeedProfile {
     }
   }
 
-  /// The phase q in [0, 1] of the minimum-jerk profile where p(q) = fraction (p increases
-  /// monotonically on [0, 1], so bisection finds it; 50 halvings reach rounding).
+  /// The phase q in [0, 1] of the minimum-jerk profile where p(q) = fraction. p increases
+  /// monotonically on [0, 1]: Newton's steps, each kept inside a bracket that halves when a
+  /// step would leave it, reach rounding in a few iterations (50 halvings did the same at ten
+  /// times the cost, the largest part of a Figure 8 tick).
   static double minimum_jerk_phase(double fraction) {
+    if (!(fraction > 0.0)) return 0.0;
+    if (!(fraction < 1.0)) return 1.0;
     double low = 0.0, high = 1.0;
-    for (int i = 0; i < 50; ++i) {
-      const double q = 0.5 * (low + high);
-      const double p = q * q * q * (10.0 + q * (-15.0 + 6.0 * q));
-      (p < fraction ? low : high) = q;
+    double q = fraction;  // p(q) ~ q near the middle; the bracket corrects the ends
+    for (int i = 0; i < 60; ++i) {
+      const double p = q * q * q * (10.0 + q * (-15.0 + 6.0 * q)) - fraction;
+      if (p == 0.0) return q;
+      (p < 0.0 ? low : high) = q;
+      const double slope = 30.0 * q * q * (1.0 - q) * (1.0 - q);
+      double next = slope > 0.0 ? q - p / slope : 0.5 * (low + high);
+      if (!(next > low && next < high)) next = 0.5 * (low + high);
+      if (std::abs(next - q) <= 1e-15 || high - low <= 1e-15) return next;
+      q = next;
     }
-    return 0.5 * (low + high);
+    return q;
   }
 
  private:
@@ -124,7 +134,40 @@ class CoursePath {
   /// Arc length on `leg` of the point closest to `position`, searched near `guess` (m):
   /// progress along the course is local, so a window of samples usually suffices; the whole
   /// leg is searched when the window holds no sample within 0.25 m.
+  /// The last call's answer is kept: the blocks ask the same question twice a tick (a
+  /// plan's output and its update, a human's perception and its progress).
   double project(int leg, const Vector2& position, double guess) const {
+    if (leg == last_.leg && position.x() == last_.x && position.y() == last_.y &&
+        guess == last_.guess)
+      return last_.result;
+    const double s = project_anew(leg, position, guess);
+    last_ = {leg, position.x(), position.y(), guess, s};
+    return s;
+  }
+
+  /// What project() computes, by one scan of the samples in order and nothing kept: the
+  /// plain form the fast one must equal bit for bit (tests/test_phri_fast_paths.cpp).
+  double project_in_order(int leg, const Vector2& position, double guess) const {
+    return project_anew(leg, position, guess, &CoursePath::closest_in_order);
+  }
+
+ private:
+  struct Leg {
+    std::vector<double> s;
+    std::vector<Vector3> pose, d_ds, d2_ds2;
+    std::vector<double> x, y;  ///< the samples' positions, apart, for closest()
+  };
+  /// The question project() answered last and its answer (leg -1: none yet).
+  struct Projection {
+    int leg = -1;
+    double x = 0, y = 0, guess = 0, result = 0;
+  };
+
+  using Closest = std::ptrdiff_t (*)(const Leg&, const Vector2&, std::ptrdiff_t, std::ptrdiff_t,
+                                     double&);
+
+  double project_anew(int leg, const Vector2& position, double guess,
+                      Closest closest = &CoursePath::closest) const {
     const Leg& l = legs_[leg];
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(l.s.size());
     const std::ptrdiff_t centre = std::lower_bound(l.s.begin(), l.s.end(), guess) - l.s.begin();
@@ -149,15 +192,10 @@ class CoursePath {
     return s;
   }
 
- private:
-  struct Leg {
-    std::vector<double> s;
-    std::vector<Vector3> pose, d_ds, d2_ds2;
-  };
-
   /// Index of the sample in [first, last] closest to `position`, and its squared distance.
-  static std::ptrdiff_t closest(const Leg& l, const Vector2& position, std::ptrdiff_t first,
-                                std::ptrdiff_t last, double& best_distance) {
+  static std::ptrdiff_t closest_in_order(const Leg& l, const Vector2& position,
+                                         std::ptrdiff_t first, std::ptrdiff_t last,
+                                         double& best_distance) {
     std::ptrdiff_t best = first;
     best_distance = 1e300;
     for (std::ptrdiff_t k = first; k <= last; ++k) {
@@ -167,6 +205,46 @@ class CoursePath {
         best = k;
       }
     }
+    return best;
+  }
+
+  /// closest_in_order()'s answer, faster.
+  static std::ptrdiff_t closest(const Leg& l, const Vector2& position, std::ptrdiff_t first,
+                                std::ptrdiff_t last, double& best_distance) {
+    // Four running minima, each over every fourth sample, so that the comparisons do not wait
+    // on each other; then the least of them, the lowest index among equals: the first sample
+    // at the smallest distance, as one scan in order finds it.
+    const double px = position.x(), py = position.y();
+    const double* x = l.x.data();
+    const double* y = l.y.data();
+    double lane_distance[4] = {1e300, 1e300, 1e300, 1e300};
+    std::ptrdiff_t lane_best[4] = {first, first, first, first};
+    std::ptrdiff_t k = first;
+    for (; k + 3 <= last; k += 4) {
+      for (int lane = 0; lane < 4; ++lane) {
+        const double dx = x[k + lane] - px, dy = y[k + lane] - py;
+        const double d = dx * dx + dy * dy;
+        const bool better = d < lane_distance[lane];
+        lane_distance[lane] = better ? d : lane_distance[lane];
+        lane_best[lane] = better ? k + lane : lane_best[lane];
+      }
+    }
+    for (; k <= last; ++k) {
+      const double dx = x[k] - px, dy = y[k] - py;
+      const double d = dx * dx + dy * dy;
+      if (d < lane_distance[0] || (d == lane_distance[0] && k < lane_best[0])) {
+        lane_distance[0] = d;
+        lane_best[0] = k;
+      }
+    }
+    std::ptrdiff_t best = lane_best[0];
+    best_distance = lane_distance[0];
+    for (int lane = 1; lane < 4; ++lane)
+      if (lane_distance[lane] < best_distance ||
+          (lane_distance[lane] == best_distance && lane_best[lane] < best)) {
+        best_distance = lane_distance[lane];
+        best = lane_best[lane];
+      }
     return best;
   }
 
@@ -197,6 +275,12 @@ class CoursePath {
     for (int k = 1; k <= n; ++k) leg.s[k] = leg.s[k - 1] + (points[k] - points[k - 1]).norm();
     leg.pose.resize(n + 1);
     for (int k = 0; k <= n; ++k) leg.pose[k] << heading[k], points[k];
+    leg.x.resize(n + 1);
+    leg.y.resize(n + 1);
+    for (int k = 0; k <= n; ++k) {
+      leg.x[k] = points[k].x();
+      leg.y[k] = points[k].y();
+    }
     // Derivatives by central differences on the arc-length grid.
     leg.d_ds.resize(n + 1);
     leg.d2_ds2.resize(n + 1);
@@ -212,6 +296,7 @@ class CoursePath {
   }
 
   std::vector<Leg> legs_;
+  mutable Projection last_;  ///< a cache: a CoursePath belongs to one block of one run
 };
 
 }  // namespace tandem::phri

@@ -24,7 +24,20 @@ inline Matrix2 rotation(double phi) {
 }
 
 /// Angle wrapped to [-pi, pi] (std::remainder: an odd multiple of pi may give either end).
-inline double wrap_angle(double angle) { return std::remainder(angle, 2.0 * M_PI); }
+/// The same bits as std::remainder(angle, 2 pi), which is slow, for the angles of a step: within
+/// [-pi, pi] the angle itself, within one turn of it angle -+ 2 pi, which is exact there
+/// (Sterbenz: both lie within a factor of two of each other), so equal to remainder's exact
+/// result; std::remainder beyond.
+inline double wrap_angle(double angle) {
+  constexpr double kPi = M_PI, kTwoPi = 2.0 * M_PI;
+  if (angle >= -kPi && angle <= kPi) return angle;
+  if (angle > kPi && angle < 9.0) return angle - kTwoPi;  // 9 < 3 pi: remainder's quotient is 1
+  if (angle < -kPi && angle > -9.0) {
+    const double wrapped = angle + kTwoPi;
+    return wrapped == 0.0 ? -0.0 : wrapped;  // remainder's zero has the sign of the angle
+  }
+  return std::remainder(angle, kTwoPi);
+}
 
 /// Position of the grasp point in I: x_i = [x_c, y_c] - R r_ic (eq. 4).
 inline Vector2 grasp_position(const Vector3& pose, const Vector2& r_ic) {
