@@ -111,6 +111,10 @@ extern "C" void on_fatal_signal(int signal, siginfo_t*, void*) {
         line.add(" in the simulator, outside the blocks' output, update and derivatives calls");
       }
       line.add(" at t = ").number(site.simulator->time()).add(" s");
+    } else {
+      line.add(
+          " outside the simulation steps (loading, compiling, a block's constructor or "
+          "initialize(), the summary)");
     }
     line.say();
     save_open_logs_after_crash(2000, report_log, nullptr);
