@@ -233,13 +233,6 @@ class Reader {
     return wire.from_block + "." + wire.from_port + " -> " + wire.to_block + "." + wire.to_port;
   }
 
-  /// Whether signal `block` (a block, or a path into a subsystem) is `removed` or inside it.
-  static bool within(const std::string& block, const std::string& removed) {
-    return block == removed ||
-           (block.size() > removed.size() && block.compare(0, removed.size(), removed) == 0 &&
-            block[removed.size()] == '.');
-  }
-
   /// How many of a section's mistakes get a "did you mean", which compares with every name of
   /// the base: a few are helped, and a hostile list of 10^5 of them stays linear.
   static constexpr int kSuggestions = 20;
