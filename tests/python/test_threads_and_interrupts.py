@@ -130,7 +130,9 @@ def test_keyboard_interrupt_stops_a_sweep_and_keeps_its_partial_rows(in_tmp):
     timer.join()
     assert time.perf_counter() - start < 10
     assert not (in_tmp / "out.csv").exists()
-    header, *rows = (in_tmp / "out.csv.partial").read_text().splitlines()
+    # OUT.partial starts with the sweep's fingerprint for --resume, then the table
+    fingerprint, header, *rows = (in_tmp / "out.csv.partial").read_text().splitlines()
+    assert fingerprint.startswith("# tandem resume sweep=")
     assert header.startswith("run,name,seed,status")
     assert len(rows) == 2 and all(",interrupted," in row for row in rows)  # the two under way
     assert len(tandem.load(MSD).run(duration=0.01)) == 11  # the interpreter goes on
