@@ -133,6 +133,11 @@ wires:
   Simulator sim(compile(spec), options);
   sim.initialize();
   EXPECT_EQ(sim.signal("pick.y")(0), 1.0);
+  // The variant's own log names what is there: a removed block is an error there.
+  const std::string own = variant_error(
+      "extends: base.yaml\nremove: [a]\nwires: [b.y -> pick.u1]\n"
+      "log: {signals: [a.y]}\n");
+  EXPECT_EQ(own, path + ":4:17: error: unknown block 'a' (did you mean 'b'?)");
 }
 
 TEST(ExtendsChanges, AWireIntoADrivenInputReplacesOnlyWhenAsked) {

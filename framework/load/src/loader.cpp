@@ -190,10 +190,6 @@ class Reader {
       spec.duration_location = located(at(root, "duration"));
     }
     if (has(root, "solver")) spec.solver = read_solver(at(root, "solver"));
-    if (has(root, "log")) spec.log = read_log(at(root, "log"));
-    if (has(root, "metrics"))
-      for (auto& metric : read_metrics(at(root, "metrics")))
-        spec.metrics.push_back(std::move(metric));
     if (has(root, "parameters")) {
       for (const auto& parameter : read_parameters(at(root, "parameters"))) {
         auto it = std::find_if(spec.parameters.begin(), spec.parameters.end(),
@@ -222,6 +218,12 @@ class Reader {
     collect([&] {
       if (has(root, "wires")) add_wires(spec, at(root, "wires"));
     });
+    // After `remove:`, which drops only the base's signals and metrics of what it removes:
+    // the variant's own must name what is there.
+    if (has(root, "log")) spec.log = read_log(at(root, "log"));
+    if (has(root, "metrics"))
+      for (auto& metric : read_metrics(at(root, "metrics")))
+        spec.metrics.push_back(std::move(metric));
     spec.block_index.clear();
     for (std::size_t b = 0; b < spec.blocks.size(); ++b)
       spec.block_index.emplace(spec.blocks[b].name, b);
