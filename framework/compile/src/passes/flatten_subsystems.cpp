@@ -81,15 +81,19 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
     try {
       const auto source =
           resolve_output(spec, prefix, wire.from_block, wire.from_port, wire.location);
-      // The ends as written, where they are not the flat ports (through a subsystem's ports,
-      // or inside a subsystem).
-      const std::string from = prefix + wire.from_block + "." + wire.from_port;
-      const std::string to = prefix + wire.to_block + "." + wire.to_port;
+      // The ends as written where they are not the flat ports: through a subsystem's port,
+      // whose flat block is longer than the name at this level (built only then: a sweep
+      // flattens the diagram once a run).
+      auto through = [&](const Endpoint& end, const std::string& block) {
+        return end.block.size() != prefix.size() + block.size();
+      };
       for (const auto& sink : sinks) {
         WireSpec flat_wire{source.block,  source.port,  sink.block, sink.port,
                            wire.location, source.where, sink.where};
-        if (from != source.block + "." + source.port) flat_wire.written_from = from;
-        if (to != sink.block + "." + sink.port) flat_wire.written_to = to;
+        if (through(source, wire.from_block))
+          flat_wire.written_from = prefix + wire.from_block + "." + wire.from_port;
+        if (through(sink, wire.to_block))
+          flat_wire.written_to = prefix + wire.to_block + "." + wire.to_port;
         flat_wire.trail = trail;
         flat.wires.push_back(std::move(flat_wire));
       }
