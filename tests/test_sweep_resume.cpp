@@ -115,6 +115,24 @@ TEST(SweepResume, RefusesThePartialFileWhenTheDiagramChanged) {
   EXPECT_EQ(testing::read_file(out + ".partial"), partial);
 }
 
+TEST(SweepResume, RefusesThePartialFileWhenTheDiagramItExtendsChanged) {
+  const std::string base = copied_diagram();
+  const std::string variant =
+      testing::write_scratch_file("variant.yaml", "extends: msd.yaml\nduration: 2\n");
+  const std::string sweep = grid_file(variant, "{k: [20, 50, 80]}");
+  const std::string out = (testing::scratch_folder() / "rows.csv").string();
+  const std::string partial = interrupted_sweep(sweep, out);
+  std::ofstream(base, std::ios::app) << "# a changed line in the extended diagram\n";
+  const std::string error = resume_error(sweep, out);
+  EXPECT_NE(error.find("the diagram changed since they were written"), std::string::npos) << error;
+  EXPECT_EQ(testing::read_file(out + ".partial"), partial);
+  // The variant's own text counts too, although it has no block of its own.
+  const std::string again = interrupted_sweep(sweep, out);
+  std::ofstream(variant, std::ios::app) << "# a changed line in the variant\n";
+  EXPECT_NE(resume_error(sweep, out).find("the diagram changed"), std::string::npos);
+  EXPECT_EQ(testing::read_file(out + ".partial"), again);
+}
+
 TEST(SweepResume, RefusesAPartialFileWithoutFingerprint) {
   const std::string sweep = grid_file(copied_diagram(), "{k: [20, 50, 80]}");
   const std::string out = (testing::scratch_folder() / "rows.csv").string();

@@ -25,6 +25,9 @@ std::string file_bytes(const std::string& path) {
 /// are located in its own file) and the subsystems', recursively.
 void collect_files(const DiagramSpec& spec, std::set<std::string>& files) {
   if (!spec.file.empty()) files.insert(spec.file);
+  for (const SourceLocation* where :
+       {&spec.duration_location, &spec.solver.location, &spec.log.location})
+    if (!where->file.empty()) files.insert(where->file);
   for (const auto& parameter : spec.parameters)
     if (!parameter.location.file.empty()) files.insert(parameter.location.file);
   for (const auto& wire : spec.wires)
@@ -59,7 +62,9 @@ std::optional<SweepFingerprint> SweepFingerprint::parse(const std::string& line)
 SweepFingerprint sweep_fingerprint(const SweepSpec& sweep, const DiagramSpec& diagram) {
   SweepFingerprint fingerprint;
   fingerprint.sweep = fnv1a(file_bytes(sweep.file));
-  std::set<std::string> files;
+  // The sweep's diagram itself (a diagram that extends another may have no block of its own),
+  // and every file its blocks, wires and parameters were read from.
+  std::set<std::string> files = {sweep.diagram};
   collect_files(diagram, files);
   // A file that is not one (a diagram built in code: "builder NAME") adds only its name.
   std::uint64_t hash = fnv1a("");
