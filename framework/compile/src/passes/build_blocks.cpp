@@ -77,11 +77,14 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
       Value resolved = flat.scope->resolve(entry.value, where);
       // A formula that cannot be evaluated is quoted as written, not with its numbers put in.
       const ParameterKind kind = declaration.find(key)->kind();
+      // Only numbers are formulas: a string parameter ("++") is not tried as one (muParser
+      // refusing it costs microseconds a block).
       if (kind == ParameterKind::kNumber || kind == ParameterKind::kInteger ||
-          kind == ParameterKind::kVector || kind == ParameterKind::kMatrix)
+          kind == ParameterKind::kVector || kind == ParameterKind::kMatrix) {
         flat.scope->check_formulas(entry.value, resolved, where,
                                    "block '" + flat.name + "', parameter '" + key + "'");
-      if (written_as_formula(entry.value)) formulas.emplace_back(key, formula_text(entry.value));
+        if (written_as_formula(entry.value)) formulas.emplace_back(key, formula_text(entry.value));
+      }
       values.emplace_back(key, std::move(resolved));
       locations[key] = where;
     } catch (const DiagramError& e) {
