@@ -12,6 +12,7 @@
 
 #include "harness.hpp"
 #include "tandem/embed/csv_logger.hpp"
+#include "tandem/embed/log_writer.hpp"
 #include "tandem/error.hpp"
 
 namespace tandem {
@@ -58,6 +59,32 @@ TEST(CsvLogger, WriterThreadGivesTheBytesOfShortestRoundTripFormatting) {
     ASSERT_TRUE(log.close());
   }
   EXPECT_EQ(testing::read_file(path), expected_csv(rows));
+}
+
+TEST(CsvLogger, UnitsTheBlocksDeclareAreAFirstCommentLineOnlyWhereKnown) {
+  // One unit for a port, one per element, an element's own, and a port without one.
+  const std::vector<LoggedSignal> signals = {
+      {"motor.speed", 0, 1, "rad/s"}, {"table.pose", 1, 3, "rad, m, m"}, {"g.y", 4, 1, ""}};
+  EXPECT_EQ(log_units(signals),
+            "t=s; motor.speed=rad/s; table.pose[0]=rad; table.pose[1]=m; table.pose[2]=m");
+  const std::string path = (testing::scratch_folder() / "units.csv").string();
+  {
+    CsvLogger log(path, signals);
+    const double values[5] = {1, 2, 3, 4, 5};
+    log.write(0.0, values);
+    ASSERT_TRUE(log.close());
+  }
+  EXPECT_EQ(testing::read_file(path),
+            "# units: t=s; motor.speed=rad/s; table.pose[0]=rad; table.pose[1]=m; "
+            "table.pose[2]=m\nt,motor.speed,table.pose[0],table.pose[1],table.pose[2],g.y\n"
+            "0,1,2,3,4,5\n");
+  // A log of signals without units is as it always was (the header first).
+  EXPECT_EQ(log_units(two_signals()), "");
+  // The blocks' declarations say the units: `tandem blocks --json` lists them.
+  const auto blocks = testing::run_tandem("blocks --json");
+  ASSERT_EQ(blocks.code, 0) << blocks.err;
+  EXPECT_NE(blocks.out.find(R"("name": "velocity",)"), std::string::npos);
+  EXPECT_NE(blocks.out.find(R"("unit": "rad/s, m/s, m/s")"), std::string::npos);
 }
 
 TEST(CsvLogger, KeepsEveryRowWhenTheLoopOutrunsTheWriter) {

@@ -8,14 +8,16 @@ LOG is a CSV log as `tandem run --log` writes it (header `t,block.port,block.por
 row per base step) or a MATLAB MAT file (.mat, version 5 or 7.3): `t` (N x 1), one N x width
 variable per logged signal named <block>_<port> (dots as `_`), and the char variables
 `tandem_diagram`, `tandem_signals` and `tandem_variables` (the signals' names and their MAT
-variables, comma-separated, in the same order), `tandem_solver` and `tandem_parameters`.
+variables, comma-separated, in the same order), `tandem_solver` and `tandem_parameters`, and
+`tandem_units` where the blocks declare units. A CSV log whose blocks declare units has them in a
+first line `# units: t=s; table.pose[0]=rad; ...` (readers skip `#` lines, as in a sweep table).
 
 Panels: by default one per logged signal (a vector signal's elements together); each `--panel
 A,B` is one panel with those signals, then each positional SIGNAL (`x.y`, or one element
 `x.y[1]`) one panel. Several logs before the signals (`tandem plot logs/*.csv motor.speed`)
 draw each signal once per log, labelled with the log's file stem (a sweep's run name). `--title`
 and `--ylabel` replace the title and every panel's y label. Time is on a shared x axis, every panel has a legend and its signals' names
-as y label, and the title is the diagram's name (`tandem_diagram` of a MAT file, the file name
+as y label, each with its unit where the log has one (`table.pose (rad, m, m)`), and the title is the diagram's name (`tandem_diagram` of a MAT file, the file name
 of a CSV log). `--from`/`--to` crop in time. Without `--out`, a window opens if there is a
 display ($DISPLAY or $WAYLAND_DISPLAY and a GUI backend); otherwise `<log stem>.png` is written
 next to the log. `--preset figure8` draws the table's path on the course against the plan and
@@ -54,11 +56,23 @@ class Log:
     """A log read from a file: its diagram's name, time and signals (name -> N x width array,
     in the order of the log)."""
 
-    def __init__(self, path, diagram, t, signals):
+    def __init__(self, path, diagram, t, signals, units=None):
         self.path = path
         self.diagram = diagram
         self.t = t
         self.signals = signals
+        self.units = units or {}  # column name -> unit, where the blocks declare one
+
+    def unit(self, name):
+        """The unit of signal `name` or element `name[i]`, "" if the log does not say: a
+        vector's one unit if its elements share it, else theirs in order (`rad, m, m`)."""
+        if name in self.units:
+            return self.units[name]
+        if name in self.signals and self.signals[name].shape[1] > 1:
+            units = [self.units.get(f"{name}[{i}]", "") for i in range(self.signals[name].shape[1])]
+            if all(units):
+                return units[0] if len(set(units)) == 1 else ", ".join(units)
+        return ""
 
     def columns(self):
         """The column names as in a CSV header: `name`, or `name[i]` for a vector's elements."""
@@ -103,7 +117,7 @@ class Log:
             raise BadInput(f"{self.path}: error: no samples between {start} and {stop} s "
                            f"(the log has t = {self.t[0]:g} to {self.t[-1]:g} s)")
         return Log(self.path, self.diagram, self.t[keep],
-                   {name: values[keep] for name, values in self.signals.items()})
+                   {name: values[keep] for name, values in self.signals.items()}, self.units)
 
 
 def file_stem(path):
@@ -119,11 +133,31 @@ def read_log(path):
     return read_csv(path)
 
 
+def parse_units(text):
+    """The units of a log's columns from `t=s; x.y=rad/s; ...` (a CSV log's `# units:` line, a
+    MAT log's tandem_units): column name -> unit."""
+    units = {}
+    for entry in text.split(";"):
+        name, equals, unit = entry.strip().partition("=")
+        if equals and name and unit:
+            units[name] = unit
+    return units
+
+
 def read_csv(path):
-    """A CSV log as tandem writes it: header `t,name,name[i],...`, then numbers."""
+    """A CSV log as tandem writes it: `#` comment lines (`# units: t=s; x.y=m; ...` where the
+    blocks declare units), the header `t,name,name[i],...`, then numbers."""
+    units = {}
+    comments = 0
     try:
         with open(path, newline="", encoding="utf-8") as f:
-            header = f.readline().strip().split(",")
+            line = f.readline()
+            while line.startswith("#"):
+                if line.startswith("# units:"):
+                    units = parse_units(line[len("# units:"):])
+                comments += 1
+                line = f.readline()
+            header = line.strip().split(",")
     except UnicodeDecodeError:
         raise BadInput(f"{path}: error: not a tandem log (not text: a CSV log is UTF-8 text, "
                        "a MAT log ends in .mat)") from None
@@ -132,7 +166,7 @@ def read_csv(path):
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # "input contained no data": said below
-            data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, dtype=float)
+            data = np.loadtxt(path, delimiter=",", skiprows=comments + 1, ndmin=2, dtype=float)
     except ValueError as e:
         raise BadInput(f"{path}: error: not a tandem log: {e}") from None
     if data.shape[0] == 0:
@@ -144,7 +178,7 @@ def read_csv(path):
         match = ELEMENT.match(column)
         columns.setdefault(match.group(1) if match else column, []).append(index)
     signals = {name: data[:, indices] for name, indices in columns.items()}
-    return Log(path, file_stem(path), data[:, 0], signals)
+    return Log(path, file_stem(path), data[:, 0], signals, units)
 
 
 def read_mat(path):
@@ -237,8 +271,9 @@ def log_from_mat_variables(path, variables):
     if not signals:
         raise BadInput(f"{path}: error: the file has no signals")
     diagram = variables.get("tandem_diagram")
+    units = variables.get("tandem_units")
     return Log(path, diagram if isinstance(diagram, str) and diagram else file_stem(path),
-               t, signals)
+               t, signals, parse_units(units) if isinstance(units, str) else {})
 
 
 def display_available():
@@ -263,6 +298,12 @@ def run_name(log):
     return os.path.splitext(os.path.basename(log.path))[0]
 
 
+def with_unit(logs, name):
+    """`name (unit)` where a log says the signal's unit (`motor.speed (rad/s)`), else `name`."""
+    unit = next((log.unit(name) for log in logs if log.unit(name)), "")
+    return f"{name} ({unit})" if unit else name
+
+
 def plot_signals(plt, logs, groups, ylabel=None):
     """One panel per group of signals, on a shared time axis; with several logs, each signal
     is a line per log, labelled `RUN: signal`. `ylabel` replaces every panel's y label (the
@@ -277,7 +318,7 @@ def plot_signals(plt, logs, groups, ylabel=None):
                 for label, values in log.lines(name):
                     axis.plot(log.t, values, linewidth=1,
                               label=f"{run_name(log)}: {label}" if several else label)
-        axis.set_ylabel(ylabel if ylabel else ", ".join(group))
+        axis.set_ylabel(ylabel if ylabel else ", ".join(with_unit(logs, name) for name in group))
         axis.grid(True, alpha=0.3)
         axis.legend(loc="best", fontsize="small")
     axes[-1].set_xlabel("time (s)")

@@ -16,8 +16,9 @@ class HitCrossing final : public Block {
     d.type("hit_crossing").summary("1 in the step where u crosses offset, and the located time");
     d.input("u", 1, "the watched signal").no_feedthrough();
     d.output("y", 1, "1 in the base step that holds a crossing, else 0");
-    d.output("time", 1, "located time of the latest crossing, s (0 before the first)");
-    d.output("times", "keep", "located times of the first `keep` crossings, s (0 until each)");
+    d.output("time", 1, "located time of the latest crossing, s (0 before the first)").unit("s");
+    d.output("times", "keep", "located times of the first `keep` crossings, s (0 until each)")
+        .unit("s");
     d.number("offset").default_value(0.0).doc("the level watched, in the units of u");
     d.string("direction")
         .one_of({"rising", "falling", "either"})

@@ -26,8 +26,9 @@ class Admittance final : public Block {
         .no_feedthrough();
     d.input("measured", 3, "measured robot wrench u_2,m on the table (N m, N, N), inertial")
         .no_feedthrough();
-    d.output("pose", 3, "commanded grasp pose x_2 (rad, m, m)");
-    d.output("velocity", 3, "commanded grasp velocity x_2' (rad/s, m/s, m/s)");
+    d.output("pose", 3, "commanded grasp pose x_2 (rad, m, m)").unit("rad, m, m");
+    d.output("velocity", 3, "commanded grasp velocity x_2' (rad/s, m/s, m/s)")
+        .unit("rad/s, m/s, m/s");
     declare_robot_admittance(d);
     d.vector("x0").unit("rad, m, m").size(3).doc("initial grasp pose");
   }

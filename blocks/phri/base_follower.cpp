@@ -23,7 +23,8 @@ class BaseFollower final : public Block {
         .summary("base velocity from heading, distance and tangential errors (eq. 22)");
     d.input("base_pose", 3, "base pose (rad, m, m), inertial");
     d.input("gripper_pose", 3, "gripper pose (rad, m, m), inertial");
-    d.output("command", 3, "base velocity in the robot frame R (rad/s, m/s, m/s)");
+    d.output("command", 3, "base velocity in the robot frame R (rad/s, m/s, m/s)")
+        .unit("rad/s, m/s, m/s");
     d.vector("gains")
         .default_value(std::vector<double>{2.0, 2.0, 2.0})
         .unit("1/s")

@@ -29,7 +29,7 @@ class HumanEstimator final : public Block {
     d.input("robot", 3,
             "measured robot wrench u_2,m on the table at its grasp (N m, N, N), inertial");
     d.output("human", 2, "estimated human force u_1,est (N), inertial");
-    d.output("human_y", 1, "its component along y^C, (R^T u_1,est)_y (N)");
+    d.output("human_y", 1, "its component along y^C, (R^T u_1,est)_y (N)").unit("N");
     declare_table(d);
     declare_grasp_human(d);
     declare_grasp_robot(d);

@@ -29,10 +29,11 @@ class MobileManipulator final : public Block {
     d.input("base_command", 3, "base velocity (rad/s, m/s, m/s) in the robot frame R")
         .no_feedthrough();
     d.input("wrench", 3, "wrench applied by the gripper to the table (N m, N, N)").no_feedthrough();
-    d.output("gripper_pose", 3, "gripper pose (rad, m, m), inertial");
-    d.output("gripper_velocity", 3, "gripper velocity (rad/s, m/s, m/s), inertial");
-    d.output("base_pose", 3, "base pose (rad, m, m), inertial");
-    d.output("reach", 2, "gripper position in the base frame (m)");
+    d.output("gripper_pose", 3, "gripper pose (rad, m, m), inertial").unit("rad, m, m");
+    d.output("gripper_velocity", 3, "gripper velocity (rad/s, m/s, m/s), inertial")
+        .unit("rad/s, m/s, m/s");
+    d.output("base_pose", 3, "base pose (rad, m, m), inertial").unit("rad, m, m");
+    d.output("reach", 2, "gripper position in the base frame (m)").unit("m");
     d.vector("base_x0").unit("rad, m, m").size(3).doc("initial base pose");
     d.vector("gripper_x0").unit("rad, m, m").size(3).doc("initial gripper pose");
     d.vector("gripper_mass")

@@ -18,10 +18,11 @@ class PathPlan final : public Block {
     d.type("path_plan")
         .summary("shared plan through parking configurations, advancing with the table");
     d.input("pose", 3, "measured table pose (phi rad, x m, y m)");
-    d.output("pose", 3, "desired pose x_c,d (rad, m, m)");
-    d.output("velocity", 3, "desired velocity (rad/s, m/s, m/s)");
-    d.output("acceleration", 3, "desired acceleration (rad/s^2, m/s^2, m/s^2)");
-    d.output("progress", 1, "distance along the course (m)");
+    d.output("pose", 3, "desired pose x_c,d (rad, m, m)").unit("rad, m, m");
+    d.output("velocity", 3, "desired velocity (rad/s, m/s, m/s)").unit("rad/s, m/s, m/s");
+    d.output("acceleration", 3, "desired acceleration (rad/s^2, m/s^2, m/s^2)")
+        .unit("rad/s^2, m/s^2, m/s^2");
+    d.output("progress", 1, "distance along the course (m)").unit("m");
     d.output("leg", 1, "current leg (0-based)");
     d.output("done", 1, "1 once the course is complete");
     declare_course(d);

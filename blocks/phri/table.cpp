@@ -22,8 +22,8 @@ class Table final : public Block {
     d.type("table").summary("carried table: M_c x'' + f_c(x') = G_1 u_1 + G_2 u_2 (eq. 1, 3)");
     d.input("human", 2, "human's force at its grasp (N), inertial").no_feedthrough();
     d.input("robot", 3, "robot's wrench at its grasp (N m, N, N), inertial").no_feedthrough();
-    d.output("pose", 3, "(phi rad, x m, y m)");
-    d.output("velocity", 3, "(phi' rad/s, x' m/s, y' m/s)");
+    d.output("pose", 3, "(phi rad, x m, y m)").unit("rad, m, m");
+    d.output("velocity", 3, "(phi' rad/s, x' m/s, y' m/s)").unit("rad/s, m/s, m/s");
     declare_table(d);
     declare_grasp_human(d);
     declare_grasp_robot(d);

@@ -34,7 +34,7 @@ SIGNALS = ["table.pose", "table.velocity", "plan.pose", "plan.progress", "human.
            "sensor.wrench", "estimator.human_y", "role.expected", "role.alpha",
            "robot.base_pose", "robot.reach"]
 METADATA = ["tandem_diagram", "tandem_signals", "tandem_variables", "tandem_solver",
-            "tandem_parameters"]
+            "tandem_parameters", "tandem_units"]
 
 
 def load_mat(path):
@@ -82,7 +82,10 @@ class Figure8MatLog(unittest.TestCase):
                 [str(TANDEM), "run", str(DIAGRAM), "--duration", "3", "--log", log],
                 cwd=SCRATCH, capture_output=True, text=True, timeout=100)
         with open(SCRATCH / "fig8.csv", newline="") as file:
-            rows = list(csv.reader(file))
+            cls.units_line = file.readline()
+            file.seek(0)
+            # The `# units:` line (the Figure 8 blocks declare units) is a comment, not a row.
+            rows = list(csv.reader(line for line in file if not line.startswith("#")))
         cls.header = rows[0]
         cls.csv = numpy.array([[float(value) for value in row] for row in rows[1:]])
         cls.mat = load_mat(SCRATCH / "fig8.mat")
@@ -106,6 +109,10 @@ class Figure8MatLog(unittest.TestCase):
 
     def test_metadata(self):
         self.assertEqual(self.mat["tandem_diagram"], "figure8_wpra")
+        # The units the blocks declare, as the CSV log's first line has them.
+        self.assertTrue(self.mat["tandem_units"].startswith("t=s; table.pose[0]=rad; "),
+                        self.mat["tandem_units"])
+        self.assertEqual(self.units_line, "# units: " + self.mat["tandem_units"] + "\n")
         self.assertEqual(self.mat["tandem_solver"], "ode4 substeps 2")
         parameters = dict(entry.split("=", 1)
                           for entry in self.mat["tandem_parameters"].split(";"))

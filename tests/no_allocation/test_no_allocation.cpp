@@ -73,7 +73,9 @@ bool log_is(const std::string& path, const std::string& extension) {
   std::ifstream in(path, std::ios::binary);
   std::string start(19, '\0');
   in.read(start.data(), static_cast<std::streamsize>(start.size()));
-  return extension == ".mat" ? start == "MATLAB 7.3 MAT-file" : start.rfind("t,", 0) == 0;
+  // A CSV log begins with its header, or with its units line where its blocks declare units.
+  return extension == ".mat" ? start == "MATLAB 7.3 MAT-file"
+                             : start.rfind("t,", 0) == 0 || start.rfind("# units: t=s", 0) == 0;
 }
 
 /// Steps `yaml` for 2 s (after its first step, which may warm up lazily built solver data)

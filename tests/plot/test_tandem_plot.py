@@ -33,6 +33,11 @@ FIGURE8 = os.path.join(ROOT, "diagrams", "figure8_wpra.yaml")
 FIGURE8_SIGNALS = ["table.pose", "table.velocity", "plan.pose", "plan.progress", "human.force",
                    "sensor.wrench", "estimator.human_y", "role.expected", "role.alpha",
                    "robot.base_pose", "robot.reach"]
+# Their y labels: the units the blocks declare, which the log's `# units:` line carries.
+FIGURE8_LABELS = ["table.pose (rad, m, m)", "table.velocity (rad/s, m/s, m/s)",
+                  "plan.pose (rad, m, m)", "plan.progress (m)", "human.force", "sensor.wrench",
+                  "estimator.human_y (N)", "role.expected", "role.alpha",
+                  "robot.base_pose (rad, m, m)", "robot.reach (m)"]
 
 work = None  # the temporary folder of this module's logs and figures
 
@@ -65,9 +70,10 @@ def path(name):
 
 
 def read_csv_columns(file):
-    """The log's columns with the csv module (independently of tandem_plot)."""
+    """The log's columns with the csv module (independently of tandem_plot); `#` lines (the
+    units line) skipped."""
     with open(file, newline="") as f:
-        rows = list(csv.reader(f))
+        rows = list(csv.reader(line for line in f if not line.startswith("#")))
     return rows[0], np.array([[float(x) for x in row] for row in rows[1:]])
 
 
@@ -153,7 +159,7 @@ class CsvPlots(PlotTestCase):
         out = path("figure8_default.svg")
         d = self.plot_ok(path("figure8_wpra.csv"), "--out", out)
         self.assert_svg(out)
-        self.assertEqual([p["ylabel"] for p in d["panels"]], FIGURE8_SIGNALS)
+        self.assertEqual([p["ylabel"] for p in d["panels"]], FIGURE8_LABELS)
         legends = self.legends(d)
         self.assertEqual(legends[0], ["table.pose[0]", "table.pose[1]", "table.pose[2]"])
         self.assertEqual(legends[4], ["human.force[0]", "human.force[1]"])
@@ -163,12 +169,37 @@ class CsvPlots(PlotTestCase):
         header, data = read_csv_columns(path("figure8_wpra.csv"))
         d = self.plot_ok(path("figure8_wpra.csv"), "role.alpha", "table.pose[2]",
                          "--out", path("chosen.png"))
-        self.assertEqual([p["ylabel"] for p in d["panels"]], ["role.alpha", "table.pose[2]"])
+        self.assertEqual([p["ylabel"] for p in d["panels"]], ["role.alpha", "table.pose[2] (m)"])
         line = d["panels"][1]["lines"][0]
         self.assertEqual(line["label"], "table.pose[2]")
         column = data[:, header.index("table.pose[2]")]
         self.assertEqual((line["y_first"], line["y_last"]), (column[0], column[-1]))
         self.assertEqual(line["points"], len(column))
+
+    def test_units_from_the_block_declarations_label_the_axes(self):
+        # The log says which units its blocks declare; a log without any has no such line and
+        # its labels are the names alone.
+        with open(path("figure8_wpra.csv")) as f:
+            first = f.readline()
+        self.assertTrue(first.startswith("# units: t=s; table.pose[0]=rad; table.pose[1]=m; "
+                                         "table.pose[2]=m; table.velocity[0]=rad/s;"), first)
+        with open(path("msd.csv")) as f:
+            self.assertEqual(f.readline(), "t,x.y,v.y\n")
+        d = self.plot_ok(path("figure8_wpra.csv"), "--panel", "table.pose[1],plan.progress",
+                         "robot.reach[0]", "role.alpha", "--out", path("units.png"))
+        self.assertEqual([p["ylabel"] for p in d["panels"]],
+                         ["table.pose[1] (m), plan.progress (m)", "robot.reach[0] (m)",
+                          "role.alpha"])
+        # A MAT log carries them as tandem_units.
+        mat = path("units.mat")
+        result = run([TANDEM, "run", FIGURE8, "--duration", "0.1", "--log", mat])
+        self.assertEqual(result.returncode, 0, result.stderr)
+        log = tandem_plot.read_log(mat)
+        self.assertEqual(log.unit("table.velocity"), "rad/s, m/s, m/s")
+        self.assertEqual(log.unit("estimator.human_y"), "N")
+        self.assertEqual(log.unit("role.alpha"), "")
+        d = self.plot_ok(mat, "plan.progress", "--out", path("units_mat.png"))
+        self.assertEqual([p["ylabel"] for p in d["panels"]], ["plan.progress (m)"])
 
     def test_panel_option_groups_signals(self):
         out = path("panels.pdf")

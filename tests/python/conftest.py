@@ -33,8 +33,10 @@ def cli_summary(tmp_path, *arguments):
 
 
 def read_csv_log(path):
-    """A CSV log as (header, rows as a float64 array), each number parsed exactly."""
-    lines = pathlib.Path(path).read_text().splitlines()
+    """A CSV log as (header, rows as a float64 array), each number parsed exactly; `#` lines
+    (the units line of a log whose blocks declare units) skipped."""
+    lines = [line for line in pathlib.Path(path).read_text().splitlines()
+             if not line.startswith("#")]
     header = lines[0].split(",")
     rows = np.array([[float(x) for x in line.split(",")] for line in lines[1:]])
     return header, rows

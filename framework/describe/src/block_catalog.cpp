@@ -122,6 +122,7 @@ std::string block_catalog_json(const BlockRegistry& registry) {
         nlohmann::ordered_json entry = {
             {"name", port.name}, {"width", port_width_text(port)}, {"description", port.doc}};
         if (!port.condition.empty()) entry["condition"] = port.condition;
+        if (!port.unit_text.empty()) entry["unit"] = port.unit_text;
         array.push_back(std::move(entry));
       }
       return array;

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "row_queue.hpp"
+#include "tandem/embed/log_writer.hpp"
 #include "tandem/embed/signal_name.hpp"
 #include "tandem/error.hpp"
 
@@ -28,6 +29,11 @@ CsvLogger::CsvLogger(const std::string& path, const std::vector<LoggedSignal>& s
     columns += static_cast<std::size_t>(signal.width);
   }
   header += "\n";
+  // The units the blocks declare, in a comment line before the header (as a sweep table's
+  // first line is), only where one is known: a log of unitless signals stays as it was, and
+  // readers that skip '#' lines read the others (tandem plot labels its axes with them).
+  const std::string units = log_units(signals_);
+  if (!units.empty()) header = "# units: " + units + "\n" + header;
   row_.resize(columns * (kMaxNumberChars + 1) + 1);
   // The header is the first pending text: like the rows, it reaches the file from the writer.
   pending_.resize(std::max(kPendingBytes, row_.size() + header.size()));

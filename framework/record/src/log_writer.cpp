@@ -2,8 +2,21 @@
 
 #include "tandem/embed/csv_logger.hpp"
 #include "tandem/embed/mat_logger.hpp"
+#include "tandem/embed/signal_name.hpp"
 
 namespace tandem {
+
+std::string log_units(const std::vector<LoggedSignal>& signals) {
+  std::string units;
+  for (const auto& signal : signals)
+    for (int i = 0; i < signal.width; ++i) {
+      const std::string unit = element_unit(signal.unit, i, signal.width);
+      if (!unit.empty())
+        units +=
+            "; " + (signal.width > 1 ? element_name(signal.name, i) : signal.name) + "=" + unit;
+    }
+  return units.empty() ? units : "t=s" + units;
+}
 
 bool is_mat_log_path(const std::string& path) {
   if (path.size() < 4) return false;

@@ -159,7 +159,8 @@ std::vector<std::string> mat_variable_names(const std::vector<LoggedSignal>& sig
                                  "tandem_signals",
                                  "tandem_variables",
                                  "tandem_solver",
-                                 "tandem_parameters"};
+                                 "tandem_parameters",
+                                 "tandem_units"};
   std::vector<std::string> names;
   for (const auto& signal : signals) {
     std::string name = signal.name;
@@ -276,6 +277,10 @@ MatLogger::MatLogger(const std::string& path, const std::vector<LoggedSignal>& s
     for (const auto& [name, text] : texts)
       if (write_text(mat_, name, text) != MATIO_E_NO_ERROR)
         fail("cannot write " + std::string(name));
+    // The units the blocks declare, as a CSV log's first line has them; only where one is known.
+    if (const std::string units = log_units(signals); !units.empty())
+      if (write_text(mat_, "tandem_units", units) != MATIO_E_NO_ERROR)
+        fail("cannot write tandem_units");
   } catch (...) {
     for (matvar_t* variable : matvars_) {
       variable->data = nullptr;

@@ -14,7 +14,7 @@ void resolve_logged_signals(const DiagramSpec& spec, CompiledDiagram& diagram) {
     const CompiledBlock& block = diagram.blocks[b];
     const int port = find_port(block, block.block->outputs(), flat.port, "output", signal.location);
     diagram.logged.push_back({signal_name(signal.block, signal.port), block.output_offsets[port],
-                              block.output_widths[port]});
+                              block.output_widths[port], block.block->outputs()[port].unit_text});
   }
 }
 
@@ -48,13 +48,16 @@ LoggedSignal find_signal(const CompiledDiagram& diagram, const std::string& name
   const int b = passes::find_block(diagram, flat.block, where);
   const CompiledBlock& block = diagram.blocks[b];
   const int port = passes::find_port(block, block.block->outputs(), flat.port, "output", where);
-  LoggedSignal found{signal, block.output_offsets[port], block.output_widths[port]};
+  const PortDeclaration& declared = block.block->outputs()[port];
+  LoggedSignal found{signal, block.output_offsets[port], block.output_widths[port],
+                     declared.unit_text};
   if (element >= 0) {
     if (element >= found.width)
       throw DiagramError(where, "'" + signal + "' has " + std::to_string(found.width) + " element" +
                                     (found.width == 1 ? "" : "s") + ", so '" + name +
                                     "' does not exist");
-    found = {name, found.offset + element, 1};
+    found = {name, found.offset + element, 1,
+             element_unit(declared.unit_text, element, found.width)};
   }
   return found;
 }

@@ -31,7 +31,15 @@ struct PortDeclaration {
   /// Non-empty for a port the block has only with some parameters (the constructor adds it
   /// with Block::add_input): when it has it, as documented ("with reset").
   std::string condition;
+  /// The signal's unit ("rad/s"), or one per element separated by ", " ("rad, m, m"); "" where
+  /// the block does not know it (a gain's output has its input's). Plots label axes with it.
+  std::string unit_text;
 
+  /// Sets the unit (unit_text).
+  PortDeclaration& unit(std::string text) {
+    unit_text = std::move(text);
+    return *this;
+  }
   /// Marks an input that output() does not read (only update() or derivatives() do), so that
   /// it does not count toward algebraic loops.
   PortDeclaration& no_feedthrough() {

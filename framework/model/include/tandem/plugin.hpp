@@ -21,9 +21,10 @@
 /// functions of Block, Context, Parameters, BlockDeclaration, ParameterDeclaration and
 /// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()).
 /// Version 3: Block's compiler data behind one pointer. Version 4: parameters are tandem's own
-/// value tree (value.hpp), no yaml-cpp type in any header. tandem refuses a plugin that reports
+/// value tree (value.hpp), no yaml-cpp type in any header. Version 5: ports have a unit
+/// (PortDeclaration::unit_text). tandem refuses a plugin that reports
 /// another version. Raised whenever one of those changes.
-#define TANDEM_PLUGIN_API_VERSION 4
+#define TANDEM_PLUGIN_API_VERSION 5
 
 namespace tandem {
 

@@ -61,6 +61,9 @@ struct LoggedSignal {
   std::string name;  ///< block.port, or block.port[i] for one element
   int offset = 0;
   int width = 1;
+  /// Its unit as the block declares it (PortDeclaration::unit_text: one, or one per element
+  /// separated by ", "), the element's for one element; "" where unknown.
+  std::string unit{};  // {}: aggregate initialisations without it stay warning-free
 };
 
 /// A wire of the flattened diagram, resolved to ports: output `from_port` of block

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tandem/embed/compiled_diagram.hpp"
 
@@ -28,6 +29,11 @@ class LogWriter {
   /// The file written.
   virtual const std::string& path() const = 0;
 };
+
+/// The units of a log's columns where the blocks declare them, `t=s; table.pose[0]=rad; ...`
+/// (column names as in a CSV header), or "" if no signal's unit is known: a CSV log has it as
+/// its first line (`# units: ...`), a MAT log as the text variable `tandem_units`.
+std::string log_units(const std::vector<LoggedSignal>& signals);
 
 /// True if `path` names a MAT file: it ends in `.mat` (any case).
 bool is_mat_log_path(const std::string& path);
