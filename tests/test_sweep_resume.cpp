@@ -33,10 +33,13 @@ std::string grid_file(const std::string& diagram, const std::string& grid,
 }
 
 /// What a sweep interrupted after its first run leaves: OUT.partial with one finished row.
-std::string interrupted_sweep(const std::string& sweep_file, const std::string& out) {
+std::string interrupted_sweep(const std::string& sweep_file, const std::string& out, int shard = 1,
+                              int shards = 1) {
   const SweepSpec sweep = load_sweep(sweep_file);
   SweepOptions options;
   options.jobs = 1;
+  options.shard = shard;
+  options.shards = shards;
   options.on_done = [](const SweepRun&, const SweepResult&, int, int) {
     request_interruption(SIGINT);
   };
@@ -49,9 +52,12 @@ std::string interrupted_sweep(const std::string& sweep_file, const std::string& 
 }
 
 /// The message of the DiagramError that resuming `sweep_file` into `out` throws ("" if none).
-std::string resume_error(const std::string& sweep_file, const std::string& out) {
+std::string resume_error(const std::string& sweep_file, const std::string& out, int shard = 1,
+                         int shards = 1) {
   SweepOptions options;
   options.resume = true;
+  options.shard = shard;
+  options.shards = shards;
   try {
     run_sweep(load_sweep(sweep_file), options, out);
   } catch (const DiagramError& e) {
@@ -131,6 +137,23 @@ TEST(SweepResume, RefusesThePartialFileWhenTheDiagramItExtendsChanged) {
   std::ofstream(variant, std::ios::app) << "# a changed line in the variant\n";
   EXPECT_NE(resume_error(sweep, out).find("the diagram changed"), std::string::npos);
   EXPECT_EQ(testing::read_file(out + ".partial"), again);
+}
+
+TEST(SweepResume, AShardResumesFromItsPartialFileAndRefusesAnotherSweeps) {
+  const std::string diagram = copied_diagram();
+  const std::string sweep = grid_file(diagram, "{k: [20, 30, 40, 50, 60, 70]}");
+  const std::string out = (testing::scratch_folder() / "shard.csv").string();
+  const std::string partial = interrupted_sweep(sweep, out, 2, 3);
+  // The fingerprint, then the shard's table: its `# tandem sweep` line and header.
+  EXPECT_NE(partial.find("\n# tandem sweep "), std::string::npos) << partial;
+  grid_file(diagram, "{k: [20, 30, 40, 50, 60, 71]}");
+  EXPECT_NE(resume_error(sweep, out, 2, 3).find("the sweep file"), std::string::npos);
+  EXPECT_EQ(testing::read_file(out + ".partial"), partial);
+  grid_file(diagram, "{k: [20, 30, 40, 50, 60, 70]}");
+  EXPECT_EQ(resume_error(sweep, out, 2, 3), "");
+  const std::string rows = testing::read_file(out);
+  EXPECT_EQ(rows.rfind("# tandem sweep ", 0), 0u) << rows;
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 4);  // shard line, header, 2 rows
 }
 
 TEST(SweepResume, RefusesAPartialFileWithoutFingerprint) {
