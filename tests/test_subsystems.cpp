@@ -356,11 +356,16 @@ TEST(SubsystemErrors, AValueFromASetThatFailsInsideNamesTheSet) {
                 ":4:27: error: block 'motor.torque', parameter 'k': expected a number, got "
                 "'abc' (the value comes from --set g=abc) (in subsystem 'motor' included at " +
                 user + ":6:3)");
-  // A block parameter inside, set directly: located at the --set itself, as before.
+  // A block parameter inside, set directly: located at the --set itself, with where the block
+  // is.
   EXPECT_EQ(motor_error(kMotorUser, {"motor.torque.k=abc"}),
             "--set motor.torque.k=abc: error: block 'motor.torque', parameter 'k': expected a "
-            "number, got 'abc'" +
-                trail);
+            "number, got 'abc' (block 'motor.torque' is at " +
+                motor + ":4:3)" + trail);
+  EXPECT_EQ(motor_error(kMotorUser, {"motor.torque.kk=1"}),
+            "--set motor.torque.kk=1: error: block 'motor.torque' (gain) has no parameter 'kk' "
+            "(did you mean 'k'?) (block 'motor.torque' is at " +
+                motor + ":4:3)" + trail);
 }
 
 TEST(SubsystemErrors, AValueFromASetNamesItAtTheTopToo) {

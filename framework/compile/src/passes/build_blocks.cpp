@@ -1,6 +1,8 @@
 // Pass 2: every block built from its type's factory, its parameters checked against the
 // type's declaration.
 
+#include <algorithm>
+
 #include "parameter_references.hpp"
 #include "passes.hpp"
 #include "tandem/embed/evaluated_parameters.hpp"
@@ -54,15 +56,29 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   // The `--set`s and sweep values behind each value (where it is, its origins), for the
   // messages about it: they are located at the value in the file, which did not say it.
   std::vector<std::pair<SourceLocation, std::vector<SourceLocation>>> origins;
+  // A parameter of a block inside a subsystem set by --set is reported at the --set, which
+  // does not say where the block is: its place in the subsystem's file is added.
+  std::vector<SourceLocation> set_inside;
   auto noted = [&](const DiagramError& error) {
     DiagramError result = error;
     for (const auto& [where, from] : origins) result = with_origins(result, where, from);
-    return result;
+    if (set_inside.empty()) return result;
+    std::vector<DiagramError> placed;
+    for (const auto& one : result.errors()) {
+      const bool at_set =
+          std::any_of(set_inside.begin(), set_inside.end(),
+                      [&](const SourceLocation& set) { return set.str() == one.where().str(); });
+      placed.emplace_back(one.where(), at_set ? one.message() + " (block '" + flat.name +
+                                                    "' is at " + block_spec.location.str() + ")"
+                                              : one.message());
+    }
+    return DiagramError(placed);
   };
   for (const auto& entry : block_spec.parameters.entries()) {
     const std::string& key = entry.key.text();
     if (key == "type") continue;
     const SourceLocation where = value_location(entry, block_spec);
+    if (!flat.trail.empty() && block_spec.overridden.count(key) > 0) set_inside.push_back(where);
     if (declaration.find(key) == nullptr) {
       // An unknown name is shown at its key in the file, or at the --set that gave it.
       const SourceLocation key_location = entry.key.location();
