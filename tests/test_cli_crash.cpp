@@ -128,6 +128,15 @@ TEST(CliCrash, EveryFatalSignalInEveryHookIsReported) {
   }
 }
 
+TEST(CliCrash, ACrashInInitializeNamesTheBlock) {
+  const Ended r = tandem_run({"run", crash_diagram("initialize", "segv")});
+  EXPECT_EQ(r.signal, SIGSEGV) << r.err;
+  const std::string line =
+      "tandem: fatal signal SIGSEGV (invalid memory access) in block 'boom' (crash), in its "
+      "initialize() at t = 0";
+  EXPECT_NE(r.err.find(line), std::string::npos) << line << "\n" << r.err;
+}
+
 TEST(CliCrash, APluginsExitLeavesAPartialFileTheNextRunReplaces) {
   const Ended r = tandem_run({"run", crash_diagram("output", "exit")});
   EXPECT_EQ(r.signal, 0);

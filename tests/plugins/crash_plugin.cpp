@@ -20,7 +20,7 @@ class Crash final : public tandem::Block {
     d.input("u", 1, "input").no_feedthrough();
     d.output("y", 1, "the delayed (or integrated) input");
     d.parameter("hook", &Crash::hook_)
-        .one_of({"output", "update", "derivatives"})
+        .one_of({"initialize", "output", "update", "derivatives"})
         .default_value("output")
         .doc("the hook that crashes (derivatives: the block is continuous)");
     d.parameter("signal", &Crash::signal_)
@@ -43,6 +43,9 @@ class Crash final : public tandem::Block {
     }
   }
 
+  void initialize(const tandem::Context&) const override {
+    if (hook_ == "initialize") crash();
+  }
   void output(const tandem::Context& c) const override {
     if (hook_ == "output" && c.time() >= at_) crash();
     c.output(0)(0) = hook_ == "derivatives" ? c.continuous_state()(0) : c.discrete_state()(0);

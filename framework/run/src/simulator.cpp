@@ -285,14 +285,19 @@ void Simulator::initialize() {
   point_.derivative = derivative_.data();
   std::fill(state_.begin(), state_.end(), 0.0);
   std::fill(discrete_state_.begin(), discrete_state_.end(), 0.0);
-  int current = -1;
-  try {
-    for (int b : diagram_.order) {
-      current = b;
-      blocks_[b]->initialize(contexts_[b]);
+  {
+    // The initial outputs' list is every block in execution order, with its context.
+    static constexpr const char* kInitializeHook = "initialize";
+    RunningCall current(this, &kInitializeHook);  // what a fatal signal names (crash_report.cpp)
+    try {
+      for (const ScheduledCall& call : schedule_->initial_outputs()) {
+        current = &call;
+        call.block->initialize(*call.context);
+      }
+    } catch (...) {
+      block_failed(current->index, "initialize");
     }
-  } catch (...) {
-    block_failed(current, "initialize");
+    current = nullptr;
   }
   compute_outputs(schedule_->initial_outputs());
   check_finite();
