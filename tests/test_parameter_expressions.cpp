@@ -180,6 +180,25 @@ TEST(ParameterExpressions, ABadFormulaIsQuotedAsWrittenPointedIntoAndSaidOnce) {
               "--set w=2*$m+: error: diagram parameter 'w': cannot evaluate '2*$m+': Unexpected "
               "end of expression");
   }
+  // A formula passed to a subsystem instance is the including diagram's: quoted and located
+  // there, with the instance named.
+  testing::write_scratch_file("formula_sub.yaml",
+                              "parameters: {gain: 1}\ninputs: {u: g.u}\noutputs: {y: g.y}\n"
+                              "blocks:\n  g: {type: gain, k: 2*$gain}\n");
+  const std::string user = testing::write_scratch_file(
+      "formula_user.yaml",
+      "parameters: {wn: 5}\nblocks:\n  c: {type: constant, value: 1}\n"
+      "  sub: {type: subsystem, file: formula_sub.yaml, gain: 2*$wn+}\nwires:\n  - c.y -> sub.u\n");
+  try {
+    compile(load_diagram_file(user));
+    ADD_FAILURE() << "a bad formula passed to a subsystem was accepted";
+  } catch (const DiagramError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              user +
+                  ":4:62: error: parameter 'gain' passed to the subsystem: cannot evaluate "
+                  "'2*$wn+': Unexpected end of expression (in subsystem 'sub' included at " +
+                  user + ":4:3)");
+  }
   // A string parameter is not a formula: `$gain*u1` is an expression block's text.
   EXPECT_EQ(compile_error("parameters: {gain: 3}\nblocks:\n  c: {type: constant, value: 2}\n"
                           "  f: {type: expression, expr: $gain*u1}\nwires:\n  - c.y -> f.u1\n"),

@@ -37,6 +37,7 @@ void flatten(const DiagramSpec& spec, const std::string& prefix, ParameterScope*
                              "subsystem '" + prefix + block.name + "' (" + inner.file +
                                  ") has no parameter '" + key + "'" + did_you_mean(key, names));
         target->value = scope->resolve(entry.value, where);
+        inner_scope.passed(key, entry.value, scope);  // its formula as written, for messages
         target->location = where;
         // Where the value was given, for the messages about the inner values that use it: the
         // --set of this very parameter, or those of the outer parameters it refers to.

@@ -118,6 +118,20 @@ std::string ParameterScope::substitute(const std::string& text, const SourceLoca
   return out;
 }
 
+void ParameterScope::check_parameter(const DiagramParameter& parameter, const Value& resolved,
+                                     const SourceLocation& where) {
+  const auto passed = passed_.find(parameter.name);
+  if (passed == passed_.end()) {
+    check_formulas(parameter.value, resolved, located(parameter, where),
+                   "diagram parameter '" + parameter.name + "'");
+    return;
+  }
+  // Passed by the instance: its formula is the including diagram's, with that diagram's names.
+  const auto& [written, from] = passed->second;
+  from->check_formulas(written, resolved, located(parameter, where),
+                       "parameter '" + parameter.name + "' passed to the subsystem");
+}
+
 void ParameterScope::check_formulas(const Value& written, const Value& resolved,
                                     const SourceLocation& where, const std::string& what) {
   if (written.is_list() && resolved.is_list() && written.size() == resolved.size()) {
@@ -137,8 +151,7 @@ void ParameterScope::check_formulas(const Value& written, const Value& resolved,
     for (const auto& candidate : parameters_)
       if (candidate.name == text.substr(1)) parameter = &candidate;
     if (parameter != nullptr && parameter->value.text() != text)
-      check_formulas(parameter->value, resolved, located(*parameter, where),
-                     "diagram parameter '" + parameter->name + "'");
+      check_parameter(*parameter, resolved, where);
     return;
   }
   std::string error;
@@ -200,9 +213,7 @@ double ParameterScope::number(const std::string& name, const SourceLocation& whe
   const auto number = scalar_value(value, error);
   if (!number && !error.empty()) {
     // A formula that cannot be evaluated is the parameter's error, said at its formula.
-    const DiagramParameter& parameter = find(name, where);
-    check_formulas(parameter.value, value, located(parameter, where),
-                   "diagram parameter '" + name + "'");
+    check_parameter(find(name, where), value, where);
   }
   if (!number) {
     const std::string written = value.is_scalar() ? "'" + value.text() + "'"

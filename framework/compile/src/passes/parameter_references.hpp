@@ -41,6 +41,13 @@ class ParameterScope {
   void check_formulas(const Value& written, const Value& resolved, const SourceLocation& where,
                       const std::string& what);
 
+  /// Notes that parameter `name` holds what a subsystem instance passed, written as
+  /// `written` in the scope `from` (which outlives this one): a formula of it that cannot be
+  /// evaluated is quoted as written there, and located there.
+  void passed(const std::string& name, const Value& written, ParameterScope* from) {
+    passed_[name] = {written, from};
+  }
+
   std::vector<DiagramParameter>& parameters() { return parameters_; }
   /// The parameters no value referred to, in declaration order.
   std::vector<const DiagramParameter*> unused() const;
@@ -61,6 +68,11 @@ class ParameterScope {
                          std::vector<std::string>& chain,
                          std::vector<std::size_t>* origins = nullptr);
 
+  /// check_formulas() of parameter `parameter`'s formula, whose value is `resolved`: where it
+  /// is written, in this scope or in the one that passed it.
+  void check_parameter(const DiagramParameter& parameter, const Value& resolved,
+                       const SourceLocation& where);
+
   /// Notes that `parameter` was used, with its origin if a `--set` or sweep gave it.
   void use(const DiagramParameter& parameter);
   /// Adds `origin` to origins_ unless it is there.
@@ -75,6 +87,8 @@ class ParameterScope {
   /// each other many times are resolved once each (not exponentially often).
   std::map<std::string, Value> resolved_;
   std::map<std::string, double> numbers_;
+  /// What subsystem instances passed (see passed()).
+  std::map<std::string, std::pair<Value, ParameterScope*>> passed_;
 };
 
 /// " (the value comes from --set NAME=VALUE)" for the origins of a value (ParameterScope::
