@@ -50,8 +50,31 @@ std::string formula_text(const Value& written) {
   return text + "]";
 }
 
+namespace {
+
+/// A block's parameter `name` (`plant.k`) for the list.
+EvaluatedParameter block_parameter(std::string name, Value value, std::string formula,
+                                   bool declared_default = false) {
+  EvaluatedParameter parameter;
+  parameter.name = std::move(name);
+  parameter.of_block = true;
+  parameter.value = std::move(value);
+  parameter.formula = std::move(formula);
+  parameter.declared_default = declared_default;
+  return parameter;
+}
+
+}  // namespace
+
 std::vector<EvaluatedParameter> evaluated_parameters(const CompiledDiagram& diagram) {
-  std::vector<EvaluatedParameter> list = diagram.diagram_parameters;
+  std::vector<EvaluatedParameter> list;
+  for (const auto& parameter : diagram.diagram_parameters) {
+    EvaluatedParameter entry = parameter;
+    entry.value = evaluated_value(parameter.value);
+    if (written_as_formula(parameter.written)) entry.formula = formula_text(parameter.written);
+    entry.written = Value();
+    list.push_back(std::move(entry));
+  }
   for (const auto& block : diagram.blocks) {
     const auto formula_of = [&](const std::string& name) -> std::string {
       for (const auto& [parameter, written] : block.formulas)
@@ -65,14 +88,14 @@ std::vector<EvaluatedParameter> evaluated_parameters(const CompiledDiagram& diag
       // A string parameter is text, not a formula, even where it reads like one.
       const bool text = declared != nullptr && (declared->kind() == ParameterKind::kString ||
                                                 declared->kind() == ParameterKind::kStrings);
-      list.push_back(
-          {block.name + "." + name, true, text ? value : evaluated_value(value), formula_of(name)});
+      list.push_back(block_parameter(block.name + "." + name, text ? value : evaluated_value(value),
+                                     formula_of(name)));
     }
     if (block.entry == nullptr) continue;
     for (const auto& declared : block.entry->declaration.parameters())
       if (!block.parameters.has(declared.name()) && declared.default_node())
-        list.push_back({block.name + "." + declared.name(), true,
-                        evaluated_value(*declared.default_node()), "", true});
+        list.push_back(block_parameter(block.name + "." + declared.name(),
+                                       evaluated_value(*declared.default_node()), "", true));
   }
   return list;
 }

@@ -100,6 +100,8 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
         flat.scope->check_formulas(entry.value, resolved, where,
                                    "block '" + flat.name + "', parameter '" + key + "'");
         if (written_as_formula(entry.value)) formulas.emplace_back(key, formula_text(entry.value));
+      } else if (entry.value.is_string() && entry.value.text().find('$') != std::string::npos) {
+        formulas.emplace_back(key, formula_text(entry.value));  // `expr: $gain*u1`, as written
       }
       values.emplace_back(key, std::move(resolved));
       locations[key] = where;

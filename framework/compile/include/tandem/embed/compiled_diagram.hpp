@@ -53,6 +53,9 @@ struct EvaluatedParameter {
   Value value;                    ///< its value, every formula in it evaluated
   std::string formula;            ///< as written, if it was a formula or named a diagram parameter
   bool declared_default = false;  ///< a block parameter not given: its type's default
+  /// CompiledDiagram::diagram_parameters only: the value as written, and `value` resolved but
+  /// not yet evaluated (evaluated_parameters() does both when it lists them).
+  Value written;
 };
 
 /// A signal named in the diagram's `log:` section (or found by find_signal()), resolved to its
