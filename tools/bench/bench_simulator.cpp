@@ -192,6 +192,12 @@ const std::string kFigure8Rk4 = "{method: arkode-erk, order: 4, substeps: 1}";
 void BM_Figure8Ode4(benchmark::State& state) { run_figure8(state, "{method: ode4}"); }
 BENCHMARK(BM_Figure8Ode4)->Unit(benchmark::kMillisecond);
 
+/// Figure 8's own solver (figure8.yaml: the cheapest within 1e-4 of a tight CVODE).
+void BM_Figure8Ode4TwoSubsteps(benchmark::State& state) {
+  run_figure8(state, "{method: ode4, substeps: 2}");
+}
+BENCHMARK(BM_Figure8Ode4TwoSubsteps)->Unit(benchmark::kMillisecond);
+
 void BM_Figure8ArkodeEsdirk4(benchmark::State& state) {
   run_figure8(state, "{method: arkode-esdirk, order: 4}");
 }

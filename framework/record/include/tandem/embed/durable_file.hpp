@@ -7,6 +7,7 @@
 /// as /dev/stdout, a pipe) is written in place instead, its errors reported all the same.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace tandem {
@@ -61,6 +62,8 @@ class DurableFile {
   int fd_ = -1;
   bool committed_ = false;
   bool in_place_ = false;  ///< the target is not a regular file (a device, a pipe)
+  /// Bytes written so far, and how many of them when the kernel was last asked to write out.
+  std::uint64_t written_ = 0, written_back_ = 0;
 };
 
 /// Writes `content` to `path` durably (a DurableFile written at once). Throws RuntimeFailure.
