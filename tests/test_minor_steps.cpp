@@ -133,8 +133,9 @@ TEST(MinorSteps, BlocksOffTheDerivativePathRunOncePerTick) {
     Simulator sim(compile(spec, registry), options);
     sim.initialize();
     for (int tick = 0; tick < 10; ++tick) sim.step();
-    // t = 0 and 10 major steps; RK4 adds 4 stages per tick where the derivatives need it.
-    EXPECT_EQ(CallCounter::calls[0], 11 + 40) << compute_all;
+    // t = 0 and 10 major steps; RK4 adds 4 stages per tick where the derivatives need it, of
+    // which the first is at the major step's time and state, whose outputs it reuses.
+    EXPECT_EQ(CallCounter::calls[0], compute_all ? 11 + 40 : 11 + 30) << compute_all;
     EXPECT_EQ(CallCounter::calls[1], compute_all ? 51 : 11);
     EXPECT_EQ(CallCounter::calls[2], compute_all ? 51 : 11);
     EXPECT_NEAR(sim.signal("x.y")(0), std::exp(-2.0 * 0.01), 1e-12);

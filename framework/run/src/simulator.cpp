@@ -129,6 +129,10 @@ void Simulator::set_up() {
       solver_->watch_crossings(crossing_count_, directions.data());
     }
   }
+  reuse_major_outputs_ = solver_ && solver_->first_evaluation_at_the_state() &&
+                         crossing_count_ == 0 && !options_.minor_steps_compute_all;
+  for (const ScheduledCall& call : schedule_->minor_outputs())
+    if (call.block->has_update()) reuse_major_outputs_ = false;
   if (options_.write_log && !diagram_.logged.empty()) {
     log_path_ = log_file_of(spec.name, spec.log.file, options_.log_file);
     logger_ = open_log_writer(log_path_, diagram_, spec, total_ticks_ + 1);
@@ -300,6 +304,8 @@ void Simulator::initialize() {
     current = nullptr;
   }
   compute_outputs(schedule_->initial_outputs());
+  major_outputs_current_ = reuse_major_outputs_;
+  major_time_ = point_.time;
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
   if (options_.recorder) options_.recorder->write(point_.time, signals_.data());
@@ -356,6 +362,8 @@ void Simulator::step() {
   ++tick_;
   point_.time = t_next;
   compute_outputs(schedule_->outputs(tick_));
+  major_outputs_current_ = reuse_major_outputs_;
+  major_time_ = point_.time;
   check_finite();
   if (logger_) logger_->write(point_.time, signals_.data());
   if (options_.recorder) options_.recorder->write(point_.time, signals_.data());
@@ -581,11 +589,16 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
   point_.derivative = xdot;
   const char* hook = "output";
   RunningCall current(this, &hook);  // what a fatal signal names (crash_report.cpp)
+  // At the state and time of the major step just computed: its outputs are these (the held
+  // inputs have not changed since, and nothing on the minor steps keeps a mode).
+  const bool outputs_current = major_outputs_current_ && x == state_.data() && t == major_time_;
+  major_outputs_current_ = false;
   try {
-    for (const ScheduledCall& call : schedule_->minor_outputs()) {
-      current = &call;
-      call.block->output(*call.context);
-    }
+    if (!outputs_current)
+      for (const ScheduledCall& call : schedule_->minor_outputs()) {
+        current = &call;
+        call.block->output(*call.context);
+      }
     hook = "derivatives";
     for (const ScheduledCall& call : schedule_->derivatives()) {
       current = &call;

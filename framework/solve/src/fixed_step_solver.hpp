@@ -20,6 +20,7 @@ class FixedStepSolver final : public Solver {
   void reset(double t) override { t_ = t; }
   void advance(double t_next) override;
   bool needs_restart_at_input_changes() const override { return false; }
+  bool first_evaluation_at_the_state() const override { return true; }
   /// An explicit method diverges when the step is too long for the plant's fastest mode, and
   /// the numbers alone do not say so.
   const char* divergence_hint() const override {

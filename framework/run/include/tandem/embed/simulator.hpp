@@ -181,6 +181,13 @@ class Simulator final : public ContinuousSystem {
   std::vector<std::pair<int, int>> held_ranges_;  ///< (offset, width) of discrete outputs
   /// Whether the solver must be restarted when held inputs jump (then they are compared).
   bool compare_held_inputs_ = false;
+  /// The first derivative evaluation of a step reuses the continuous outputs of the major step
+  /// before it (a fixed-step solver's first stage is at that time and state, the held inputs
+  /// are the same): when no block on the minor steps keeps a mode (update()) and no events are
+  /// watched. The same bytes either way; one stage's outputs fewer per step.
+  bool reuse_major_outputs_ = false;
+  bool major_outputs_current_ = false;  ///< the outputs are those of the state at major_time_
+  double major_time_ = 0.0;
   int nonfinite_block_ = -1;
   int interruption_ = 0;  ///< the signal that ended run(), or 0
   /// A block whose code threw inside the solver's callback, and what it threw (rethrown once

@@ -48,6 +48,10 @@ class Solver {
   /// for methods that keep a history (CVODE's BDF). When false, the simulator does not even
   /// compare the held inputs between ticks.
   virtual bool needs_restart_at_input_changes() const { return true; }
+  /// Whether advance() first evaluates the derivatives at the time it was last brought to and
+  /// at the state buffer it was given, as the last step left it (an explicit Runge-Kutta
+  /// method's first stage): the system may then reuse what it computed there at its major step.
+  virtual bool first_evaluation_at_the_state() const { return false; }
   /// What to add to a message about a non-finite value when this method may be the cause (an
   /// explicit method diverging on a stiff plant), or nullptr.
   virtual const char* divergence_hint() const { return nullptr; }
