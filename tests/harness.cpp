@@ -1,7 +1,9 @@
 #include "harness.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -72,6 +74,27 @@ CommandResult run_tandem(const std::string& arguments) {
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir / "out.txt"),
           read_file(dir / "err.txt")};
+}
+
+std::filesystem::path stderr_path_of_started() { return scratch_folder() / "err.txt"; }
+
+int start_tandem(const std::vector<std::string>& arguments) {
+  const std::filesystem::path dir = scratch_folder();
+  const std::string err_path = stderr_path_of_started().string();
+  const pid_t child = fork();
+  if (child == 0) {
+    if (chdir(dir.c_str()) != 0) _exit(99);
+    const int null = open("/dev/null", O_WRONLY);
+    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(null, STDOUT_FILENO);
+    dup2(err, STDERR_FILENO);
+    std::vector<char*> argv = {const_cast<char*>(TANDEM_BINARY)};
+    for (const auto& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+    argv.push_back(nullptr);
+    execv(TANDEM_BINARY, argv.data());
+    _exit(98);
+  }
+  return child;
 }
 
 }  // namespace tandem::testing

@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "tandem/embed/simulator.hpp"
 
@@ -52,6 +53,13 @@ struct CommandResult {
 
 /// Runs `tandem ARGUMENTS` (the built binary) in scratch_folder().
 CommandResult run_tandem(const std::string& arguments);
+
+/// Starts `tandem ARGUMENTS` (the built binary, no shell) in scratch_folder(), its stdout to
+/// /dev/null and its stderr to the file stderr_path_of_started(); returns its pid, for the
+/// caller to signal and wait for.
+int start_tandem(const std::vector<std::string>& arguments);
+/// Where start_tandem() sends the program's stderr.
+std::filesystem::path stderr_path_of_started();
 
 /// The DiagramError message (with location) that compiling `yaml` throws, or "" if none.
 std::string compile_error(const std::string& yaml);

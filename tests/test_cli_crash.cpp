@@ -26,27 +26,13 @@ struct Ended {
 };
 
 Ended tandem_run(const std::vector<std::string>& arguments) {
-  const fs::path dir = tandem::testing::scratch_folder();
-  const std::string err_path = (dir / "err.txt").string();
-  const pid_t child = fork();
-  if (child == 0) {
-    if (chdir(dir.c_str()) != 0) _exit(99);
-    const int null = open("/dev/null", O_WRONLY);
-    const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(null, STDOUT_FILENO);
-    dup2(err, STDERR_FILENO);
-    std::vector<char*> argv = {const_cast<char*>(TANDEM_BINARY)};
-    for (const auto& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
-    argv.push_back(nullptr);
-    execv(TANDEM_BINARY, argv.data());
-    _exit(98);
-  }
+  const pid_t child = tandem::testing::start_tandem(arguments);
   int status = 0;
   waitpid(child, &status, 0);
   Ended ended;
   if (WIFSIGNALED(status)) ended.signal = WTERMSIG(status);
   if (WIFEXITED(status)) ended.code = WEXITSTATUS(status);
-  ended.err = tandem::testing::read_file(err_path);
+  ended.err = tandem::testing::read_file(tandem::testing::stderr_path_of_started());
   return ended;
 }
 

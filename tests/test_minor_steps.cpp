@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -121,18 +122,26 @@ wires:
 log: {signals: [sink.y]}
 )";
 
+/// `spec` compiled with `registry` (the call counters'), run for ten ticks.
+std::unique_ptr<Simulator> ten_ticks(const DiagramSpec& spec, BlockRegistry& registry,
+                                     bool compute_all) {
+  SimulatorOptions options;
+  options.write_log = false;
+  options.minor_steps_compute_all = compute_all;
+  auto sim = std::make_unique<Simulator>(compile(spec, registry), options);
+  sim->initialize();
+  for (int tick = 0; tick < 10; ++tick) sim->step();
+  return sim;
+}
+
 TEST(MinorSteps, BlocksOffTheDerivativePathRunOncePerTick) {
   BlockRegistry registry = BlockRegistry::instance();
   register_block<CallCounter>(registry);
   const DiagramSpec spec = load_diagram_text(kCounters, "counters.yaml");
   for (bool compute_all : {false, true}) {
     std::fill(std::begin(CallCounter::calls), std::end(CallCounter::calls), 0);
-    SimulatorOptions options;
-    options.write_log = false;
-    options.minor_steps_compute_all = compute_all;
-    Simulator sim(compile(spec, registry), options);
-    sim.initialize();
-    for (int tick = 0; tick < 10; ++tick) sim.step();
+    const auto run = ten_ticks(spec, registry, compute_all);
+    const Simulator& sim = *run;
     // t = 0 and 10 major steps; RK4 adds 4 stages per tick where the derivatives need it, of
     // which the first is at the major step's time and state, whose outputs it reuses.
     EXPECT_EQ(CallCounter::calls[0], compute_all ? 11 + 40 : 11 + 30) << compute_all;
@@ -150,12 +159,8 @@ TEST(MinorSteps, CvodeRestartsOnlyForHeldOutputsTheDerivativesRead) {
   DiagramSpec spec = load_diagram_text(kCounters, "counters.yaml");
   spec.solver = with_solver(spec, "{method: cvode-bdf, rtol: 1.0e-10, atol: 1.0e-12}").solver;
   for (bool compute_all : {false, true}) {
-    SimulatorOptions options;
-    options.write_log = false;
-    options.minor_steps_compute_all = compute_all;
-    Simulator sim(compile(spec, registry), options);
-    sim.initialize();
-    for (int tick = 0; tick < 10; ++tick) sim.step();
+    const auto run = ten_ticks(spec, registry, compute_all);
+    const Simulator& sim = *run;
     // Held anew at ticks 2, 4, 6 and 8 of the ten (tick 0 is where CVODE starts).
     EXPECT_EQ(sim.solver_resets(), compute_all ? 4 : 0);
     EXPECT_NEAR(sim.signal("x.y")(0), std::exp(-2.0 * 0.01), 1e-9);

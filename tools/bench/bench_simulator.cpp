@@ -29,16 +29,23 @@ const std::string kMsd =
     std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/mass_spring_damper.yaml";
 constexpr int kSteps = 10000;  // 10 s at 1 kHz
 
-void run_diagram(benchmark::State& state, tandem::DiagramSpec spec) {
-  tandem::SimulatorOptions options;
-  options.write_log = false;
+/// kSteps base steps of `spec` per iteration, compiled and initialised outside the timing,
+/// with `options` (no log by default); `output` is read at the end, so that nothing is
+/// optimised away.
+void run_diagram(
+    benchmark::State& state, const tandem::DiagramSpec& spec, const std::string& output = "x.y",
+    tandem::SimulatorOptions options = [] {
+      tandem::SimulatorOptions o;
+      o.write_log = false;
+      return o;
+    }()) {
   for (auto _ : state) {
     state.PauseTiming();
     tandem::Simulator sim(tandem::compile(spec), options);
     sim.initialize();
     state.ResumeTiming();
     for (int i = 0; i < kSteps; ++i) sim.step();
-    benchmark::DoNotOptimize(sim.signal("x.y")(0));
+    benchmark::DoNotOptimize(sim.signal(output)(0));
     state.counters["restarts"] = static_cast<double>(sim.solver_resets());
   }
   state.SetItemsProcessed(state.iterations() * kSteps);
@@ -302,18 +309,7 @@ tandem::DiagramSpec figure8_same_equations() {
 }
 
 void BM_Figure8Ode4SameEquations(benchmark::State& state) {
-  const tandem::DiagramSpec spec = figure8_same_equations();
-  tandem::SimulatorOptions options;
-  options.write_log = false;
-  for (auto _ : state) {
-    state.PauseTiming();
-    tandem::Simulator sim(tandem::compile(spec), options);
-    sim.initialize();
-    state.ResumeTiming();
-    for (int i = 0; i < kSteps; ++i) sim.step();
-    benchmark::DoNotOptimize(sim.signal("table.pose")(1));
-  }
-  state.SetItemsProcessed(state.iterations() * kSteps);
+  run_diagram(state, figure8_same_equations(), "table.pose");
 }
 BENCHMARK(BM_Figure8Ode4SameEquations)->Unit(benchmark::kMillisecond);
 
@@ -350,15 +346,7 @@ void BM_ImpedanceFriction(benchmark::State& state) {
   tandem::SimulatorOptions options;
   options.write_log = false;
   options.minor_steps_compute_all = state.range(0) == 1;
-  for (auto _ : state) {
-    state.PauseTiming();
-    tandem::Simulator sim(tandem::compile(spec), options);
-    sim.initialize();
-    state.ResumeTiming();
-    for (int i = 0; i < kSteps; ++i) sim.step();
-    benchmark::DoNotOptimize(sim.signal("x.y")(0));
-  }
-  state.SetItemsProcessed(state.iterations() * kSteps);
+  run_diagram(state, spec, "x.y", options);
 }
 BENCHMARK(BM_ImpedanceFriction)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
