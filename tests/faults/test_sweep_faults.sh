@@ -22,8 +22,10 @@ wait_lines() {
   return 1
 }
 
-# A mass-spring-damper slow enough (fine steps) that a sweep of 12 runs takes a few seconds.
+# A mass-spring-damper slow enough (fine steps, RK4 with 4 substeps: not the example's own
+# cheaper solver) that a sweep of 12 runs takes a few seconds and a signal finds runs under way.
 sed -e 's/^rate: 1000 .*/rate: 20000/' -e 's/^duration: 10 .*/duration: 10/' -e '/^log:/d' \
+  -e 's/^solver: .*/solver: {method: ode4, substeps: 4}/' \
   "$source/diagrams/examples/mass_spring_damper.yaml" > msd.yaml
 cat > grid.yaml <<YAML
 diagram: msd.yaml
