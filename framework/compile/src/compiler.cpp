@@ -8,10 +8,9 @@
 namespace tandem {
 
 int CompiledDiagram::find_block(const std::string& name) const {
-  if (block_index.size() == blocks.size()) {
-    const auto it = block_index.find(name);
-    return it == block_index.end() ? -1 : it->second;
-  }
+  if (block_index.size() == blocks.size())
+    return block_index.find(name,
+                            [&](std::size_t b) -> const std::string& { return blocks[b].name; });
   for (std::size_t b = 0; b < blocks.size(); ++b)
     if (blocks[b].name == name) return static_cast<int>(b);
   return -1;

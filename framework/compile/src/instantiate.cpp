@@ -1,6 +1,8 @@
 // Runs of one compiled diagram: each run's own blocks, built from the parameters they were
 // compiled with or from a run's overrides, on the diagram's structure.
 
+#include <algorithm>
+
 #include "passes/passes.hpp"
 #include "tandem/embed/compiler.hpp"
 
@@ -33,7 +35,7 @@ BlockInstances instantiate_blocks(const CompiledDiagram& diagram) {
   blocks.reserve(diagram.blocks.size());
   for (const auto& block : diagram.blocks)
     blocks.push_back(passes::build_instance(*block.entry, block.parameters, block.name, block.type,
-                                            block.location));
+                                            block.location()));
   return blocks;
 }
 
@@ -60,9 +62,11 @@ std::optional<RunInstance> instantiate(const CompiledDiagram& diagram, const Dia
       return std::nullopt;
     // A block may check its parameters against the widths it is wired to (a selector's
     // indices): asked again with the compiled widths, which must stay as they are.
-    std::vector<int> inputs = theirs.input_widths, outputs = theirs.output_widths;
-    if (!mine.block->infer_widths(inputs, outputs) || inputs != theirs.input_widths ||
-        outputs != theirs.output_widths)
+    std::vector<int> inputs(theirs.input_widths.begin(), theirs.input_widths.end());
+    std::vector<int> outputs(theirs.output_widths.begin(), theirs.output_widths.end());
+    if (!mine.block->infer_widths(inputs, outputs) ||
+        !std::ranges::equal(inputs, theirs.input_widths) ||
+        !std::ranges::equal(outputs, theirs.output_widths))
       return std::nullopt;
     run.blocks.push_back(std::move(built.blocks[b].block));
   }

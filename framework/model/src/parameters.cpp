@@ -31,9 +31,30 @@ Parameters::Parameters(std::string block_name, const Value& values,
 
 Parameters::Parameters(std::string block_name, Values values,
                        std::map<std::string, SourceLocation> locations,
-                       SourceLocation block_location)
-    : given_(std::make_shared<Given>(Given{std::move(block_name), std::move(values),
-                                           std::move(locations), std::move(block_location)})) {}
+                       SourceLocation block_location) {
+  // A value the map does not place is at its block, as location() said of a name it lacked.
+  std::vector<SourceLocation> in_order;
+  in_order.reserve(values.size());
+  for (const auto& [name, value] : values) {
+    const auto it = locations.find(name);
+    in_order.push_back(it != locations.end() ? it->second : block_location);
+  }
+  *this = Parameters(std::move(block_name), std::move(values), in_order, block_location);
+}
+
+Parameters::Parameters(std::string block_name, Values values,
+                       const std::vector<SourceLocation>& locations,
+                       const SourceLocation& block_location) {
+  auto given = std::make_shared<Given>();
+  given->block_name = std::move(block_name);
+  given->block_location = CompactLocation(block_location);
+  // Exactly one per value, the block's where none was given.
+  given->locations.assign(values.size(), given->block_location);
+  for (std::size_t i = 0; i < locations.size() && i < values.size(); ++i)
+    given->locations[i] = CompactLocation(locations[i]);
+  given->values = std::move(values);
+  given_ = std::move(given);
+}
 
 const Value* Parameters::find(const std::string& name) const {
   for (const auto& [key, value] : given_->values)
@@ -63,7 +84,7 @@ std::vector<DiagramError> Parameters::errors_against(
   for (const auto& parameter : declaration.parameters())
     if (parameter.required() && !has(parameter.name()) && unresolved.count(parameter.name()) == 0)
       errors.emplace_back(
-          given_->block_location,
+          block_location(),
           "block '" + block_name + "' is missing required parameter '" + parameter.name() + "'");
   return errors;
 }
@@ -91,8 +112,10 @@ bool Parameters::absent_optional(const std::string& name) const {
 }
 
 SourceLocation Parameters::location(const std::string& name) const {
-  const auto it = given_->locations.find(name);
-  return it == given_->locations.end() ? given_->block_location : it->second;
+  const Values& values = given_->values;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (values[i].first == name) return given_->locations[i].expanded();
+  return given_->block_location.expanded();
 }
 
 void Parameters::fail(const std::string& name, const std::string& message) const {
@@ -120,9 +143,8 @@ const Value& Parameters::value(const std::string& name, ParameterKind wanted) co
   if (has(name)) return *find(name);
   if (declared->default_node()) return *declared->default_node();
   if (declared->required())
-    throw DiagramError(
-        given_->block_location,
-        "block '" + given_->block_name + "' is missing required parameter '" + name + "'");
+    throw DiagramError(block_location(), "block '" + given_->block_name +
+                                             "' is missing required parameter '" + name + "'");
   throw std::logic_error("block type '" + declaration_->type_name() +
                          "' reads optional parameter '" + name +
                          "' without a default although it is absent (check has() first)");

@@ -49,7 +49,9 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   const BlockDeclaration& declaration = entry->declaration;
 
   Parameters::Values values;
-  std::map<std::string, SourceLocation> locations;
+  std::vector<SourceLocation> locations;  // of each value
+  values.reserve(block_spec.parameters.size());
+  locations.reserve(block_spec.parameters.size());
   std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
   std::set<std::string> unresolved;
   std::vector<std::pair<std::string, std::string>> formulas;  // CompiledBlock::formulas
@@ -104,7 +106,7 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
         formulas.emplace_back(key, formula_text(entry.value));  // `expr: $gain*u1`, as written
       }
       values.emplace_back(key, std::move(resolved));
-      locations[key] = where;
+      locations.push_back(where);
     } catch (const DiagramError& e) {
       errors.push_back(e);
       unresolved.insert(key);
@@ -128,13 +130,11 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
   CompiledBlock compiled;
   compiled.name = flat.name;
   compiled.type = block_spec.type;
-  compiled.location = block_spec.location;
   compiled.block =
       build_instance(*entry, parameters, flat.name, block_spec.type, block_spec.location);
   compiled.entry = entry;
   compiled.parameters = parameters;
   compiled.formulas = std::move(formulas);
-  if (parameters.has("period")) compiled.period_location = parameters.location("period");
   return compiled;
 }
 
@@ -144,11 +144,9 @@ void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiag
                   Diagnostics& diagnostics) {
   // Exactly as many as there are: a vector grown by doubling keeps up to twice the memory.
   out.blocks.reserve(flat.blocks.size());
-  out.block_index.reserve(flat.blocks.size());
   for (const auto& block : flat.blocks) {
     try {
       out.blocks.push_back(build_block(block, registry));
-      out.block_index.emplace(out.blocks.back().name, static_cast<int>(out.blocks.size()) - 1);
     } catch (const DiagramError& e) {
       diagnostics.broken_blocks.insert(block.name);
       if (block.trail.empty()) {
@@ -159,6 +157,9 @@ void build_blocks(FlatDiagram& flat, const BlockRegistry& registry, CompiledDiag
       }
     }
   }
+  // Names are unique (the flattened diagram's are); the first of two would win.
+  out.block_index.build(out.blocks.size(),
+                        [&](std::size_t b) -> const std::string& { return out.blocks[b].name; });
 }
 
 std::vector<DiagramWarning> unused_parameters(const FlatDiagram& flat) {

@@ -97,7 +97,7 @@ void infer_widths(const Connections& connections, const FlatDiagram& flat, Compi
       }
       const std::string why = blocks[b].block->width_error(in[b]);
       diagnostics.add(DiagramError(
-          blocks[b].location,
+          blocks[b].location(),
           "block '" + blocks[b].name + "' (" + blocks[b].type + ") " +
               (why.empty() ? "cannot take the widths of its inputs (" + widths + ")" : why) +
               trail_of(blocks[b].name)));
@@ -115,12 +115,11 @@ void infer_widths(const Connections& connections, const FlatDiagram& flat, Compi
     CompiledBlock& block = blocks[b];
     for (std::size_t o = 0; o < out[b].size(); ++o)
       if (out[b][o] == kInheritedWidth || out[b][o] <= 0)
-        throw DiagramError(block.location, "cannot determine the width of output '" + block.name +
-                                               "." + block.block->outputs()[o].name +
-                                               "'; give the block an explicit width");
-    block.input_widths = in[b];
-    block.output_widths = out[b];
+        throw DiagramError(block.location(), "cannot determine the width of output '" + block.name +
+                                                 "." + block.block->outputs()[o].name +
+                                                 "'; give the block an explicit width");
   }
+  place_ports(diagram, in, out);
 }
 
 }  // namespace tandem::passes

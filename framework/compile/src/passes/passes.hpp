@@ -149,6 +149,13 @@ std::vector<int> sort_blocks(const Connections& connections, const CompiledDiagr
 /// input at its driver's slice.
 void lay_out_signals(const Connections& connections, CompiledDiagram& diagram);
 
+/// Fills CompiledDiagram::port_table: each block's widths (`input_widths[b]`, `output_widths[b]`)
+/// and room for its offsets (zero until lay_out_signals()), each list a span of the table.
+void place_ports(CompiledDiagram& diagram, const std::vector<std::vector<int>>& input_widths,
+                 const std::vector<std::vector<int>>& output_widths);
+/// The writable slots of `span`, a span of `diagram`'s port table.
+int* port_slots(CompiledDiagram& diagram, std::span<const int> span);
+
 /// Resolves the `log:` signals of `spec` (which may name ports inside subsystems) to slices of
 /// the signal buffer.
 void resolve_logged_signals(const DiagramSpec& spec, CompiledDiagram& diagram);

@@ -16,15 +16,15 @@ std::int64_t ticks_of(const CompiledBlock& block, double period, double step) {
   const double ratio = period / step;
   const double rounded = std::round(ratio);
   if (!(rounded <= static_cast<double>(kMaxTicks))) {
-    const SourceLocation& where =
-        block.period_location.line > 0 ? block.period_location : block.location;
+    const SourceLocation given = block.period_location();
+    const SourceLocation where = given.line > 0 ? given : block.location();
     throw DiagramError(where, "block '" + block.name + "': period " + format_number(period) +
                                   " s is more than the " + std::to_string(kMaxTicks) +
                                   " ticks a run may have");
   }
   if (rounded < 1 || std::abs(ratio - rounded) > 1e-9 * std::max(1.0, ratio)) {
-    const SourceLocation& where =
-        block.period_location.line > 0 ? block.period_location : block.location;
+    const SourceLocation given = block.period_location();
+    const SourceLocation where = given.line > 0 ? given : block.location();
     throw DiagramError(where, "block '" + block.name + "': period " + std::to_string(period) +
                                   " s is not a multiple of the base step " + std::to_string(step) +
                                   " s");
@@ -59,7 +59,7 @@ void resolve_sample_times(const Connections& connections, CompiledDiagram& diagr
         break;
     }
     if (block.block->continuous_state_size() > 0 && block.rate != Rate::kContinuous)
-      throw DiagramError(block.location,
+      throw DiagramError(block.location(),
                          "block '" + block.name + "' has continuous states but is not continuous");
   }
   // Inherited blocks take the combined rate of their drivers: continuous if any driver is,

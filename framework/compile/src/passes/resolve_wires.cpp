@@ -129,7 +129,7 @@ Connections resolve_wires(const FlatDiagram& flat, const CompiledDiagram& diagra
       const std::string name = block.name + "." + inputs[i].name;
       const auto exposed = flat.exposed_inputs.find(name);
       std::string owner = block.name;
-      Undriven entry{block.location, {}, {}};
+      Undriven entry{block.location(), {}, {}};
       std::string shown = name;
       if (exposed != flat.exposed_inputs.end()) {
         owner = exposed->second.instance;

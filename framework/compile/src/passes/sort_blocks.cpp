@@ -34,7 +34,7 @@ namespace {
   std::string chain;
   for (int c : cycle) chain += diagram.blocks[c].name + " -> ";
   chain += diagram.blocks[cycle.front()].name;
-  throw DiagramError(diagram.blocks[cycle.front()].location,
+  throw DiagramError(diagram.blocks[cycle.front()].location(),
                      "algebraic loop: " + chain +
                          " (each feeds its input straight through to its output; break the "
                          "loop with a block that has state, such as unit_delay or integrator)");

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "tandem/compact_location.hpp"
 #include "tandem/error.hpp"
 #include "tandem/parameter_declaration.hpp"
 #include "tandem/value.hpp"
@@ -35,9 +36,12 @@ class Parameters {
   /// were written; `block_location` is the block's own entry (used for missing parameters).
   Parameters(std::string block_name, const Value& values,
              std::map<std::string, SourceLocation> locations, SourceLocation block_location);
-  /// The same from (name, value) pairs.
+  /// The same from (name, value) pairs (a name of `locations` not among them is not kept).
   Parameters(std::string block_name, Values values, std::map<std::string, SourceLocation> locations,
              SourceLocation block_location);
+  /// The same with the location of each value, `locations[i]` that of `values[i]`.
+  Parameters(std::string block_name, Values values, const std::vector<SourceLocation>& locations,
+             const SourceLocation& block_location);
 
   /// These parameters checked against `declaration` (which must outlive them): every value
   /// given must be declared and allowed. Throws DiagramError at the first that is not (all of
@@ -87,7 +91,8 @@ class Parameters {
 
   /// Where parameter `name` was written (the block's location if it was not).
   SourceLocation location(const std::string& name) const;
-  const SourceLocation& block_location() const { return given_->block_location; }
+  /// Where the block was written (a copy: the locations are kept compactly).
+  SourceLocation block_location() const { return given_->block_location.expanded(); }
   /// Throws a DiagramError located at parameter `name`.
   [[noreturn]] void fail(const std::string& name, const std::string& message) const;
 
@@ -100,12 +105,13 @@ class Parameters {
   /// The given value of `name`, or nullptr.
   const Value* find(const std::string& name) const;
 
-  /// What the diagram gave, shared by the copies.
+  /// What the diagram gave, shared by the copies. A compiled diagram keeps one for each of its
+  /// blocks, hence the compact locations: one per value, in the order of `values`.
   struct Given {
     std::string block_name;
     Values values;
-    std::map<std::string, SourceLocation> locations;
-    SourceLocation block_location;
+    std::vector<CompactLocation> locations;
+    CompactLocation block_location;
   };
   std::shared_ptr<const Given> given_;
   const BlockDeclaration* declaration_ = nullptr;  ///< set by declared_by(), after the checks

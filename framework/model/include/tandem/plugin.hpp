@@ -22,9 +22,10 @@
 /// BlockRegistry. Version 2: blocks declare their parameters and ports once (declare()).
 /// Version 3: Block's compiler data behind one pointer. Version 4: parameters are tandem's own
 /// value tree (value.hpp), no yaml-cpp type in any header. Version 5: ports have a unit
-/// (PortDeclaration::unit_text). tandem refuses a plugin that reports
-/// another version. Raised whenever one of those changes.
-#define TANDEM_PLUGIN_API_VERSION 5
+/// (PortDeclaration::unit_text). Version 6: Parameters keeps its locations compactly
+/// (block_location() returns a copy). tandem refuses a plugin that reports another version.
+/// Raised whenever one of those changes.
+#define TANDEM_PLUGIN_API_VERSION 6
 
 namespace tandem {
 

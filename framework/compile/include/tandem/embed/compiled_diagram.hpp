@@ -4,13 +4,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "tandem/block.hpp"
 #include "tandem/embed/diagram_spec.hpp"
+#include "tandem/embed/name_index.hpp"
 #include "tandem/parameters.hpp"
 #include "tandem/registry.hpp"
 
@@ -23,22 +24,28 @@ enum class Rate { kContinuous, kDiscrete, kConstant };
 struct CompiledBlock {
   std::string name;
   std::string type;
-  SourceLocation location;
+  /// Where the block was written (its parameters keep it, compactly).
+  SourceLocation location() const { return parameters.block_location(); }
   /// The block as the compiler built it (its prototype: runs that share the diagram build
   /// their own from `entry` and `parameters`, see instantiate_blocks()).
   std::unique_ptr<Block> block;
   /// The registered type it was built by, and the checked parameters it was built from.
   const BlockRegistry::Entry* entry = nullptr;
   Parameters parameters;
-  std::vector<int> input_offsets;  ///< offset of each input's driver slice in the signal buffer
-  std::vector<int> input_widths;
-  std::vector<int> output_offsets;  ///< offset of each output in the signal buffer
-  std::vector<int> output_widths;
+  // Spans of CompiledDiagram::port_table (one array for every block's lists), read like
+  // vectors.
+  std::span<const int> input_offsets;  ///< offset of each input's driver slice in the signal buffer
+  std::span<const int> input_widths;
+  std::span<const int> output_offsets;  ///< offset of each output in the signal buffer
+  std::span<const int> output_widths;
   int state_offset = 0;     ///< into the continuous state vector
   int discrete_offset = 0;  ///< into the discrete state vector
   Rate rate = Rate::kContinuous;
-  std::int64_t period_ticks = 1;   ///< kDiscrete: runs when tick % period_ticks == 0
-  SourceLocation period_location;  ///< where `period:` was given (line 0 if it was not)
+  std::int64_t period_ticks = 1;  ///< kDiscrete: runs when tick % period_ticks == 0
+  /// Where `period:` was given (line 0 if it was not).
+  SourceLocation period_location() const {
+    return parameters.has("period") ? parameters.location("period") : SourceLocation{};
+  }
   /// (parameter, value as written) for the parameters given as a formula or with a `$name`
   /// (`parameters` holds them resolved): for the lists of evaluated parameters.
   std::vector<std::pair<std::string, std::string>> formulas;
@@ -85,6 +92,9 @@ struct CompiledDiagram {
   DiagramSpec spec;
   std::vector<CompiledBlock> blocks;  ///< in the order of the diagram file
   std::vector<int> order;             ///< execution order (indices into blocks)
+  /// The widths and offsets of every block's ports, which CompiledBlock::input_widths ...
+  /// are spans of (filled by the compiler; a CompiledDiagram is moved, never copied).
+  std::vector<int> port_table;
   int signal_size = 0;
   int state_size = 0;
   int discrete_state_size = 0;
@@ -105,7 +115,7 @@ struct CompiledDiagram {
   /// Index of block `name`, or -1.
   int find_block(const std::string& name) const;
   /// Block name -> index into `blocks` (filled by the compiler; find_block uses it).
-  std::unordered_map<std::string, int> block_index;
+  NameIndex block_index;
 };
 
 /// The blocks of one run, in the order of CompiledDiagram::blocks.
