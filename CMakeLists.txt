@@ -79,6 +79,11 @@ endif()
 # -Wno-restrict: GCC 12 reports false positives inside std::string concatenation (GCC bug 105329);
 # clang has no such warning (and warns about the option).
 add_compile_options(-Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# -fno-math-errno: nothing here reads errno after a math function, and without it the compiler
+# must treat sin, cos, sqrt ... as writing memory, so it can neither merge the same call made
+# twice (a rotation built twice from one angle) nor use the sqrt instruction alone. The values
+# are the same: the same libm functions compute them.
+add_compile_options(-fno-math-errno)
 
 # --- framework: the runtime, laid out by stage (framework/CMakeLists.txt): one shared library
 include(GNUInstallDirs)

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "arkode_erk_table.hpp"
@@ -106,6 +108,55 @@ TEST(FixedStepSolver, Ode4IsTheClassicalRungeKuttaFormula) {
     ASSERT_NEAR(x[0], y[0], 1e-14) << "tick " << tick;
     ASSERT_NEAR(x[1], y[1], 1e-13) << "tick " << tick;
   }
+}
+
+/// Twelve copies of the forced pendulum, each with its own torque and start, as one system of
+/// 24 states: enough for the stage sums to run as vector passes over the states.
+class PendulumBank final : public ContinuousSystem {
+ public:
+  static constexpr int kCopies = 12;
+  double u[kCopies] = {};
+  bool evaluate_derivatives(double t, const double* x, double* xdot) override {
+    for (int i = 0; i < kCopies; ++i) {
+      xdot[2 * i] = x[2 * i + 1];
+      xdot[2 * i + 1] =
+          -9.81 * std::sin(x[2 * i]) - 0.3 * x[2 * i + 1] + u[i] + 0.2 * std::cos(3.0 * t);
+    }
+    return true;
+  }
+};
+
+TEST(FixedStepSolver, ManyStatesGiveTheSameBitsAsEachCopyIntegratedAlone) {
+  // Few states are summed element by element, many in passes over the states: the same
+  // operations on each element in the same order, so the same bits, for every table.
+  for (const ButcherTable* table : kFixedStepTables)
+    for (const int substeps : {1, 3}) {
+      PendulumBank bank;
+      double many[2 * PendulumBank::kCopies];
+      std::vector<ForcedPendulum> copies(PendulumBank::kCopies);
+      std::vector<std::array<double, 2>> few(PendulumBank::kCopies);
+      std::vector<std::unique_ptr<FixedStepSolver>> alone;
+      for (int i = 0; i < PendulumBank::kCopies; ++i) {
+        many[2 * i] = few[i][0] = 0.1 * (i + 1);
+        many[2 * i + 1] = few[i][1] = -0.05 * i;
+        alone.push_back(
+            std::make_unique<FixedStepSolver>(*table, substeps, copies[i], few[i].data(), 2, 1e-3));
+        alone.back()->reset(0.0);
+      }
+      FixedStepSolver together(*table, substeps, bank, many, 2 * PendulumBank::kCopies, 1e-3);
+      together.reset(0.0);
+      for (int tick = 0; tick < 300; ++tick) {
+        for (int i = 0; i < PendulumBank::kCopies; ++i)
+          bank.u[i] = copies[i].u = std::sin(0.01 * tick + i) - 0.5 * few[i][0];
+        together.advance((tick + 1) * 1e-3);
+        for (auto& solver : alone) solver->advance((tick + 1) * 1e-3);
+        for (int i = 0; i < PendulumBank::kCopies; ++i) {
+          ASSERT_EQ(many[2 * i], few[i][0]) << table->name << " copy " << i << " tick " << tick;
+          ASSERT_EQ(many[2 * i + 1], few[i][1]) << table->name << " copy " << i;
+        }
+      }
+      EXPECT_NE(many[0], 0.1) << table->name;  // it moved
+    }
 }
 
 /// Largest error of x'' = -w^2 x, x(0) = 1 (x = cos w t, w = 5 rad/s) over 2 s at a 20 Hz base

@@ -105,7 +105,9 @@ TEST(PhriFastPaths, MinimumJerkPhaseSolvesTheProfileToRounding) {
     // p's own rounding near the ends (where it is flat and 1 - p cancels) is about 1e-15: the
     // phase is found to that, and where p is steep, also to the bisection's 2^-50.
     EXPECT_NEAR(p, clamped, 1e-14) << fraction;
-    if (clamped > 0.01 && clamped < 0.99) EXPECT_NEAR(q, bisection(clamped), 1e-14) << fraction;
+    if (clamped > 0.01 && clamped < 0.99) {
+      EXPECT_NEAR(q, bisection(clamped), 1e-14) << fraction;
+    }
   }
 }
 
