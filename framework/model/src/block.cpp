@@ -10,8 +10,8 @@ void Block::adopt(const BlockDeclaration& declaration) {
   if (shape_->declaration != nullptr)
     throw std::logic_error("block type '" + declaration.type_name() + "' is configured twice");
   shape_->declaration = &declaration;
-  shape_->inputs = declaration.shared_inputs();
-  shape_->outputs = declaration.shared_outputs();
+  shape_->inputs = declaration.shared_inputs().get();
+  shape_->outputs = declaration.shared_outputs().get();
 }
 
 const std::vector<PortDeclaration>& Block::no_ports() {
@@ -19,22 +19,26 @@ const std::vector<PortDeclaration>& Block::no_ports() {
   return none;
 }
 
-std::vector<PortDeclaration>& Block::own(std::shared_ptr<const std::vector<PortDeclaration>>& ports,
-                                         std::shared_ptr<std::vector<PortDeclaration>>& owned) {
-  if (owned == nullptr) {
-    owned = ports ? std::make_shared<std::vector<PortDeclaration>>(*ports)
-                  : std::make_shared<std::vector<PortDeclaration>>();
-    ports = owned;
+std::vector<PortDeclaration>& Block::own(bool outputs) {
+  if (shape_->own == nullptr) shape_->own = std::make_unique<OwnPorts>();
+  OwnPorts& own = *shape_->own;
+  bool& owned = outputs ? own.own_outputs : own.own_inputs;
+  std::vector<PortDeclaration>& ports = outputs ? own.outputs : own.inputs;
+  const std::vector<PortDeclaration>*& shown = outputs ? shape_->outputs : shape_->inputs;
+  if (!owned) {
+    if (shown != nullptr) ports = *shown;
+    owned = true;
+    shown = &ports;
   }
-  return *owned;
+  return ports;
 }
 
 void Block::set_input_width(int port, int width) {
-  own(shape_->inputs, shape_->own_inputs).at(static_cast<std::size_t>(port)).width = width;
+  own(false).at(static_cast<std::size_t>(port)).width = width;
 }
 
 void Block::set_output_width(int port, int width) {
-  own(shape_->outputs, shape_->own_outputs).at(static_cast<std::size_t>(port)).width = width;
+  own(true).at(static_cast<std::size_t>(port)).width = width;
 }
 
 namespace {
@@ -64,31 +68,28 @@ CrossingDirection Block::zero_crossing_direction(int i) const {
 
 int Block::add_input(const std::string& name) {
   if (shape_->declaration == nullptr) throw std::logic_error("add_input before configure");
-  return add_conditional(own(shape_->inputs, shape_->own_inputs),
-                         shape_->declaration->input_ports(), name, "input");
+  return add_conditional(own(false), shape_->declaration->input_ports(), name, "input");
 }
 
 int Block::add_output(const std::string& name) {
   if (shape_->declaration == nullptr) throw std::logic_error("add_output before configure");
-  return add_conditional(own(shape_->outputs, shape_->own_outputs),
-                         shape_->declaration->output_ports(), name, "output");
+  return add_conditional(own(true), shape_->declaration->output_ports(), name, "output");
 }
 
 int Block::add_input(PortDeclaration port) {
-  auto& ports = own(shape_->inputs, shape_->own_inputs);
+  auto& ports = own(false);
   ports.push_back(std::move(port));
   return static_cast<int>(ports.size()) - 1;
 }
 
 int Block::add_output(PortDeclaration port) {
-  auto& ports = own(shape_->outputs, shape_->own_outputs);
+  auto& ports = own(true);
   ports.push_back(std::move(port));
   return static_cast<int>(ports.size()) - 1;
 }
 
 void Block::set_input_feedthrough(int port, bool direct_feedthrough) {
-  own(shape_->inputs, shape_->own_inputs).at(static_cast<std::size_t>(port)).direct_feedthrough =
-      direct_feedthrough;
+  own(false).at(static_cast<std::size_t>(port)).direct_feedthrough = direct_feedthrough;
 }
 
 namespace {
@@ -111,29 +112,27 @@ void Block::declare_input_family(int count, int width) {
   if (shape_->declaration == nullptr)
     throw std::logic_error("declare_input_family before configure");
   // Still the declared ports: the shared list with the family's members.
-  if (shape_->own_inputs == nullptr &&
+  if ((shape_->own == nullptr || !shape_->own->own_inputs) &&
       shape_->inputs->size() == shape_->declaration->shared_inputs()->size()) {
     if (shape_->declaration->input_family() == nullptr)
       throw std::logic_error("the block type declares no input family");
-    shape_->inputs = shape_->declaration->shared_inputs(count, width);
+    shape_->inputs = shape_->declaration->shared_inputs(count, width).get();
     return;
   }
-  add_family(own(shape_->inputs, shape_->own_inputs), shape_->declaration->input_family(), count,
-             width, "input");
+  add_family(own(false), shape_->declaration->input_family(), count, width, "input");
 }
 
 void Block::declare_output_family(int count, int width) {
   if (shape_->declaration == nullptr)
     throw std::logic_error("declare_output_family before configure");
-  if (shape_->own_outputs == nullptr &&
+  if ((shape_->own == nullptr || !shape_->own->own_outputs) &&
       shape_->outputs->size() == shape_->declaration->shared_outputs()->size()) {
     if (shape_->declaration->output_family() == nullptr)
       throw std::logic_error("the block type declares no output family");
-    shape_->outputs = shape_->declaration->shared_outputs(count, width);
+    shape_->outputs = shape_->declaration->shared_outputs(count, width).get();
     return;
   }
-  add_family(own(shape_->outputs, shape_->own_outputs), shape_->declaration->output_family(), count,
-             width, "output");
+  add_family(own(true), shape_->declaration->output_family(), count, width, "output");
 }
 
 bool Block::infer_widths(std::span<int> inputs, std::span<int> outputs) const {

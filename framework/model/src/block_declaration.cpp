@@ -25,7 +25,22 @@ struct BlockDeclaration::SharedPorts {
   std::mutex mutex;
   /// (outputs?, family members, their width) -> the list.
   std::map<std::tuple<bool, int, int>, std::shared_ptr<const std::vector<PortDeclaration>>> lists;
+  /// The lists built before the last port was declared: blocks point at them without owning
+  /// them (Block::Shape), so they are kept as long as the declaration.
+  std::shared_ptr<SharedPorts> superseded;
 };
+
+namespace {
+
+/// Starts a new set of shared lists (a port was declared), keeping the old one.
+template <class Shared>
+void renew(std::shared_ptr<Shared>& current) {
+  auto next = std::make_shared<Shared>();
+  next->superseded = std::move(current);
+  current = std::move(next);
+}
+
+}  // namespace
 
 BlockDeclaration::BlockDeclaration()
     : period_("period", ParameterKind::kNumber), shared_ports_(std::make_shared<SharedPorts>()) {
@@ -56,39 +71,39 @@ ZeroCrossingDeclaration& BlockDeclaration::zero_crossing(std::string name,
 }
 
 PortDeclaration& BlockDeclaration::input(std::string name, int width, std::string doc) {
-  shared_ports_ = std::make_shared<SharedPorts>();
+  renew(shared_ports_);
   inputs_.push_back(port(std::move(name), width, width_text(width), std::move(doc)));
   return inputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::input(std::string name, std::string width, std::string doc) {
-  shared_ports_ = std::make_shared<SharedPorts>();
+  renew(shared_ports_);
   inputs_.push_back(port(std::move(name), kInheritedWidth, std::move(width), std::move(doc)));
   return inputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::inputs(std::string prefix, std::string width, std::string doc) {
-  shared_ports_ = std::make_shared<SharedPorts>();
+  renew(shared_ports_);
   input_family_ = port(std::move(prefix), kInheritedWidth, std::move(width), std::move(doc));
   return *input_family_;
 }
 
 PortDeclaration& BlockDeclaration::output(std::string name, int width, std::string doc) {
-  shared_ports_ = std::make_shared<SharedPorts>();
+  renew(shared_ports_);
   outputs_.push_back(port(std::move(name), width, width_text(width), std::move(doc)));
   outputs_.back().direct_feedthrough = false;
   return outputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::output(std::string name, std::string width, std::string doc) {
-  shared_ports_ = std::make_shared<SharedPorts>();
+  renew(shared_ports_);
   outputs_.push_back(port(std::move(name), kInheritedWidth, std::move(width), std::move(doc)));
   outputs_.back().direct_feedthrough = false;
   return outputs_.back();
 }
 
 PortDeclaration& BlockDeclaration::outputs(std::string prefix, std::string width, std::string doc) {
-  shared_ports_ = std::make_shared<SharedPorts>();
+  renew(shared_ports_);
   output_family_ = port(std::move(prefix), kInheritedWidth, std::move(width), std::move(doc));
   output_family_->direct_feedthrough = false;
   return *output_family_;

@@ -174,21 +174,28 @@ class Block {
   /// Takes the ports of `declaration` (Parameters::configure).
   void adopt(const BlockDeclaration& declaration);
   static const std::vector<PortDeclaration>& no_ports();
-  /// The ports of this block alone, copied from the shared list the first time they change.
-  static std::vector<PortDeclaration>& own(
-      std::shared_ptr<const std::vector<PortDeclaration>>& ports,
-      std::shared_ptr<std::vector<PortDeclaration>>& owned);
+  /// The inputs (or outputs) of this block alone, copied from the shared list the first time
+  /// they change.
+  std::vector<PortDeclaration>& own(bool outputs);
 
   /// What the compiler asks of a block, kept apart from it: the step loop touches only the
   /// object's first bytes (its vtable pointer and the derived class's members), so in a large
   /// diagram each block costs one cache line instead of four.
+  /// A block's own copies of its ports (see Shape).
+  struct OwnPorts {
+    std::vector<PortDeclaration> inputs, outputs;
+    bool own_inputs = false, own_outputs = false;
+  };
   struct Shape {
     const BlockDeclaration* declaration = nullptr;
     // The ports: while they are as declared (with a port family's members), a list shared by
-    // the blocks of the type (BlockDeclaration::shared_inputs()); `own_*` holds a block's own
-    // copy once it changed a width or a feed-through, and `inputs`/`outputs` then point at it.
-    std::shared_ptr<const std::vector<PortDeclaration>> inputs, outputs;
-    std::shared_ptr<std::vector<PortDeclaration>> own_inputs, own_outputs;
+    // the blocks of the type (BlockDeclaration::shared_inputs(), which the declaration keeps
+    // as long as it lives, as a block needs it to); `own` holds a block's own copy once it
+    // changed a width or a feed-through, and `inputs`/`outputs` then point at it. Plain
+    // pointers: a large diagram keeps one Shape a block.
+    const std::vector<PortDeclaration>* inputs = nullptr;
+    const std::vector<PortDeclaration>* outputs = nullptr;
+    std::unique_ptr<OwnPorts> own;
     int continuous_state_size = 0;
     int discrete_state_size = 0;
     int zero_crossing_count = 0;
