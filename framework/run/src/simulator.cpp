@@ -6,6 +6,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "all_finite.hpp"
 #include "crossing_locator.hpp"
 #include "running_call.hpp"
 #include "tandem/embed/compiler.hpp"
@@ -230,18 +231,8 @@ void Simulator::push_scope_frame() {
 }
 
 void Simulator::check_finite() const {
-  // A double is not finite when its exponent bits are all ones; the OR over bit tests
-  // vectorises, unlike a loop that stops at the first std::isfinite failure.
-  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
-  const double* values = signals_.data();
   const std::size_t n = signals_.size();
-  bool bad = false;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint64_t bits;
-    std::memcpy(&bits, values + i, sizeof bits);
-    bad |= (bits & kExponent) == kExponent;
-  }
-  if (!bad) return;
+  if (all_finite(signals_.data(), n)) return;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(signals_[i])) {
       std::string message = "non-finite signal " + diagram_.signal_name(static_cast<int>(i)) +
@@ -428,8 +419,7 @@ bool Simulator::evaluate_crossings(double t, const double* x, double* g) {
     }
     return false;
   }
-  bool finite = true;
-  for (int i = 0; i < crossing_count_; ++i) finite &= std::isfinite(g[i]);
+  const bool finite = all_finite(g, static_cast<std::size_t>(crossing_count_));
   if (!finite)
     for (int i = 0; i < crossing_count_; ++i)
       if (!std::isfinite(g[i])) {
@@ -615,10 +605,7 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
     return false;
   }
   // One pass over the whole derivative; the block is looked for only when one is not finite.
-  const int n = diagram_.state_size;
-  bool finite = true;
-  for (int i = 0; i < n; ++i) finite &= std::isfinite(xdot[i]);
-  if (finite) return true;
+  if (all_finite(xdot, static_cast<std::size_t>(diagram_.state_size))) return true;
   for (const ScheduledCall& call : schedule_->derivatives()) {
     const auto& block = diagram_.blocks[static_cast<std::size_t>(call.index)];
     for (int i = 0; i < call.block->continuous_state_size(); ++i)
