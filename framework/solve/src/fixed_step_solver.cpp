@@ -6,11 +6,6 @@
 
 namespace tandem {
 
-namespace {
-/// From this many states on, the stage sums run as vector passes over the states.
-constexpr int kVectorSize = 8;
-}  // namespace
-
 FixedStepSolver::FixedStepSolver(const ButcherTable& table, int substeps, ContinuousSystem& system,
                                  double* x, int size, double /*base_step*/)
     : table_(table),
@@ -19,24 +14,29 @@ FixedStepSolver::FixedStepSolver(const ButcherTable& table, int substeps, Contin
       size_(size),
       substeps_(substeps),
       stages_(static_cast<std::size_t>(table.stages) * static_cast<std::size_t>(size)),
-      stage_state_(static_cast<std::size_t>(size)) {
+      stage_state_(static_cast<std::size_t>(size)),
+      advance_(advance_for(size)) {
   for (int i = 0; i < table_.stages; ++i)
     for (int j = 0; j < i; ++j)
       if (table_.a[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] != 0.0)
         used_[static_cast<std::size_t>(i)][static_cast<std::size_t>(used_count_[i]++)] = j;
 }
 
-void FixedStepSolver::advance(double t_next) {
-  const int n = size_;
+template <int N>
+void FixedStepSolver::advance_with(double t_next) {
+  // N > 0: that many states, known here, so that the loops over them unroll into straight
+  // code (the derivatives have just been stored one double at a time, and a vector load of two
+  // would wait for both stores). N == 0: size_ states, the loops innermost over them through
+  // pointers that alias nothing else, so that they vectorise. Either way each element gets the
+  // same operations in the same order (0 + a_1 k_1 + a_2 k_2 ..., then x + h sum): the same
+  // bits.
+  const int n = N > 0 ? N : size_;
   const int s = table_.stages;
   // Each substep starts from the time the previous one reached, and the last ends exactly at
   // t_next, so that rounding does not accumulate over a run.
   const double t_begin = t_;
   const double span = t_next - t_begin;
   double* const k = stages_.data();
-  // The loops run over the state's elements innermost, through pointers that alias nothing
-  // else, so that they vectorise; each element still gets the same operations in the same
-  // order (0 + a_1 k_1 + a_2 k_2 ..., then x + h sum), hence the same bits.
   double* __restrict const y = stage_state_.data();
   double* __restrict const x = x_;
   for (int step = 0; step < substeps_; ++step) {
@@ -49,18 +49,15 @@ void FixedStepSolver::advance(double t_next) {
         const auto& a = table_.a[static_cast<std::size_t>(i)];
         const auto& used = used_[static_cast<std::size_t>(i)];
         const int count = used_count_[static_cast<std::size_t>(i)];
-        if (n < kVectorSize) {
-          // A few states: one pass, element by element. The derivatives have just been
-          // stored one double at a time, and a load of two of them at once would wait for
-          // both stores to reach the cache.
-          for (int e = 0; e < n; ++e) {
-            double sum = 0.0;
-            for (int u = 0; u < count; ++u) {
-              const int j = used[static_cast<std::size_t>(u)];
-              sum += a[static_cast<std::size_t>(j)] * k[j * n + e];
-            }
-            y[e] = x[e] + h * sum;
+        if constexpr (N > 0) {
+          double sum[N];
+          for (int e = 0; e < N; ++e) sum[e] = 0.0;
+          for (int u = 0; u < count; ++u) {
+            const int j = used[static_cast<std::size_t>(u)];
+            const double coefficient = a[static_cast<std::size_t>(j)];
+            for (int e = 0; e < N; ++e) sum[e] += coefficient * k[j * N + e];
           }
+          for (int e = 0; e < N; ++e) y[e] = x[e] + h * sum[e];
         } else {
           for (int e = 0; e < n; ++e) y[e] = 0.0;
           for (int u = 0; u < count; ++u) {
@@ -74,22 +71,17 @@ void FixedStepSolver::advance(double t_next) {
         stage_x = y;
       }
       if (!system_.evaluate_derivatives(t0 + table_.c[static_cast<std::size_t>(i)] * h, stage_x,
-                                        k + i * n)) {
-        char text[400];
-        std::snprintf(text, sizeof text,
-                      "%.*s failed at t = %.9g s: a derivative is not finite "
-                      "(stage %d); %s",
-                      static_cast<int>(table_.name.size()), table_.name.data(), t0, i + 1,
-                      divergence_hint());
-        throw RuntimeFailure(text);
-      }
+                                        k + i * n))
+        fail(t0, i);
     }
-    if (n < kVectorSize) {
-      for (int e = 0; e < n; ++e) {
-        double sum = 0.0;
-        for (int i = 0; i < s; ++i) sum += table_.b[static_cast<std::size_t>(i)] * k[i * n + e];
-        x[e] += h * sum;
+    if constexpr (N > 0) {
+      double sum[N];
+      for (int e = 0; e < N; ++e) sum[e] = 0.0;
+      for (int i = 0; i < s; ++i) {
+        const double weight = table_.b[static_cast<std::size_t>(i)];
+        for (int e = 0; e < N; ++e) sum[e] += weight * k[i * N + e];
       }
+      for (int e = 0; e < N; ++e) x[e] += h * sum[e];
     } else {
       // The stage state is free now: it holds the weighted sum of the stages.
       for (int e = 0; e < n; ++e) y[e] = 0.0;
@@ -103,6 +95,37 @@ void FixedStepSolver::advance(double t_next) {
   }
   steps_ += substeps_;
   t_ = t_next;
+}
+
+void FixedStepSolver::fail(double t0, int stage) const {
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "%.*s failed at t = %.9g s: a derivative is not finite "
+                "(stage %d); %s",
+                static_cast<int>(table_.name.size()), table_.name.data(), t0, stage + 1,
+                divergence_hint());
+  throw RuntimeFailure(text);
+}
+
+FixedStepSolver::Advance FixedStepSolver::advance_for(int size) {
+  switch (size) {
+    case 1:
+      return &FixedStepSolver::advance_with<1>;
+    case 2:
+      return &FixedStepSolver::advance_with<2>;
+    case 3:
+      return &FixedStepSolver::advance_with<3>;
+    case 4:
+      return &FixedStepSolver::advance_with<4>;
+    case 5:
+      return &FixedStepSolver::advance_with<5>;
+    case 6:
+      return &FixedStepSolver::advance_with<6>;
+    case 7:
+      return &FixedStepSolver::advance_with<7>;
+    default:
+      return &FixedStepSolver::advance_with<0>;
+  }
 }
 
 }  // namespace tandem

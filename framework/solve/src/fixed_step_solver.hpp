@@ -18,7 +18,7 @@ class FixedStepSolver final : public Solver {
   FixedStepSolver(const ButcherTable& table, int substeps, ContinuousSystem& system, double* x,
                   int size, double base_step);
   void reset(double t) override { t_ = t; }
-  void advance(double t_next) override;
+  void advance(double t_next) override { (this->*advance_)(t_next); }
   bool needs_restart_at_input_changes() const override { return false; }
   bool first_evaluation_at_the_state() const override { return true; }
   /// An explicit method diverges when the step is too long for the plant's fastest mode, and
@@ -42,6 +42,15 @@ class FixedStepSolver final : public Solver {
   long steps_ = 0;
   std::vector<double> stages_;  ///< table.stages vectors k_i of `size` values, one after another
   std::vector<double> stage_state_;
+  /// One step from t_ to t_next: advance_with<N> for N = 1..7 states, <0> for any number.
+  using Advance = void (FixedStepSolver::*)(double);
+  Advance advance_;
+
+  template <int N>
+  void advance_with(double t_next);
+  static Advance advance_for(int size);
+  /// Throws the RuntimeFailure of a derivative that is not finite at stage `stage` (from 0).
+  [[noreturn]] void fail(double t0, int stage) const;
 };
 
 }  // namespace tandem
