@@ -1,15 +1,23 @@
 // A large generated diagram (tools/bench/chain_diagram.hpp, the scaling benchmark's chains)
 // compiles and runs to its analytic value; what the compiled diagram keeps of its spec (an
-// outline without the blocks' YAML) still finds signals and draws the wires.
+// outline without the blocks' YAML) still finds signals and draws the wires, in at most 1 KiB
+// of heap a block; its index of block names finds every name.
 
 #include <gtest/gtest.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "../tools/bench/chain_diagram.hpp"
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/graph_writer.hpp"
 #include "tandem/embed/loader.hpp"
+#include "tandem/embed/name_index.hpp"
 #include "tandem/embed/simulator.hpp"
 
 namespace tandem {
@@ -107,6 +115,50 @@ TEST(LargeDiagram, SignalPathsThroughSubsystemsFailInTheOutlineAsInTheSpec) {
       EXPECT_EQ(e.message(), expected) << name;
     }
   }
+}
+
+#if defined(__GLIBC__)
+TEST(LargeDiagram, ACompiledDiagramKeepsAtMostOneKiBOfHeapABlockOnceItsSpecIsFreed) {
+  // The memory target of issue 23 on the scaling benchmark's chain (tandem_scale_bench), with a
+  // file name as long as the benchmark's: a location that copied it would cost a heap block.
+  const std::string text = bench::chain_diagram_yaml(5000, 0.999);  // 10,001 blocks
+  const std::string file = "/tmp/tandem_scale_bench.1234567/chain_100000.yaml";
+  (void)BlockRegistry::instance();  // built before the count: it is not the diagram's
+  const auto in_use = [] {
+    const struct mallinfo2 info = mallinfo2();
+    return static_cast<double>(info.uordblks + info.hblkhd);
+  };
+  const double before = in_use();
+  std::optional<CompiledDiagram> compiled;
+  {
+    const DiagramSpec spec = load_diagram_text(text, file);
+    compiled.emplace(compile(spec));
+  }
+  const double per_block = (in_use() - before) / static_cast<double>(compiled->blocks.size());
+  EXPECT_LE(per_block, 1024.0);
+  // What the compact locations keep is still the whole location.
+  const CompiledBlock& gain =
+      compiled->blocks[static_cast<std::size_t>(compiled->find_block("g7"))];
+  EXPECT_EQ(gain.location().file, file);
+  EXPECT_GT(gain.location().line, 0);
+  EXPECT_EQ(gain.parameters.location("k").file, file);
+  EXPECT_GT(gain.parameters.location("k").column, gain.location().column);
+}
+#endif
+
+TEST(LargeDiagram, TheIndexOfNamesFindsEveryNameTheFirstOfTwiceAndNoOther) {
+  std::vector<std::string> names;
+  for (int i = 0; i < 5000; ++i) names.push_back("b" + std::to_string(i));
+  names.push_back("b7");  // given twice: the first is found
+  const auto name_of = [&](std::size_t i) -> const std::string& { return names[i]; };
+  NameIndex index;
+  EXPECT_EQ(index.find("b0", name_of), -1);  // nothing indexed yet
+  index.build(names.size(), name_of);
+  EXPECT_EQ(index.size(), names.size());
+  for (int i = 0; i < 5000; ++i) ASSERT_EQ(index.find(names[i], name_of), i) << names[i];
+  EXPECT_EQ(index.find("b7", name_of), 7);
+  for (const std::string other : {"b5000", "", "b", "B1", "b01"})
+    EXPECT_EQ(index.find(other, name_of), -1) << other;
 }
 
 }  // namespace

@@ -4,8 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
 
+#include "tandem/compact_location.hpp"
 #include "tandem/embed/loader.hpp"
 #include "tandem/registry.hpp"
 
@@ -17,6 +22,7 @@ using tandem::BlockRegistry;
 using tandem::Context;
 using tandem::DiagramError;
 using tandem::Parameters;
+using tandem::SourceLocation;
 
 /// A block with one parameter of each kind, all bound to members.
 class Probe final : public Block {
@@ -143,6 +149,62 @@ TEST(ParameterDeclaration, EachConstraintIsCheckedWithALocatedMessage) {
             "'gain'?)");
   EXPECT_EQ(error_of("{gain: 1, period: 0}"),
             "probe.yaml:4:2: error: block 'p', parameter 'period': must be > 0 (s), got 0");
+}
+
+TEST(ParameterDeclaration, EachValueKeepsWhereItWasWrittenAndOneNotGivenIsAtTheBlock) {
+  // Locations are kept compactly (a file name once per process): each value's own file and
+  // place, a --set's too, come back whole.
+  const std::string file = "/home/someone/studies/figure8/diagrams/probe_with_a_long_name.yaml";
+  const Parameters::Values values{{"gain", tandem::Value(-1.0)}, {"count", tandem::Value(4)}};
+  const std::vector<SourceLocation> where{{file, 7, 9}, {"--set", 0, 3}};
+  const Parameters p("p", values, where, {file, 6, 3});
+  EXPECT_EQ(p.location("gain").str(), file + ":7:9");
+  // Line 0 (a --set has no line) is kept as it is, not taken for "not given".
+  EXPECT_EQ(p.location("count").file, "--set");
+  EXPECT_EQ(p.location("count").line, 0);
+  EXPECT_EQ(p.location("count").column, 3);
+  EXPECT_EQ(p.location("rate").str(), file + ":6:3");  // not given: at the block
+  EXPECT_EQ(p.block_location().str(), file + ":6:3");
+  try {
+    p.fail("count", "too many");
+    ADD_FAILURE() << "fail() returned";
+  } catch (const DiagramError& e) {
+    EXPECT_STREQ(e.what(), "--set: error: block 'p', parameter 'count': too many");
+  }
+  try {
+    (void)p.declared_by(registry().find("probe")->declaration);
+    ADD_FAILURE() << "gain -1 was accepted";
+  } catch (const DiagramError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file + ":7:9: error: block 'p', parameter 'gain': must be > 0 (N/m), got -1");
+  }
+  // From a map of locations: a value it does not place is at the block.
+  const Parameters q("q", values,
+                     std::map<std::string, SourceLocation>{{"count", {"o.yaml", 2, 4}}},
+                     {"q.yaml", 1, 1});
+  EXPECT_EQ(q.location("gain").str(), "q.yaml:1:1");
+  EXPECT_EQ(q.location("count").str(), "o.yaml:2:4");
+}
+
+TEST(ParameterDeclaration, ACompactLocationStoresItsFileNameOnceWhicheverThreadMadeIt) {
+  const std::string file = "/home/someone/studies/figure8/diagrams/probe_with_a_long_name.yaml";
+  const tandem::CompactLocation here(SourceLocation{file, 3, 4});
+  EXPECT_EQ(here.expanded().str(), file + ":3:4");
+  EXPECT_EQ(tandem::CompactLocation().expanded().str(), SourceLocation{}.str());
+  EXPECT_EQ(tandem::CompactLocation(SourceLocation{"", 2, 1}).expanded().str(),
+            (SourceLocation{"", 2, 1}.str()));
+  std::vector<const std::string*> seen(8, nullptr);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < seen.size(); ++t)
+    threads.emplace_back([&, t] {
+      // Other names in between, so that the thread's cache of the last name does not answer.
+      for (int i = 0; i < 100; ++i) {
+        (void)tandem::CompactLocation(SourceLocation{"other" + std::to_string(i % 7), 1, 1});
+        seen[t] = &tandem::CompactLocation(SourceLocation{file, i, 1}).file();
+      }
+    });
+  for (auto& thread : threads) thread.join();
+  for (const std::string* name : seen) EXPECT_EQ(name, &here.file());
 }
 
 TEST(ParameterDeclaration, TheDeclarationDocumentsItself) {
