@@ -13,6 +13,10 @@
 #include <stdexcept>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "planar_kinematics.hpp"
 
 namespace tandem::phri {
@@ -220,6 +224,40 @@ class CoursePath {
     double lane_distance[4] = {1e300, 1e300, 1e300, 1e300};
     std::ptrdiff_t lane_best[4] = {first, first, first, first};
     std::ptrdiff_t k = first;
+#if defined(__SSE2__)
+    // Lanes 0 and 1 in one vector, 2 and 3 in another; a lane keeps its best index as a double
+    // (exact: a leg has far fewer than 2^53 samples). min(d, best) is d only when d < best, so
+    // a lane keeps the first of equal distances, as the scalar lanes below do.
+    const __m128d vx = _mm_set1_pd(px), vy = _mm_set1_pd(py);
+    __m128d best01 = _mm_set1_pd(1e300), best23 = best01;
+    __m128d index01 = _mm_set1_pd(static_cast<double>(first)), index23 = index01;
+    __m128d at01 = _mm_setr_pd(static_cast<double>(first), static_cast<double>(first + 1));
+    __m128d at23 = _mm_add_pd(at01, _mm_set1_pd(2.0));
+    const __m128d four = _mm_set1_pd(4.0);
+    for (; k + 3 <= last; k += 4) {
+      const __m128d dx01 = _mm_sub_pd(_mm_loadu_pd(x + k), vx);
+      const __m128d dy01 = _mm_sub_pd(_mm_loadu_pd(y + k), vy);
+      const __m128d dx23 = _mm_sub_pd(_mm_loadu_pd(x + k + 2), vx);
+      const __m128d dy23 = _mm_sub_pd(_mm_loadu_pd(y + k + 2), vy);
+      const __m128d d01 = _mm_add_pd(_mm_mul_pd(dx01, dx01), _mm_mul_pd(dy01, dy01));
+      const __m128d d23 = _mm_add_pd(_mm_mul_pd(dx23, dx23), _mm_mul_pd(dy23, dy23));
+      const __m128d better01 = _mm_cmplt_pd(d01, best01);
+      const __m128d better23 = _mm_cmplt_pd(d23, best23);
+      best01 = _mm_min_pd(d01, best01);
+      best23 = _mm_min_pd(d23, best23);
+      index01 = _mm_or_pd(_mm_and_pd(better01, at01), _mm_andnot_pd(better01, index01));
+      index23 = _mm_or_pd(_mm_and_pd(better23, at23), _mm_andnot_pd(better23, index23));
+      at01 = _mm_add_pd(at01, four);
+      at23 = _mm_add_pd(at23, four);
+    }
+    double lane_index[4];
+    _mm_storeu_pd(lane_distance, best01);
+    _mm_storeu_pd(lane_distance + 2, best23);
+    _mm_storeu_pd(lane_index, index01);
+    _mm_storeu_pd(lane_index + 2, index23);
+    for (int lane = 0; lane < 4; ++lane)
+      lane_best[lane] = static_cast<std::ptrdiff_t>(lane_index[lane]);
+#else
     for (; k + 3 <= last; k += 4) {
       for (int lane = 0; lane < 4; ++lane) {
         const double dx = x[k + lane] - px, dy = y[k + lane] - py;
@@ -229,6 +267,7 @@ class CoursePath {
         lane_best[lane] = better ? k + lane : lane_best[lane];
       }
     }
+#endif
     for (; k <= last; ++k) {
       const double dx = x[k] - px, dy = y[k] - py;
       const double d = dx * dx + dy * dy;
