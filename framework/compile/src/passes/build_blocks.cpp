@@ -50,8 +50,11 @@ CompiledBlock build_block(const FlatBlock& flat, const BlockRegistry& registry) 
 
   Parameters::Values values;
   std::vector<SourceLocation> locations;  // of each value
-  values.reserve(block_spec.parameters.size());
-  locations.reserve(block_spec.parameters.size());
+  // Exactly the room the values need: the compiled block keeps them (`type` is no parameter).
+  const std::size_t count =
+      block_spec.parameters.size() - (block_spec.parameters.find("type") ? 1 : 0);
+  values.reserve(count);
+  locations.reserve(count);
   std::vector<DiagramError> errors;  // every bad parameter of the block, not only the first
   std::set<std::string> unresolved;
   std::vector<std::pair<std::string, std::string>> formulas;  // CompiledBlock::formulas
