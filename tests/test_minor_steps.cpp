@@ -151,6 +151,67 @@ TEST(MinorSteps, BlocksOffTheDerivativePathRunOncePerTick) {
   }
 }
 
+/// y_path = u and y_side = 2 u; computes y_side only when Context::output_needed says it is
+/// read, and counts the output() calls in which each port was not.
+class PortProbe final : public Block {
+ public:
+  static inline int calls = 0, path_unneeded = 0, side_unneeded = 0;
+
+  static void declare(BlockDeclaration& d) {
+    d.type("test_port_probe").summary("y_path = u, y_side = 2 u");
+    d.input("u", 1, "input");
+    d.output("y_path", 1, "u");
+    d.output("y_side", 1, "2 u");
+  }
+  explicit PortProbe(const Parameters& p) { p.configure(*this); }
+  void output(const Context& c) const override {
+    ++calls;
+    if (!c.output_needed(0)) ++path_unneeded;
+    c.scalar_output(0) = c.scalar_input(0);
+    if (!c.output_needed(1)) {
+      ++side_unneeded;
+      return;
+    }
+    c.scalar_output(1) = 2.0 * c.scalar_input(0);
+  }
+};
+
+TEST(MinorSteps, AnOutputNoBlockOfTheMinorStepsReadsIsNotNeededThere) {
+  // y_path feeds the derivative; y_side only a sampled block and the log. x' = -2 x.
+  const char* const diagram = R"(
+rate: 1000
+duration: 0.01
+solver: {method: ode4}
+blocks:
+  x: {type: integrator, x0: 1.0}
+  probe: {type: test_port_probe}
+  decay: {type: gain, k: -2.0}
+  hold: {type: zero_order_hold, period: 0.001}
+wires:
+  - x.y -> probe.u
+  - probe.y_path -> decay.u
+  - decay.y -> x.u
+  - probe.y_side -> hold.u
+)";
+  BlockRegistry registry = BlockRegistry::instance();
+  register_block<PortProbe>(registry);
+  const DiagramSpec spec = load_diagram_text(diagram, "probe.yaml");
+  for (bool compute_all : {false, true}) {
+    PortProbe::calls = PortProbe::path_unneeded = PortProbe::side_unneeded = 0;
+    const auto run = ten_ticks(spec, registry, compute_all);
+    const Simulator& sim = *run;
+    // t = 0, 10 major steps, and 3 stages of RK4 a tick (the first reuses the major step's
+    // outputs, except when every block is computed at every stage).
+    EXPECT_EQ(PortProbe::calls, compute_all ? 11 + 40 : 11 + 30) << compute_all;
+    EXPECT_EQ(PortProbe::path_unneeded, 0) << compute_all;
+    EXPECT_EQ(PortProbe::side_unneeded, compute_all ? 0 : 30);
+    // What the hold sampled and what the major step left are the values of that time.
+    const double x = sim.signal("x.y")(0);
+    EXPECT_NEAR(x, std::exp(-2.0 * 0.01), 1e-12);
+    EXPECT_EQ(sim.signal("probe.y_side")(0), 2.0 * x);
+  }
+}
+
 TEST(MinorSteps, CvodeRestartsOnlyForHeldOutputsTheDerivativesRead) {
   // The hold's output changes every second tick; only after_hold reads it, and nothing the
   // derivatives need reads after_hold: CVODE keeps its history, and x stays on exp(-2 t).

@@ -87,7 +87,9 @@ class MobileManipulator final : public Block {
     c.output(0) = x.segment<3>(6);
     c.output(1) = x.segment<3>(9);
     c.output(2) = x.segment<3>(0);
-    c.output(3) = MobileManipulatorModel::reach(x.segment<3>(0), x.segment<2>(7));
+    // The reach goes to logs and plots: no block of a solver's minor steps reads it in Figure 8.
+    if (c.output_needed(3))
+      c.output(3) = MobileManipulatorModel::reach(x.segment<3>(0), x.segment<2>(7));
   }
 
   void derivatives(const Context& c) const override {

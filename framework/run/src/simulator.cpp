@@ -88,6 +88,9 @@ void Simulator::set_up() {
   }
   schedule_ = std::make_unique<TickSchedule>(diagram_, blocks_, contexts_,
                                              !options_.minor_steps_compute_all);
+  for (const ScheduledCall& call : schedule_->minor_outputs())
+    contexts_[static_cast<std::size_t>(call.index)].set_minor_reads(
+        schedule_->minor_reads_of(call.index));
   // The held outputs a multistep solver's history depends on: those the minor steps read.
   for (int b : diagram_.order) {
     const auto& block = diagram_.blocks[b];
@@ -394,15 +397,18 @@ bool Simulator::evaluate_crossings(double t, const double* x, double* g) {
   const char* hook = "output";
   RunningCall current(this, &hook);  // what a fatal signal names (crash_report.cpp)
   try {
+    point_.minor_step = true;
     for (const ScheduledCall& call : schedule_->minor_outputs()) {
       current = &call;
       call.block->output(*call.context);
     }
+    point_.minor_step = false;
     hook = "zero_crossings";
     current = nullptr;
     for (const auto& event : event_blocks_)
       blocks_[event.index]->zero_crossings(contexts_[event.index], g + event.offset);
   } catch (...) {
+    point_.minor_step = false;
     const int b = hook[0] == 'z' ? -1 : current->index;
     try {
       if (b >= 0) block_failed(b, hook);
@@ -584,17 +590,21 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
   const bool outputs_current = major_outputs_current_ && x == state_.data() && t == major_time_;
   major_outputs_current_ = false;
   try {
-    if (!outputs_current)
+    if (!outputs_current) {
+      point_.minor_step = true;
       for (const ScheduledCall& call : schedule_->minor_outputs()) {
         current = &call;
         call.block->output(*call.context);
       }
+      point_.minor_step = false;
+    }
     hook = "derivatives";
     for (const ScheduledCall& call : schedule_->derivatives()) {
       current = &call;
       call.block->derivatives(*call.context);
     }
   } catch (...) {
+    point_.minor_step = false;
     // Held until the solver has returned (see step()); the solver sees a failed evaluation.
     try {
       block_failed(current->index, hook);

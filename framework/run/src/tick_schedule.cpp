@@ -1,6 +1,7 @@
 #include "tick_schedule.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace tandem {
@@ -100,6 +101,16 @@ void TickSchedule::find_minor_outputs(const CompiledDiagram& diagram,
   minor_reads_.erase(std::unique(minor_reads_.begin(), minor_reads_.end()), minor_reads_.end());
   for (const ScheduledCall& call : continuous_outputs_)
     if (needed[static_cast<std::size_t>(call.index)]) minor_outputs_.push_back(call);
+}
+
+std::uint32_t TickSchedule::minor_reads_of(int b) const {
+  if (!prune_minor_steps_) return ~std::uint32_t{0};
+  std::uint32_t ports = 0;
+  const auto first = std::lower_bound(minor_reads_.begin(), minor_reads_.end(),
+                                      std::make_pair(b, std::numeric_limits<int>::min()));
+  for (auto read = first; read != minor_reads_.end() && read->first == b; ++read)
+    if (read->second < 32) ports |= std::uint32_t{1} << read->second;
+  return ports;
 }
 
 bool TickSchedule::read_by_minor_steps(int b, int port) const {

@@ -57,6 +57,9 @@ class TickSchedule {
   bool read_in_minor_steps(int b, int port) const {
     return !prune_minor_steps_ || read_by_minor_steps(b, port);
   }
+  /// The outputs of block `b` that the minor steps read, bit p for port p (ports from 32 on
+  /// are not represented: Context counts them as read); every bit when not pruning.
+  std::uint32_t minor_reads_of(int b) const;
   /// Blocks with continuous states, whose derivatives() the solver needs.
   const std::vector<ScheduledCall>& derivatives() const { return derivatives_; }
   /// Number of per-tick lists (L, or 1 when the periods are tested per call).

@@ -3,6 +3,7 @@
 /// constant once built; everything that changes while it runs lives behind its Context.
 
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace tandem {
 
@@ -19,6 +20,8 @@ struct EvaluationPoint {
   const double* state = nullptr;  ///< continuous state of the whole diagram
   double* derivative = nullptr;   ///< its time derivative, written by derivatives()
   bool stop_requested = false;    ///< set by a block to end the run after this step
+  /// True while a solver's minor step (an RK stage, an implicit residual) computes outputs.
+  bool minor_step = false;
 };
 
 /// One block's view of the run-time values. Maps are created on demand and never allocate.
@@ -54,6 +57,18 @@ class Context {
   double scalar_input(int port) const { return inputs_[port].data[0]; }
   /// First element of output `port`, writable.
   double& scalar_output(int port) const { return outputs_[port].data[0]; }
+  /// Whether output `port` is read now. Always at a major step; in a solver's minor step only
+  /// if a block there (a derivative, a zero-crossing function, or a block feeding them) reads
+  /// it. An output() may skip the ports that are not: their values are kept from the major
+  /// step, and nothing reads them before the next one computes every port again. A block
+  /// whose own derivatives() or zero_crossings() read one of its outputs must compute that
+  /// output regardless.
+  bool output_needed(int port) const {
+    return !point_->minor_step || port >= 32 || ((minor_reads_ >> port) & 1u) != 0;
+  }
+  /// Sets which outputs (bit p: port p) the minor steps read; ports from 32 on always count as
+  /// read. Set by the simulator; every output is read by default.
+  void set_minor_reads(std::uint32_t ports) { minor_reads_ = ports; }
 
   /// Continuous state of this block.
   ConstVector continuous_state() const { return {point_->state + state_offset_, state_size_}; }
@@ -82,6 +97,7 @@ class Context {
   const Span* outputs_ = nullptr;
   int state_offset_ = 0;
   int state_size_ = 0;
+  std::uint32_t minor_reads_ = ~std::uint32_t{0};
   Span discrete_state_;
   double period_ = 0.0;
 };
