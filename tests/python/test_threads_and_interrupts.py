@@ -11,7 +11,7 @@ import pytest
 import tandem
 from conftest import MSD, read_csv_log
 
-LONG = 400.0  # s of simulated time: 4e5 steps of the mass-spring-damper, about half a second
+LONG = 2000.0  # s of simulated time: 2e6 steps of the mass-spring-damper, 0.1 s or more
 
 
 def timed_run(diagram, results, key, **options):
@@ -118,8 +118,9 @@ def test_a_diagram_with_a_python_block_runs_in_threads():
 
 
 def test_keyboard_interrupt_stops_a_sweep_and_keeps_its_partial_rows(in_tmp):
-    # eight runs of 10^4 s each: a minute of work, interrupted after half a second
-    (in_tmp / "long.yaml").write_text(MSD.read_text().replace("duration: 10 ", "duration: 10000 "))
+    # eight runs of 10^5 s each (10^8 steps, seconds each even on a fast machine: a run of
+    # 10^4 s could end before the interrupt), interrupted after half a second
+    (in_tmp / "long.yaml").write_text(MSD.read_text().replace("duration: 10 ", "duration: 100000 "))
     (in_tmp / "sweep.yaml").write_text(
         "diagram: long.yaml\nruns:\n" + "".join(f"  - {{name: r{i}, set: {{k: {40 + i}}}}}\n" for i in range(8)))
     timer = threading.Timer(0.5, _thread.interrupt_main)
