@@ -60,6 +60,34 @@ bool needs_target(Kind kind) {
   return kind == Kind::kOvershoot || kind == Kind::kRiseTime || kind == Kind::kSettlingTime;
 }
 
+/// The running statistics a kind reads (its result(), below): the others need not be kept.
+unsigned statistics_kept(Kind kind) {
+  switch (kind) {
+    case Kind::kMin:
+    case Kind::kMax:
+    case Kind::kMaxAbs:
+    case Kind::kOvershoot:
+    case Kind::kTimeOfMax:
+      return RunningStatistics::kKeepExtremes;
+    case Kind::kMean:
+    case Kind::kIntegral:
+      return RunningStatistics::kKeepIntegral;
+    case Kind::kRms:
+    case Kind::kIntegralSquare:
+      return RunningStatistics::kKeepIntegralSquare;
+    case Kind::kIntegralAbs:
+      return RunningStatistics::kKeepIntegralAbs;
+    case Kind::kItae:
+      return RunningStatistics::kKeepItae;
+    case Kind::kFinal:
+    case Kind::kRiseTime:
+    case Kind::kSettlingTime:
+    case Kind::kFirstCrossing:
+      return 0;  // the first and last points only
+  }
+  return RunningStatistics::kKeepAll;
+}
+
 }  // namespace
 
 /// Measures element `element` of its input u over the window [from, to] and reports one number
@@ -233,7 +261,7 @@ class Metric final : public Block {
           }
         },
         [&](Sample a, Sample b) {
-          statistics.add(a, b);
+          statistics.add(a, b, statistics_kept(kind_));
           if (kind_ == Kind::kRiseTime) {
             rise10.add(a, b);
             rise90.add(a, b);

@@ -78,6 +78,17 @@ class RunningStatistics {
   static constexpr std::size_t kSize = kSlots;
   using State = std::span<double, kSize>;
 
+  /// What add() accumulates besides the first and last points, for a user that reads only
+  /// some of the statistics (a metric of one kind): the others are left at their start.
+  enum Keep : unsigned {
+    kKeepIntegral = 1u << 0,        ///< integral(), mean()
+    kKeepIntegralAbs = 1u << 1,     ///< integral_abs()
+    kKeepIntegralSquare = 1u << 2,  ///< integral_square(), rms()
+    kKeepItae = 1u << 3,            ///< itae()
+    kKeepExtremes = 1u << 4,        ///< min(), max(), max_abs(), time_of_max()
+    kKeepAll = (1u << 5) - 1u,
+  };
+
   explicit RunningStatistics(State state) : s_(state) {}
 
   void start(Sample p) {
@@ -86,16 +97,18 @@ class RunningStatistics {
     s_[kInitial] = s_[kLast] = s_[kMin] = s_[kMax] = p.u;
   }
 
-  /// Adds the segment from a (the previous point) to b.
-  void add(Sample a, Sample b) {
+  /// Adds the segment from a (the previous point) to b, accumulating what `keep` asks for
+  /// (the same values as with every statistic kept).
+  void add(Sample a, Sample b, unsigned keep = kKeepAll) {
     const double h = b.t - a.t;
     const double t0 = s_[kStartT];
-    s_[kIntegral] += 0.5 * h * (a.u + b.u);
-    s_[kIntegralAbs] += trapezoid_abs(a, b, 1.0, 1.0);
-    s_[kIntegralSquare] += 0.5 * h * (a.u * a.u + b.u * b.u);
-    s_[kItae] += trapezoid_abs(a, b, a.t - t0, b.t - t0);
+    if (keep & kKeepIntegral) s_[kIntegral] += 0.5 * h * (a.u + b.u);
+    if (keep & kKeepIntegralAbs) s_[kIntegralAbs] += trapezoid_abs(a, b, 1.0, 1.0);
+    if (keep & kKeepIntegralSquare) s_[kIntegralSquare] += 0.5 * h * (a.u * a.u + b.u * b.u);
+    if (keep & kKeepItae) s_[kItae] += trapezoid_abs(a, b, a.t - t0, b.t - t0);
     s_[kLastT] = b.t;
     s_[kLast] = b.u;
+    if (!(keep & kKeepExtremes)) return;
     s_[kMin] = std::min(s_[kMin], b.u);
     if (b.u > s_[kMax]) {
       s_[kMax] = b.u;
