@@ -24,30 +24,6 @@ namespace tandem::blocks {
 
 namespace {
 
-/// The values an integer variable of `type` holds, as doubles (FMI 2's Integer is Int32).
-std::pair<double, double> integer_range(fmu::VariableType type) {
-  switch (type) {
-    case fmu::VariableType::kInt8:
-      return {-128.0, 127.0};
-    case fmu::VariableType::kUInt8:
-      return {0.0, 255.0};
-    case fmu::VariableType::kInt16:
-      return {-32768.0, 32767.0};
-    case fmu::VariableType::kUInt16:
-      return {0.0, 65535.0};
-    case fmu::VariableType::kInt32:
-      return {-2147483648.0, 2147483647.0};
-    case fmu::VariableType::kUInt32:
-      return {0.0, 4294967295.0};
-    case fmu::VariableType::kInt64:
-      return {-9223372036854775808.0, 9223372036854774784.0};
-    case fmu::VariableType::kUInt64:
-      return {0.0, 18446744073709549568.0};
-    default:
-      return {0.0, 1.0};  // Boolean
-  }
-}
-
 /// What a port's documentation says of its variable: type, unit and description.
 std::string port_doc(const fmu::Variable& variable) {
   std::string doc = "FMU variable '" + variable.name + "' (" + variable.type_text;
@@ -385,7 +361,7 @@ class Fmu final : public Block {
           fail("expected an integer (the variable is " + variable.type_text + "), got " +
                entry.value.text());
         if (integral) {
-          const auto [low, high] = integer_range(variable.type);
+          const auto [low, high] = fmu::integer_range(variable.type);
           if (*number < low || *number > high)
             fail(entry.value.text() + " is outside the range of " + variable.type_text + " [" +
                  format_number(low) + ", " + format_number(high) + "]");

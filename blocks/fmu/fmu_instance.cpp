@@ -56,11 +56,8 @@ namespace {
 template <class T>
 T to_integer(double value, const Variable& variable, double time) {
   const double rounded = std::nearbyint(value);
-  const double low = static_cast<double>(std::numeric_limits<T>::min());
-  const double high = static_cast<double>(std::numeric_limits<T>::max());
-  // A 64-bit maximum rounds up to 2^63 or 2^64 as a double, which itself does not fit.
-  const bool fits =
-      std::isfinite(value) && rounded >= low && (sizeof(T) == 8 ? rounded < high : rounded <= high);
+  const auto [low, high] = integer_range(variable.type);
+  const bool fits = std::isfinite(value) && rounded >= low && rounded <= high;
   if (!fits)
     throw std::runtime_error("input '" + variable.name + "' is " + format_number(value) +
                              " at t = " + format_number(time) + " s, outside the range of " +

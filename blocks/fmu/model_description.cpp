@@ -46,6 +46,29 @@ bool is_numeric(VariableType type) {
   return type != VariableType::kString && type != VariableType::kOther;
 }
 
+std::pair<double, double> integer_range(VariableType type) {
+  switch (type) {
+    case VariableType::kInt8:
+      return {-128.0, 127.0};
+    case VariableType::kUInt8:
+      return {0.0, 255.0};
+    case VariableType::kInt16:
+      return {-32768.0, 32767.0};
+    case VariableType::kUInt16:
+      return {0.0, 65535.0};
+    case VariableType::kInt32:
+      return {-2147483648.0, 2147483647.0};
+    case VariableType::kUInt32:
+      return {0.0, 4294967295.0};
+    case VariableType::kInt64:
+      return {-9223372036854775808.0, 9223372036854774784.0};
+    case VariableType::kUInt64:
+      return {0.0, 18446744073709549568.0};
+    default:
+      return {0.0, 1.0};  // Boolean
+  }
+}
+
 const Variable* ModelDescription::find(const std::string& name) const {
   for (const auto& variable : variables)
     if (variable.name == name) return &variable;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tandem::fmu {
@@ -32,6 +33,9 @@ enum class VariableType {
 const char* variable_type_name(VariableType type);
 /// Whether a double port can carry the type (every numeric type and Boolean).
 bool is_numeric(VariableType type);
+/// The least and the greatest double a variable of integer `type` holds (for the 64-bit types
+/// the greatest double below 2^63 or 2^64, which themselves do not fit); 0 and 1 for Boolean.
+std::pair<double, double> integer_range(VariableType type);
 
 /// One variable (ScalarVariable in FMI 2, a typed element in FMI 3).
 struct Variable {
