@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 
+#include "millisecond_time.hpp"
 #include "row_queue.hpp"
 #include "tandem/embed/log_writer.hpp"
 #include "tandem/embed/signal_name.hpp"
@@ -67,7 +68,11 @@ void CsvLogger::write(double t, const double* signals) {
 std::size_t CsvLogger::format_row(const double* row) {
   char* p = row_.data();
   char* const end = row_.data() + row_.size();
-  p = std::to_chars(p, end, row[0]).ptr;
+  // A third of a typical log's numbers are its times: most take the fast path.
+  if (char* const after = format_millisecond_time(p, row[0]))
+    p = after;
+  else
+    p = std::to_chars(p, end, row[0]).ptr;
   for (std::size_t column = 1; column < queue_->width(); ++column) {
     *p++ = ',';
     p = std::to_chars(p, end, row[column]).ptr;
