@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -35,6 +36,24 @@ TEST(AllFinite, FindsEveryKindOfNonFiniteValueAtEveryPosition) {
         EXPECT_FALSE(all_finite(bad.data(), n)) << "n " << n << " at " << at << " " << special;
         EXPECT_TRUE(all_finite(bad.data(), at)) << "the values before it are finite";
       }
+  }
+}
+
+TEST(AllFinite, FiniteValuesAreFiniteInEveryRoundingMode) {
+  // x - x is -0 (the sign bit set) when rounding toward -infinity: a block or an FMU that
+  // leaves the rounding mode changed must not make every finite value count as not finite.
+  // Volatile: the values are read at run time, under the mode set.
+  volatile double one = 1.0, big = 1e300;
+  for (const int mode : {FE_TONEAREST, FE_DOWNWARD, FE_UPWARD, FE_TOWARDZERO}) {
+    ASSERT_EQ(std::fesetround(mode), 0) << mode;
+    const double values[] = {one, -big, 0.5 * one, one, -one, big, one, one, one};
+    const bool finite = all_finite(values, std::size(values));
+    double bad[] = {one, -big, 0.5 * one, one, -one, big, one, one, one};
+    bad[5] = std::numeric_limits<double>::infinity();
+    const bool infinite_found = !all_finite(bad, std::size(bad));
+    std::fesetround(FE_TONEAREST);
+    EXPECT_TRUE(finite) << "rounding mode " << mode;
+    EXPECT_TRUE(infinite_found) << "rounding mode " << mode;
   }
 }
 
