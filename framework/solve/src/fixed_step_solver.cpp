@@ -58,15 +58,35 @@ void FixedStepSolver::advance_with(double t_next) {
             for (int e = 0; e < N; ++e) sum[e] += coefficient * k[j * N + e];
           }
           for (int e = 0; e < N; ++e) y[e] = x[e] + h * sum[e];
+        } else if (count == 0) {
+          for (int e = 0; e < n; ++e) y[e] = x[e] + h * 0.0;
         } else {
-          for (int e = 0; e < n; ++e) y[e] = 0.0;
-          for (int u = 0; u < count; ++u) {
+          // The first and the last term share their passes with the start and the end of the
+          // sum (RK4's stages have one term: one pass).
+          const auto term = [&](int u, double*& stage) {
             const int j = used[static_cast<std::size_t>(u)];
-            const double coefficient = a[static_cast<std::size_t>(j)];
-            const double* __restrict const kj = k + j * n;
-            for (int e = 0; e < n; ++e) y[e] += coefficient * kj[e];
+            stage = k + j * n;
+            return a[static_cast<std::size_t>(j)];
+          };
+          double* first;
+          const double a_first = term(0, first);
+          if (count == 1) {
+            const double* __restrict const k0 = first;
+            for (int e = 0; e < n; ++e) y[e] = x[e] + h * (0.0 + a_first * k0[e]);
+          } else {
+            const double* __restrict const k0 = first;
+            for (int e = 0; e < n; ++e) y[e] = 0.0 + a_first * k0[e];
+            for (int u = 1; u + 1 < count; ++u) {
+              double* middle;
+              const double a_u = term(u, middle);
+              const double* __restrict const ku = middle;
+              for (int e = 0; e < n; ++e) y[e] += a_u * ku[e];
+            }
+            double* last;
+            const double a_last = term(count - 1, last);
+            const double* __restrict const kl = last;
+            for (int e = 0; e < n; ++e) y[e] = x[e] + h * (y[e] + a_last * kl[e]);
           }
-          for (int e = 0; e < n; ++e) y[e] = x[e] + h * y[e];
         }
         stage_x = y;
       }
@@ -83,14 +103,23 @@ void FixedStepSolver::advance_with(double t_next) {
       }
       for (int e = 0; e < N; ++e) x[e] += h * sum[e];
     } else {
-      // The stage state is free now: it holds the weighted sum of the stages.
-      for (int e = 0; e < n; ++e) y[e] = 0.0;
-      for (int i = 0; i < s; ++i) {
+      // The stage state is free now: it holds the weighted sum of the stages, the first term
+      // with its start and the last with the update of x.
+      const double* __restrict const k0 = k;
+      const double b0 = table_.b[0];
+      for (int e = 0; e < n; ++e) y[e] = 0.0 + b0 * k0[e];
+      for (int i = 1; i + 1 < s; ++i) {
         const double weight = table_.b[static_cast<std::size_t>(i)];
         const double* __restrict const ki = k + i * n;
         for (int e = 0; e < n; ++e) y[e] += weight * ki[e];
       }
-      for (int e = 0; e < n; ++e) x[e] += h * y[e];
+      if (s > 1) {
+        const double b_last = table_.b[static_cast<std::size_t>(s - 1)];
+        const double* __restrict const kl = k + (s - 1) * n;
+        for (int e = 0; e < n; ++e) x[e] += h * (y[e] + b_last * kl[e]);
+      } else {
+        for (int e = 0; e < n; ++e) x[e] += h * y[e];
+      }
     }
   }
   steps_ += substeps_;
