@@ -76,6 +76,9 @@ TEST(PhriFastPaths, ProjectIsOneScanInOrderBitForBit) {
       EXPECT_EQ(path.project(leg, position, guess), fast);  // the kept answer
       ASSERT_TRUE(same_bits(fast, path.project_in_order(leg, position, guess)))
           << "leg " << leg << " at " << position.transpose() << " guess " << guess;
+      // The SSE2 lanes of a processor without AVX2 (this one may have it).
+      ASSERT_TRUE(same_bits(fast, path.project_without_avx2(leg, position, guess)))
+          << "leg " << leg << " at " << position.transpose() << " guess " << guess;
     }
   }
 }

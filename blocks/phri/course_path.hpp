@@ -16,6 +16,11 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+/// The projection scan takes AVX2 where the processor has it (course_path.hpp, closest()).
+#define TANDEM_COURSE_PATH_AVX2 1
+#endif
 
 #include "planar_kinematics.hpp"
 
@@ -154,6 +159,10 @@ class CoursePath {
   double project_in_order(int leg, const Vector2& position, double guess) const {
     return project_anew(leg, position, guess, &CoursePath::closest_in_order);
   }
+  /// What project() computes on a processor without AVX2, anew (for the same test).
+  double project_without_avx2(int leg, const Vector2& position, double guess) const {
+    return project_anew(leg, position, guess, &CoursePath::closest_without_avx2);
+  }
 
  private:
   struct Leg {
@@ -212,28 +221,22 @@ class CoursePath {
     return best;
   }
 
-  /// closest_in_order()'s answer, faster.
-  static std::ptrdiff_t closest(const Leg& l, const Vector2& position, std::ptrdiff_t first,
-                                std::ptrdiff_t last, double& best_distance) {
-    // Four running minima, each over every fourth sample, so that the comparisons do not wait
-    // on each other; then the least of them, the lowest index among equals: the first sample
-    // at the smallest distance, as one scan in order finds it.
-    const double px = position.x(), py = position.y();
-    const double* x = l.x.data();
-    const double* y = l.y.data();
-    double lane_distance[4] = {1e300, 1e300, 1e300, 1e300};
-    std::ptrdiff_t lane_best[4] = {first, first, first, first};
-    std::ptrdiff_t k = first;
 #if defined(__SSE2__)
-    // Lanes 0 and 1 in one vector, 2 and 3 in another; a lane keeps its best index as a double
-    // (exact: a leg has far fewer than 2^53 samples). min(d, best) is d only when d < best, so
-    // a lane keeps the first of equal distances, as the scalar lanes below do.
+  /// The four lanes of closest() over samples first, first + 4, ... while four remain, in two
+  /// SSE2 vectors (lanes 0 and 1, lanes 2 and 3); returns the first sample left. A lane keeps
+  /// its best index as a double (exact: a leg has far fewer than 2^53 samples); min(d, best)
+  /// is d only when d < best, so a lane keeps the first of equal distances, as the scalar
+  /// lanes do.
+  static std::ptrdiff_t scan_lanes_sse2(const double* x, const double* y, double px, double py,
+                                        std::ptrdiff_t first, std::ptrdiff_t last,
+                                        double* lane_distance, std::ptrdiff_t* lane_best) {
     const __m128d vx = _mm_set1_pd(px), vy = _mm_set1_pd(py);
     __m128d best01 = _mm_set1_pd(1e300), best23 = best01;
     __m128d index01 = _mm_set1_pd(static_cast<double>(first)), index23 = index01;
     __m128d at01 = _mm_setr_pd(static_cast<double>(first), static_cast<double>(first + 1));
     __m128d at23 = _mm_add_pd(at01, _mm_set1_pd(2.0));
     const __m128d four = _mm_set1_pd(4.0);
+    std::ptrdiff_t k = first;
     for (; k + 3 <= last; k += 4) {
       const __m128d dx01 = _mm_sub_pd(_mm_loadu_pd(x + k), vx);
       const __m128d dy01 = _mm_sub_pd(_mm_loadu_pd(y + k), vy);
@@ -257,6 +260,78 @@ class CoursePath {
     _mm_storeu_pd(lane_index + 2, index23);
     for (int lane = 0; lane < 4; ++lane)
       lane_best[lane] = static_cast<std::ptrdiff_t>(lane_index[lane]);
+    return k;
+  }
+#endif
+
+#if defined(TANDEM_COURSE_PATH_AVX2)
+  /// scan_lanes_sse2() with the four lanes in one AVX2 vector, for processors that have it
+  /// (chosen at run time; no FMA, so the same products and sums, the same bits).
+  __attribute__((target("avx2"))) static std::ptrdiff_t scan_lanes_avx2(
+      const double* x, const double* y, double px, double py, std::ptrdiff_t first,
+      std::ptrdiff_t last, double* lane_distance, std::ptrdiff_t* lane_best) {
+    const __m256d vx = _mm256_set1_pd(px), vy = _mm256_set1_pd(py);
+    __m256d best = _mm256_set1_pd(1e300);
+    __m256d index = _mm256_set1_pd(static_cast<double>(first));
+    __m256d at = _mm256_add_pd(_mm256_set1_pd(static_cast<double>(first)),
+                               _mm256_setr_pd(0.0, 1.0, 2.0, 3.0));
+    const __m256d four = _mm256_set1_pd(4.0);
+    std::ptrdiff_t k = first;
+    for (; k + 3 <= last; k += 4) {
+      const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(x + k), vx);
+      const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(y + k), vy);
+      const __m256d d = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+      const __m256d better = _mm256_cmp_pd(d, best, _CMP_LT_OQ);
+      best = _mm256_min_pd(d, best);
+      index = _mm256_blendv_pd(index, at, better);
+      at = _mm256_add_pd(at, four);
+    }
+    double lane_index[4];
+    _mm256_storeu_pd(lane_distance, best);
+    _mm256_storeu_pd(lane_index, index);
+    for (int lane = 0; lane < 4; ++lane)
+      lane_best[lane] = static_cast<std::ptrdiff_t>(lane_index[lane]);
+    return k;
+  }
+#endif
+
+  /// closest_in_order()'s answer, faster.
+  static std::ptrdiff_t closest(const Leg& l, const Vector2& position, std::ptrdiff_t first,
+                                std::ptrdiff_t last, double& best_distance) {
+    static const bool avx2 = has_avx2();
+    return closest_lanes(l, position, first, last, best_distance, avx2);
+  }
+  static std::ptrdiff_t closest_without_avx2(const Leg& l, const Vector2& position,
+                                             std::ptrdiff_t first, std::ptrdiff_t last,
+                                             double& best_distance) {
+    return closest_lanes(l, position, first, last, best_distance, false);
+  }
+  static bool has_avx2() {
+#if defined(TANDEM_COURSE_PATH_AVX2)
+    return __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
+  }
+
+  /// closest() with the lanes in AVX2 when `avx2` (the processor has it), else in SSE2.
+  static std::ptrdiff_t closest_lanes(const Leg& l, const Vector2& position, std::ptrdiff_t first,
+                                      std::ptrdiff_t last, double& best_distance,
+                                      [[maybe_unused]] bool avx2) {
+    // Four running minima, each over every fourth sample, so that the comparisons do not wait
+    // on each other; then the least of them, the lowest index among equals: the first sample
+    // at the smallest distance, as one scan in order finds it.
+    const double px = position.x(), py = position.y();
+    const double* x = l.x.data();
+    const double* y = l.y.data();
+    double lane_distance[4] = {1e300, 1e300, 1e300, 1e300};
+    std::ptrdiff_t lane_best[4] = {first, first, first, first};
+    std::ptrdiff_t k = first;
+#if defined(TANDEM_COURSE_PATH_AVX2)
+    k = avx2 ? scan_lanes_avx2(x, y, px, py, first, last, lane_distance, lane_best)
+             : scan_lanes_sse2(x, y, px, py, first, last, lane_distance, lane_best);
+#elif defined(__SSE2__)
+    k = scan_lanes_sse2(x, y, px, py, first, last, lane_distance, lane_best);
 #else
     for (; k + 3 <= last; k += 4) {
       for (int lane = 0; lane < 4; ++lane) {
