@@ -83,18 +83,18 @@ class MobileManipulator final : public Block {
   }
 
   void output(const Context& c) const override {
-    const auto x = c.continuous_state();
-    c.output(0) = x.segment<3>(6);
-    c.output(1) = x.segment<3>(9);
-    c.output(2) = x.segment<3>(0);
+    const auto x = c.continuous_state<12>();
+    c.output<3>(0) = x.segment<3>(6);
+    c.output<3>(1) = x.segment<3>(9);
+    c.output<3>(2) = x.segment<3>(0);
     // The reach goes to logs and plots: no block of a solver's minor steps reads it in Figure 8.
     if (c.output_needed(3))
-      c.output(3) = MobileManipulatorModel::reach(x.segment<3>(0), x.segment<2>(7));
+      c.output<2>(3) = MobileManipulatorModel::reach(x.segment<3>(0), x.segment<2>(7));
   }
 
   void derivatives(const Context& c) const override {
-    c.derivative() =
-        model_.derivative(c.continuous_state(), c.input(0), c.input(1), c.input(2), c.input(3));
+    c.derivative<12>() = model_.derivative(c.continuous_state<12>(), c.input<3>(0), c.input<3>(1),
+                                           c.input<3>(2), c.input<3>(3));
   }
 
  private:

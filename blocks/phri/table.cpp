@@ -103,23 +103,23 @@ class Table final : public Block {
   }
 
   void output(const Context& c) const override {
-    const auto x = c.continuous_state();
-    c.output(0) = x.head<3>();
-    c.output(1) = x.tail<3>();
+    const auto x = c.continuous_state<6>();
+    c.output<3>(0) = x.head<3>();
+    c.output<3>(1) = x.tail<3>();
   }
 
   void derivatives(const Context& c) const override {
-    const auto x = c.continuous_state();
+    const auto x = c.continuous_state<6>();
     const Vector3 pose = x.head<3>();
     const Vector3 velocity = x.tail<3>();
-    auto xdot = c.derivative();
+    auto xdot = c.derivative<6>();
     xdot.head<3>() = velocity;
     if (!stick_slip_) {
-      xdot.tail<3>() = dynamics_.acceleration(pose, velocity, c.input(0), c.input(1));
+      xdot.tail<3>() = dynamics_.acceleration(pose, velocity, c.input<2>(0), c.input<3>(1));
       return;
     }
     const auto s = c.discrete_state();
-    const Vector3 external = dynamics_.external(pose, c.input(0), c.input(1));
+    const Vector3 external = dynamics_.external(pose, c.input<2>(0), c.input<3>(1));
     const Vector3 friction = karnopp_.wrench(external, s(kSliding) != 0.0, s(kTurning) != 0.0,
                                              Vector2(s(kDirection), s(kDirection + 1)), s(kTurn));
     xdot.tail<3>() = (external - friction).cwiseQuotient(dynamics_.mass);

@@ -46,7 +46,7 @@ class WristSensor final : public Block {
   }
 
   void output(const Context& c) const override {
-    c.output(0) = model_.wrench(c.input(0), c.input(1), c.input(2), c.input(3));
+    c.output<3>(0) = model_.wrench(c.input<3>(0), c.input<3>(1), c.input<3>(2), c.input<3>(3));
   }
 
  private:

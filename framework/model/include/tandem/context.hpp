@@ -50,6 +50,18 @@ class Context {
   ConstVector input(int port) const { return {inputs_[port].data, inputs_[port].size}; }
   /// Output port `port`; written by Block::output().
   Vector output(int port) const { return {outputs_[port].data, outputs_[port].size}; }
+  /// Input `port` as a vector of N elements known when the block is compiled (the port must be
+  /// declared with width N): a fixed-size view, which copies and computes without the loops
+  /// over a run-time size that input(port) costs.
+  template <int N>
+  Eigen::Map<const Eigen::Matrix<double, N, 1>> input(int port) const {
+    return Eigen::Map<const Eigen::Matrix<double, N, 1>>(inputs_[port].data);
+  }
+  /// Output `port` as a fixed-size view of N elements (declared width N), as input<N>().
+  template <int N>
+  Eigen::Map<Eigen::Matrix<double, N, 1>> output(int port) const {
+    return Eigen::Map<Eigen::Matrix<double, N, 1>>(outputs_[port].data);
+  }
   /// Width of input `port` as compiled; a block can take a scalar path when it is 1.
   int input_width(int port) const { return inputs_[port].size; }
   /// First element of input `port` (its only one when input_width(port) == 1): cheaper than
@@ -72,8 +84,18 @@ class Context {
 
   /// Continuous state of this block.
   ConstVector continuous_state() const { return {point_->state + state_offset_, state_size_}; }
+  /// The continuous state as a fixed-size view of N elements (the block declares N states).
+  template <int N>
+  Eigen::Map<const Eigen::Matrix<double, N, 1>> continuous_state() const {
+    return Eigen::Map<const Eigen::Matrix<double, N, 1>>(point_->state + state_offset_);
+  }
   /// Time derivative of the continuous state; written by Block::derivatives().
   Vector derivative() const { return {point_->derivative + state_offset_, state_size_}; }
+  /// The derivative as a fixed-size view of N elements (the block declares N states).
+  template <int N>
+  Eigen::Map<Eigen::Matrix<double, N, 1>> derivative() const {
+    return Eigen::Map<Eigen::Matrix<double, N, 1>>(point_->derivative + state_offset_);
+  }
   /// Writable continuous state; valid only in Block::initialize().
   Vector initial_continuous_state() const {
     return {const_cast<double*>(point_->state) + state_offset_, state_size_};
