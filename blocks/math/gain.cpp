@@ -33,6 +33,13 @@ class Gain final : public Block {
     }
   }
 
+  bool scalar_operation(ScalarOperation& operation) const override {
+    if (!scalar_) return false;
+    operation.kind = ScalarOperation::Kind::kScale;
+    operation.factor = k0_;
+    return true;
+  }
+
  private:
   // Out of line, so that the scalar path above needs no register saves of Eigen's loops.
   [[gnu::noinline]] void output_vector(const Context& c) const {

@@ -45,6 +45,12 @@ class MathFunction final : public Block {
     for (Eigen::Index i = 0; i < u.size(); ++i) y(i) = function_(u(i));
   }
 
+  bool scalar_operation(ScalarOperation& operation) const override {
+    operation.kind = ScalarOperation::Kind::kFunction;
+    operation.function = function_;
+    return true;
+  }
+
  private:
   using Function = double (*)(double);
   struct Named {

@@ -45,6 +45,13 @@ class Sum final : public Block {
     }
   }
 
+  bool scalar_operation(ScalarOperation& operation) const override {
+    operation.kind = ScalarOperation::Kind::kSignedSum;
+    operation.signs = signs_.data();
+    operation.input_count = static_cast<int>(signs_.size());
+    return true;
+  }
+
  private:
   static constexpr std::size_t kInlineSigns = 8;
 

@@ -9,6 +9,7 @@
 #include "all_finite.hpp"
 #include "crossing_locator.hpp"
 #include "running_call.hpp"
+#include "scalar_kernel.hpp"
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/interruption.hpp"
 #include "tandem/embed/log_writer.hpp"
@@ -91,6 +92,7 @@ void Simulator::set_up() {
   for (const ScheduledCall& call : schedule_->minor_outputs())
     contexts_[static_cast<std::size_t>(call.index)].set_minor_reads(
         schedule_->minor_reads_of(call.index));
+  if (options_.fuse_scalar_blocks) schedule_->fuse_scalar_blocks();
   // The held outputs a multistep solver's history depends on: those the minor steps read.
   for (int b : diagram_.order) {
     const auto& block = diagram_.blocks[b];
@@ -211,7 +213,10 @@ void Simulator::compute_outputs(const std::vector<ScheduledCall>& calls) {
   try {
     for (const ScheduledCall& call : calls) {
       current = &call;
-      if (call.hits(tick_)) call.block->output(*call.context);
+      if (call.kernel != nullptr)
+        call.kernel->compute();
+      else if (call.hits(tick_))
+        call.block->output(*call.context);
     }
   } catch (...) {
     block_failed(current->index, "output");
@@ -400,7 +405,10 @@ bool Simulator::evaluate_crossings(double t, const double* x, double* g) {
     point_.minor_step = true;
     for (const ScheduledCall& call : schedule_->minor_outputs()) {
       current = &call;
-      call.block->output(*call.context);
+      if (call.kernel != nullptr)
+        call.kernel->compute();
+      else
+        call.block->output(*call.context);
     }
     point_.minor_step = false;
     hook = "zero_crossings";
@@ -594,7 +602,10 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
       point_.minor_step = true;
       for (const ScheduledCall& call : schedule_->minor_outputs()) {
         current = &call;
-        call.block->output(*call.context);
+        if (call.kernel != nullptr)
+          call.kernel->compute();
+        else
+          call.block->output(*call.context);
       }
       point_.minor_step = false;
     }

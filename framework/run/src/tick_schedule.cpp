@@ -4,6 +4,8 @@
 #include <limits>
 #include <numeric>
 
+#include "scalar_kernel.hpp"
+
 namespace tandem {
 
 namespace {
@@ -57,6 +59,14 @@ TickSchedule::TickSchedule(const CompiledDiagram& diagram, const std::vector<con
     find_minor_outputs(diagram, blocks);
   else
     minor_outputs_ = continuous_outputs_;
+}
+
+TickSchedule::~TickSchedule() = default;
+
+void TickSchedule::fuse_scalar_blocks() {
+  tandem::fuse_scalar_blocks(minor_outputs_, kernels_);
+  tandem::fuse_scalar_blocks(continuous_outputs_, kernels_);
+  for (auto& list : outputs_) tandem::fuse_scalar_blocks(list, kernels_);
 }
 
 void TickSchedule::find_minor_outputs(const CompiledDiagram& diagram,

@@ -3,12 +3,15 @@
 // once at construction so that the step loop does no per-block rate tests.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "tandem/context.hpp"
 #include "tandem/embed/compiled_diagram.hpp"
 
 namespace tandem {
+
+class ScalarKernel;
 
 /// One call of a block hook: the block, its context, its index in CompiledDiagram::blocks
 /// (for messages) and the period in ticks at which it runs (1: every tick of its list).
@@ -17,6 +20,9 @@ struct ScheduledCall {
   const Context* context = nullptr;
   int index = 0;
   std::int64_t period = 1;
+  /// Set for a kernel of fused scalar blocks (scalar_kernel.hpp), which this call computes in
+  /// place of `block`'s output (`block`: the kernel's last, which messages name).
+  const ScalarKernel* kernel = nullptr;
 
   bool hits(std::int64_t tick) const { return period == 1 || tick % period == 0; }
 };
@@ -32,6 +38,14 @@ class TickSchedule {
   /// held output counts as read (SimulatorOptions::minor_steps_compute_all).
   TickSchedule(const CompiledDiagram& diagram, const std::vector<const Block*>& blocks,
                const std::vector<Context>& contexts, bool prune_minor_steps = true);
+  ~TickSchedule();
+  TickSchedule(const TickSchedule&) = delete;
+  TickSchedule& operator=(const TickSchedule&) = delete;
+
+  /// Replaces runs of scalar blocks by fused kernels (scalar_kernel.hpp) in the lists of
+  /// outputs: the minor steps', every tick's and the continuous blocks'. Called once the
+  /// contexts' minor reads are set (they are per block).
+  void fuse_scalar_blocks();
 
   /// What computes outputs at t = 0: every block, constants included, in execution order.
   const std::vector<ScheduledCall>& initial_outputs() const { return initial_outputs_; }
@@ -76,6 +90,7 @@ class TickSchedule {
   std::vector<std::vector<ScheduledCall>> updates_;
   std::vector<ScheduledCall> continuous_outputs_;
   std::vector<ScheduledCall> minor_outputs_;
+  std::vector<std::unique_ptr<ScalarKernel>> kernels_;  ///< what the lists' kernel calls run
   std::vector<ScheduledCall> derivatives_;
   bool read_by_minor_steps(int b, int port) const;
   /// (block, output port) pairs read by the blocks of the minor steps, sorted.

@@ -11,6 +11,7 @@
 #include "tandem/context.hpp"
 #include "tandem/report.hpp"
 #include "tandem/sample_time.hpp"
+#include "tandem/scalar_operation.hpp"
 #include "tandem/zero_crossing.hpp"
 
 namespace tandem {
@@ -102,6 +103,16 @@ class Block {
   virtual void report(const Context& context, Report& report) const {
     (void)context;
     (void)report;
+  }
+
+  /// For a block whose output(), with every port one element wide, is one elementary operation
+  /// on scalars (a gain, a signed sum, a function of one variable): describes it and returns
+  /// true. The simulator may then compute a chain of such blocks on the solver's minor steps in
+  /// one kernel that keeps the values in registers between them, with the same operations in
+  /// the same order (the same bits). False (the default): the block is always called.
+  virtual bool scalar_operation(ScalarOperation& operation) const {
+    (void)operation;
+    return false;
   }
 
   /// Resolves inherited port widths given the known ones (kInheritedWidth where unknown).

@@ -23,9 +23,10 @@
 /// Version 3: Block's compiler data behind one pointer. Version 4: parameters are tandem's own
 /// value tree (value.hpp), no yaml-cpp type in any header. Version 5: ports have a unit
 /// (PortDeclaration::unit_text). Version 6: Parameters keeps its locations compactly
-/// (block_location() returns a copy), Block's compiler data is smaller. tandem refuses a plugin
+/// (block_location() returns a copy), Block's compiler data is smaller. Version 7: Block's
+/// virtual scalar_operation() (chains fused on the minor steps). tandem refuses a plugin
 /// that reports another version. Raised whenever one of those changes.
-#define TANDEM_PLUGIN_API_VERSION 6
+#define TANDEM_PLUGIN_API_VERSION 7
 
 namespace tandem {
 

@@ -58,6 +58,12 @@ struct SimulatorOptions {
   /// restarts at every change of a held output. The results of a fixed-step solver are the
   /// same bytes either way; this is the reference the tests compare the pruned schedule with.
   bool minor_steps_compute_all = false;
+  /// Runs of scalar gains, signed sums and functions of one variable (Block::scalar_operation)
+  /// are computed by one kernel, a call of the step loop instead of one per block, which keeps
+  /// the value flowing down a chain of them in a register: the same operations in the same
+  /// order, so the same bytes. False: every block is called; the reference the tests compare
+  /// the kernels with.
+  bool fuse_scalar_blocks = true;
 };
 
 /// Runs one compiled diagram. Construction allocates everything; initialize() and step()

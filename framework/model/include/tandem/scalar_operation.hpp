@@ -1,0 +1,26 @@
+#pragma once
+/// What a block's output is when it is one elementary operation on scalars: the description a
+/// gain, a signed sum or a function of one variable gives of itself (Block::scalar_operation),
+/// from which the simulator fuses chains of such blocks into one kernel on the solver's minor
+/// steps (framework/run/src/scalar_kernel.hpp).
+
+namespace tandem {
+
+/// One elementary operation y = f(u1, ..., un) on one-element ports, stated so that a kernel
+/// performs exactly the block's own floating-point operations, in its order.
+struct ScalarOperation {
+  enum class Kind {
+    kScale,      ///< y = factor * u1
+    kFunction,   ///< y = function(u1)
+    kSignedSum,  ///< y = signs[0] * u1, then y += signs[i] * u(i+1) for i = 1 .. n-1, in order
+  };
+  Kind kind = Kind::kScale;
+  double factor = 1.0;
+  double (*function)(double) = nullptr;
+  /// kSignedSum: n signs (+1 or -1), owned by the block, which outlives the kernel.
+  const double* signs = nullptr;
+  /// n: the number of inputs (1 for kScale and kFunction).
+  int input_count = 1;
+};
+
+}  // namespace tandem

@@ -1,0 +1,221 @@
+// Scalar blocks (gains, signed sums, functions of one variable) computed by one kernel
+// (framework/run/src/scalar_kernel.hpp): the kernel performs the blocks' own
+// operations in their order, so a run gives the same bytes as calling every block; the fused
+// blocks' output() then runs only for the outputs at t = 0.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scalar_kernel.hpp"
+#include "tandem/embed/compiler.hpp"
+#include "tandem/embed/loader.hpp"
+#include "tandem/embed/signal_recorder.hpp"
+#include "tandem/embed/simulator.hpp"
+#include "tandem/registry.hpp"
+
+namespace tandem {
+namespace {
+
+/// y = k u that describes itself as a scale, counting its output() calls by `slot`.
+class CountingGain final : public Block {
+ public:
+  static inline int calls[3] = {0, 0, 0};
+
+  static void declare(BlockDeclaration& d) {
+    d.type("test_counting_gain").summary("y = k u, counting output() calls");
+    d.input("u", 1, "input");
+    d.output("y", 1, "k u");
+    d.parameter("k", &CountingGain::k_).doc("gain");
+    d.parameter("slot", &CountingGain::slot_).default_value(0).doc("counter index");
+  }
+  explicit CountingGain(const Parameters& p) { p.configure(*this); }
+  void output(const Context& c) const override {
+    ++calls[slot_];
+    c.scalar_output(0) = k_ * c.scalar_input(0);
+  }
+  bool scalar_operation(ScalarOperation& operation) const override {
+    operation.kind = ScalarOperation::Kind::kScale;
+    operation.factor = k_;
+    return true;
+  }
+
+ private:
+  double k_ = 1.0;
+  int slot_ = 0;
+};
+
+/// The whole signal buffer at t = 0 and after each of `ticks` major steps of `spec`.
+std::vector<double> trajectory(const DiagramSpec& spec, bool fuse, int ticks) {
+  auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
+  LoggedSignal all;
+  all.name = "all";
+  all.width = compiled->signal_size;
+  SignalRecorder recorder({all}, ticks + 1);
+  SimulatorOptions options;
+  options.write_log = false;
+  options.fuse_scalar_blocks = fuse;
+  options.recorder = &recorder;
+  Simulator sim(compiled, options);
+  sim.initialize();
+  for (int tick = 0; tick < ticks; ++tick) sim.step();
+  return recorder.release();
+}
+
+DiagramSpec with_solver(DiagramSpec spec, const std::string& solver) {
+  spec.solver = load_diagram_text("blocks: {}\nsolver: " + solver, "solver").solver;
+  return spec;
+}
+
+bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+/// A damped oscillator with friction whose acceleration is a chain with the carried value at
+/// every kind of place: the first and the middle input of a sum, a function, gains; `probe`
+/// reads the chain's middle (so the chain must end before it), `branch` reads v twice, and a
+/// sampled part runs every third tick.
+const char* const kChains = R"(
+rate: 1000
+duration: 1
+solver: {method: ode4}
+blocks:
+  x: {type: integrator, x0: 0.2}
+  v: {type: integrator, x0: 0.0}
+  drive: {type: sine, amplitude: 0.5, frequency: 2}
+  spring: {type: gain, k: -40.0}
+  slip: {type: gain, k: 50.0}
+  slip_tanh: {type: math_function, function: tanh}
+  friction: {type: gain, k: -0.8}
+  forces: {type: sum, signs: "+-+++"}
+  held: {type: zero_order_hold, period: 0.003}
+  held_gain: {type: gain, k: 3.0}
+  held_sum: {type: sum, signs: "+-"}
+  viscous: {type: gain, k: 0.3}
+  probe: {type: sum, signs: "+-"}
+  probe_scaled: {type: gain, k: 2.0}
+  accel: {type: gain, k: 0.5}
+  branch: {type: sum, signs: "-+"}
+  branch_abs: {type: math_function, function: abs}
+wires:
+  - x.y -> spring.u
+  - v.y -> slip.u
+  - slip.y -> slip_tanh.u
+  - slip_tanh.y -> friction.u
+  - spring.y -> forces.u1
+  - viscous.y -> forces.u2
+  - friction.y -> forces.u3
+  - drive.y -> forces.u4
+  - x.y -> held.u
+  - held.y -> held_gain.u
+  - held_gain.y -> held_sum.u1
+  - drive.y -> held_sum.u2
+  - held_sum.y -> forces.u5
+  - v.y -> viscous.u
+  - forces.y -> accel.u
+  - forces.y -> probe.u1
+  - slip.y -> probe.u2
+  - probe.y -> probe_scaled.u
+  - accel.y -> v.u
+  - v.y -> branch.u1
+  - v.y -> branch.u2
+  - branch.y -> branch_abs.u
+  - branch_abs.y -> x.u
+)";
+
+TEST(ScalarKernels, RunsGiveTheSameBytesAsCallingEveryBlock) {
+  struct Case {
+    std::string name;
+    DiagramSpec spec;
+    int ticks;
+  };
+  const std::string examples = std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/";
+  const DiagramSpec chains = load_diagram_text(kChains, "chains.yaml");
+  const DiagramSpec impedance = load_diagram_file(examples + "impedance_friction.yaml");
+  const std::vector<Case> cases = {
+      {"chains ode4", chains, 1000},
+      {"chains ode2", with_solver(chains, "{method: ode2}"), 1000},
+      {"chains cvode-bdf", with_solver(chains, "{method: cvode-bdf}"), 300},
+      {"chains arkode-esdirk", with_solver(chains, "{method: arkode-esdirk}"), 300},
+      {"impedance ode4", with_solver(impedance, "{method: ode4}"), 6000},
+      {"impedance as written", impedance, 6000},
+  };
+  for (const Case& c : cases) {
+    const auto fused = trajectory(c.spec, true, c.ticks);
+    const auto called = trajectory(c.spec, false, c.ticks);
+    EXPECT_TRUE(same_bytes(fused, called)) << c.name;
+    EXPECT_GT(fused.size(), 100u) << c.name;
+  }
+}
+
+TEST(ScalarKernels, FusedBlocksAreCalledOnlyForTheFirstOutputs) {
+  BlockRegistry registry = BlockRegistry::instance();
+  register_block<CountingGain>(registry);
+  // x' = -2 x through two counting gains, and a third off the derivatives' path.
+  const DiagramSpec spec = load_diagram_text(R"(
+rate: 1000
+solver: {method: ode4}
+blocks:
+  x: {type: integrator, x0: 1.0}
+  negate: {type: test_counting_gain, k: -1.0, slot: 0}
+  twice: {type: test_counting_gain, k: 2.0, slot: 1}
+wires:
+  - x.y -> negate.u
+  - negate.y -> twice.u
+  - twice.y -> x.u
+)",
+                                             "counted.yaml");
+  for (bool fuse : {true, false}) {
+    std::fill(std::begin(CountingGain::calls), std::end(CountingGain::calls), 0);
+    SimulatorOptions options;
+    options.write_log = false;
+    options.fuse_scalar_blocks = fuse;
+    Simulator sim(compile(spec, registry), options);
+    sim.initialize();
+    for (int tick = 0; tick < 10; ++tick) sim.step();
+    // Unfused: t = 0, 10 major steps and RK4's other 3 stages of each tick. Fused: only the
+    // outputs at t = 0, which call every block.
+    EXPECT_EQ(CountingGain::calls[0], fuse ? 1 : 11 + 30) << fuse;
+    EXPECT_EQ(CountingGain::calls[1], fuse ? 1 : 11 + 30) << fuse;
+    EXPECT_NEAR(sim.signal("x.y")(0), std::exp(-2.0 * 0.01), 1e-12);
+  }
+}
+
+TEST(ScalarKernels, TheKernelPerformsTheBlocksOperationsInTheirOrder) {
+  // y1 = 3 u, y2 = tanh(y1), y3 = a - y2 + b (the carried value at the middle input),
+  // y4 = -0.25 y3: the same expressions evaluated here give the same bits.
+  double u = 0.37, a = 1.0e16, b = -1.0e16 + 4.0;
+  double y1 = 0, y2 = 0, y3 = 0, y4 = 0;
+  const double signs[] = {1.0, -1.0, 1.0};
+  ScalarKernel chain;
+  ScalarOperation scale{ScalarOperation::Kind::kScale, 3.0, nullptr, nullptr, 1};
+  ScalarOperation function{ScalarOperation::Kind::kFunction, 1.0,
+                           [](double x) { return std::tanh(x); }, nullptr, 1};
+  ScalarOperation sum{ScalarOperation::Kind::kSignedSum, 1.0, nullptr, signs, 3};
+  ScalarOperation quarter{ScalarOperation::Kind::kScale, -0.25, nullptr, nullptr, 1};
+  const double* in1[] = {&u};
+  const double* in2[] = {&y1};
+  const double* in3[] = {&a, &y2, &b};
+  const double* in4[] = {&y3};
+  chain.add(scale, in1, &y1, -1);
+  chain.add(function, in2, &y2, 0);
+  chain.add(sum, in3, &y3, 1);
+  chain.add(quarter, in4, &y4, 0);
+  chain.compute();
+  const double e1 = 3.0 * u, e2 = std::tanh(e1);
+  double e3 = 1.0 * a;
+  e3 += -1.0 * e2;
+  e3 += 1.0 * b;
+  const double e4 = -0.25 * e3;
+  EXPECT_EQ(y1, e1);
+  EXPECT_EQ(y2, e2);
+  EXPECT_EQ(y3, e3);
+  EXPECT_EQ(y4, e4);
+}
+
+}  // namespace
+}  // namespace tandem
