@@ -93,6 +93,13 @@ class Integrator final : public Block {
       c.output(0) = c.continuous_state();
     }
   }
+  bool scalar_operation(ScalarOperation& operation) const override {
+    if (!scalar_ || resets_) return false;  // y = x and x' = u exactly then
+    operation.kind = ScalarOperation::Kind::kState;
+    operation.input_count = 0;
+    operation.derivative_is_input = true;
+    return true;
+  }
   void derivatives(const Context& c) const override {
     if (scalar_) {
       c.derivative()(0) = c.scalar_input(0);

@@ -4,10 +4,30 @@
 
 namespace tandem {
 
+namespace {
+
+using Code = ScalarKernel::Code;
+
+Code code_of(ScalarOperation::Kind kind, bool carried) {
+  switch (kind) {
+    case ScalarOperation::Kind::kScale:
+      return carried ? Code::kScaleCarried : Code::kScaleLoaded;
+    case ScalarOperation::Kind::kFunction:
+      return carried ? Code::kFunctionCarried : Code::kFunctionLoaded;
+    case ScalarOperation::Kind::kState:
+      return Code::kState;
+    case ScalarOperation::Kind::kSignedSum:
+      break;
+  }
+  return carried ? Code::kSumCarried : Code::kSumLoaded;
+}
+
+}  // namespace
+
 void ScalarKernel::add(const ScalarOperation& operation, const double* const* inputs,
                        double* output, int chain_port) {
   Step step;
-  step.kind = operation.kind;
+  step.code = code_of(operation.kind, chain_port >= 0);
   step.chain_port = chain_port;
   step.first_operand = static_cast<int>(operands_.size());
   step.operand_count = operation.input_count;
@@ -21,26 +41,64 @@ void ScalarKernel::add(const ScalarOperation& operation, const double* const* in
   steps_.push_back(step);
 }
 
+void ScalarKernel::add_state(const double* const* state, int index, double* output) {
+  Step step;
+  step.code = Code::kState;
+  step.first_operand = static_cast<int>(operands_.size());
+  step.output = output;
+  step.state = state;
+  step.index = index;
+  steps_.push_back(step);
+}
+
+void ScalarKernel::add_derivative(double* const* derivative, int index) {
+  Step step;
+  step.code = Code::kDerivativeCarried;
+  step.first_operand = static_cast<int>(operands_.size());
+  step.derivative = derivative;
+  step.index = index;
+  steps_.push_back(step);
+}
+
 void ScalarKernel::compute() const {
   double carried = 0.0;  // the previous step's output, kept in a register
   const Operand* const operands = operands_.data();
+  // Each case computes as its block does (gain.cpp, math_function.cpp, sum.cpp, integrator.cpp).
   for (const Step& step : steps_) {
     const Operand* in = operands + step.first_operand;
-    const int chain = step.chain_port;
-    switch (step.kind) {
-      case ScalarOperation::Kind::kScale:
-        carried = step.factor * (chain == 0 ? carried : *in[0].value);
+    switch (step.code) {
+      case Code::kScaleCarried:
+        carried = step.factor * carried;
         break;
-      case ScalarOperation::Kind::kFunction:
-        carried = step.function(chain == 0 ? carried : *in[0].value);
+      case Code::kScaleLoaded:
+        carried = step.factor * *in[0].value;
         break;
-      case ScalarOperation::Kind::kSignedSum: {
+      case Code::kFunctionCarried:
+        carried = step.function(carried);
+        break;
+      case Code::kFunctionLoaded:
+        carried = step.function(*in[0].value);
+        break;
+      case Code::kSumCarried: {
+        const int chain = step.chain_port;
         double y = in[0].sign * (chain == 0 ? carried : *in[0].value);
         for (int i = 1; i < step.operand_count; ++i)
           y += in[i].sign * (chain == i ? carried : *in[i].value);
         carried = y;
         break;
       }
+      case Code::kSumLoaded: {
+        double y = in[0].sign * *in[0].value;
+        for (int i = 1; i < step.operand_count; ++i) y += in[i].sign * *in[i].value;
+        carried = y;
+        break;
+      }
+      case Code::kState:
+        carried = (*step.state)[step.index];
+        break;
+      case Code::kDerivativeCarried:
+        (*step.derivative)[step.index] = carried;
+        continue;  // it has no output; the next step may still carry the value
     }
     *step.output = carried;
   }
@@ -56,14 +114,22 @@ constexpr std::size_t kLookahead = 64;
 bool fusable(const ScheduledCall& call, ScalarOperation& operation) {
   const Block& block = *call.block;
   if (call.kernel != nullptr || call.period != 1) return false;
-  if (block.continuous_state_size() > 0 || block.discrete_state_size() > 0 ||
-      block.zero_crossing_count() > 0 || block.has_update())
+  if (block.discrete_state_size() > 0 || block.zero_crossing_count() > 0 || block.has_update())
     return false;
   if (block.outputs().size() != 1 || call.context->output(0).size() != 1) return false;
   if (!block.scalar_operation(operation)) return false;
-  const auto inputs = static_cast<int>(block.inputs().size());
-  if (inputs != operation.input_count || inputs < 1) return false;
-  for (int i = 0; i < inputs; ++i)
+  const auto& inputs = block.inputs();
+  if (operation.kind == ScalarOperation::Kind::kState) {
+    // An integrator's output: its one state; its inputs only reach derivatives().
+    if (block.continuous_state_size() != 1) return false;
+    for (const PortDeclaration& input : inputs)
+      if (input.direct_feedthrough) return false;
+    return !operation.derivative_is_input || (!inputs.empty() && call.context->input_width(0) == 1);
+  }
+  if (block.continuous_state_size() > 0) return false;
+  const auto count = static_cast<int>(inputs.size());
+  if (count != operation.input_count || count < 1) return false;
+  for (int i = 0; i < count; ++i)
     if (call.context->input_width(i) != 1) return false;
   return operation.kind != ScalarOperation::Kind::kSignedSum || operation.signs != nullptr;
 }
@@ -102,7 +168,7 @@ bool inputs_computed_first(const std::vector<ScheduledCall>& calls) {
             if (i != step.chain_port)
               read(call.kernel->operands()[static_cast<std::size_t>(step.first_operand + i)].value,
                    1);
-          write(step.output, 1);
+          if (step.output != nullptr) write(step.output, 1);
         }
         continue;
       }
@@ -145,8 +211,17 @@ bool inputs_computed_first(const std::vector<ScheduledCall>& calls) {
 
 }  // namespace
 
-void fuse_scalar_blocks(std::vector<ScheduledCall>& calls,
-                        std::vector<std::unique_ptr<ScalarKernel>>& kernels_out) {
+std::vector<int> fuse_scalar_blocks(std::vector<ScheduledCall>& calls,
+                                    std::vector<std::unique_ptr<ScalarKernel>>& kernels_out,
+                                    const std::vector<ScheduledCall>* derivatives) {
+  // The blocks whose derivative is their input: the step computing it then writes it too.
+  std::vector<const ScheduledCall*> integrators;
+  if (derivatives != nullptr)
+    for (const ScheduledCall& call : *derivatives) {
+      ScalarOperation operation;
+      if (fusable(call, operation) && operation.derivative_is_input) integrators.push_back(&call);
+    }
+  std::vector<int> written;
   // The chains, each (its members, their chain ports) at the place of its last member.
   struct Chain {
     std::vector<std::size_t> members;
@@ -209,18 +284,31 @@ void fuse_scalar_blocks(std::vector<ScheduledCall>& calls,
       const ScheduledCall& call = calls[chain.members[k]];
       ScalarOperation operation;
       fusable(call, operation);
-      std::vector<const double*> inputs;
-      for (int p = 0; p < operation.input_count; ++p)
-        inputs.push_back(call.context->input(p).data());
-      kernel->add(operation, inputs.data(), call.context->output(0).data(), chain.chain_ports[k]);
+      double* output = call.context->output(0).data();
+      if (operation.kind == ScalarOperation::Kind::kState) {
+        kernel->add_state(&call.context->evaluation_point().state, call.context->state_offset(),
+                          output);
+      } else {
+        std::vector<const double*> inputs;
+        for (int p = 0; p < operation.input_count; ++p)
+          inputs.push_back(call.context->input(p).data());
+        kernel->add(operation, inputs.data(), output, chain.chain_ports[k]);
+      }
+      for (const ScheduledCall* integrator : integrators)
+        if (integrator->context->input(0).data() == output) {
+          kernel->add_derivative(&integrator->context->evaluation_point().derivative,
+                                 integrator->context->state_offset());
+          written.push_back(integrator->index);
+        }
     }
     kernel_call = calls[i];  // a kernel's call names its last block
   }
   close_kernel();
   // The search above keeps the order valid; should it not, the blocks are called one by one.
-  if (!inputs_computed_first(fused)) return;
+  if (!inputs_computed_first(fused)) return {};
   calls = std::move(fused);
   for (auto& k : kernels) kernels_out.push_back(std::move(k));
+  return written;
 }
 
 }  // namespace tandem

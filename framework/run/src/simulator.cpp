@@ -399,6 +399,7 @@ void Simulator::advance_to(double t) {
 bool Simulator::evaluate_crossings(double t, const double* x, double* g) {
   point_.time = t;
   point_.state = x;
+  point_.derivative = derivative_.data();  // where the minor steps' kernels write derivatives
   const char* hook = "output";
   RunningCall current(this, &hook);  // what a fatal signal names (crash_report.cpp)
   try {
@@ -610,7 +611,10 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
       point_.minor_step = false;
     }
     hook = "derivatives";
-    for (const ScheduledCall& call : schedule_->derivatives()) {
+    // The minor steps' kernels write some derivatives themselves (scalar_kernel.hpp).
+    const auto& derivatives =
+        outputs_current ? schedule_->derivatives() : schedule_->derivatives_after_minor_outputs();
+    for (const ScheduledCall& call : derivatives) {
       current = &call;
       call.block->derivatives(*call.context);
     }

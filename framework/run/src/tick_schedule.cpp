@@ -59,12 +59,18 @@ TickSchedule::TickSchedule(const CompiledDiagram& diagram, const std::vector<con
     find_minor_outputs(diagram, blocks);
   else
     minor_outputs_ = continuous_outputs_;
+  derivatives_after_minor_outputs_ = derivatives_;
 }
 
 TickSchedule::~TickSchedule() = default;
 
 void TickSchedule::fuse_scalar_blocks() {
-  tandem::fuse_scalar_blocks(minor_outputs_, kernels_);
+  const std::vector<int> written =
+      tandem::fuse_scalar_blocks(minor_outputs_, kernels_, &derivatives_);
+  derivatives_after_minor_outputs_.clear();
+  for (const ScheduledCall& call : derivatives_)
+    if (std::find(written.begin(), written.end(), call.index) == written.end())
+      derivatives_after_minor_outputs_.push_back(call);
   tandem::fuse_scalar_blocks(continuous_outputs_, kernels_);
   for (auto& list : outputs_) tandem::fuse_scalar_blocks(list, kernels_);
 }

@@ -43,8 +43,9 @@ class TickSchedule {
   TickSchedule& operator=(const TickSchedule&) = delete;
 
   /// Replaces runs of scalar blocks by fused kernels (scalar_kernel.hpp) in the lists of
-  /// outputs: the minor steps', every tick's and the continuous blocks'. Called once the
-  /// contexts' minor reads are set (they are per block).
+  /// outputs: the minor steps' (whose kernels also write integrators' derivatives), every
+  /// tick's and the continuous blocks'. Called once the contexts' minor reads are set (they
+  /// are per block).
   void fuse_scalar_blocks();
 
   /// What computes outputs at t = 0: every block, constants included, in execution order.
@@ -76,6 +77,11 @@ class TickSchedule {
   std::uint32_t minor_reads_of(int b) const;
   /// Blocks with continuous states, whose derivatives() the solver needs.
   const std::vector<ScheduledCall>& derivatives() const { return derivatives_; }
+  /// The derivatives() to call after the minor steps' outputs: those the kernels of
+  /// minor_outputs() do not write themselves (all of derivatives() until fused).
+  const std::vector<ScheduledCall>& derivatives_after_minor_outputs() const {
+    return derivatives_after_minor_outputs_;
+  }
   /// Number of per-tick lists (L, or 1 when the periods are tested per call).
   std::int64_t phases() const { return phases_; }
 
@@ -92,6 +98,7 @@ class TickSchedule {
   std::vector<ScheduledCall> minor_outputs_;
   std::vector<std::unique_ptr<ScalarKernel>> kernels_;  ///< what the lists' kernel calls run
   std::vector<ScheduledCall> derivatives_;
+  std::vector<ScheduledCall> derivatives_after_minor_outputs_;
   bool read_by_minor_steps(int b, int port) const;
   /// (block, output port) pairs read by the blocks of the minor steps, sorted.
   std::vector<std::pair<int, int>> minor_reads_;

@@ -83,6 +83,11 @@ class Context {
   void set_minor_reads(std::uint32_t ports) { minor_reads_ = ports; }
 
   /// Continuous state of this block.
+  /// The evaluation this context reads its time and states from, one for all of a run's
+  /// contexts (the simulator's kernels read the state through it).
+  const EvaluationPoint& evaluation_point() const { return *point_; }
+  /// Where the block's continuous states start in the run's state vector.
+  int state_offset() const { return state_offset_; }
   ConstVector continuous_state() const { return {point_->state + state_offset_, state_size_}; }
   /// The continuous state as a fixed-size view of N elements (the block declares N states).
   template <int N>
