@@ -77,8 +77,8 @@ bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
 
 /// A damped oscillator with friction whose acceleration is a chain with the carried value at
 /// every kind of place: the first and the middle input of a sum, a function, gains; `probe`
-/// reads the chain's middle (so the chain must end before it), `branch` reads v twice, and a
-/// sampled part runs every third tick.
+/// reads the chain's middle (so the chain must end before it), `branch` reads v twice
+/// (x' = v), and a sampled part runs every third tick.
 const char* const kChains = R"(
 rate: 1000
 duration: 1
@@ -99,8 +99,8 @@ blocks:
   probe: {type: sum, signs: "+-"}
   probe_scaled: {type: gain, k: 2.0}
   accel: {type: gain, k: 0.5}
-  branch: {type: sum, signs: "-+"}
-  branch_abs: {type: math_function, function: abs}
+  branch: {type: sum, signs: "++"}
+  branch_half: {type: gain, k: 0.5}
 wires:
   - x.y -> spring.u
   - v.y -> slip.u
@@ -123,8 +123,8 @@ wires:
   - accel.y -> v.u
   - v.y -> branch.u1
   - v.y -> branch.u2
-  - branch.y -> branch_abs.u
-  - branch_abs.y -> x.u
+  - branch.y -> branch_half.u
+  - branch_half.y -> x.u
 )";
 
 TEST(ScalarKernels, RunsGiveTheSameBytesAsCallingEveryBlock) {
@@ -136,8 +136,21 @@ TEST(ScalarKernels, RunsGiveTheSameBytesAsCallingEveryBlock) {
   const std::string examples = std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/";
   const DiagramSpec chains = load_diagram_text(kChains, "chains.yaml");
   const DiagramSpec impedance = load_diagram_file(examples + "impedance_friction.yaml");
+  // With a relay on the velocity (it switches on at 0.74 s): its zero crossings are located
+  // with the kernels' outputs.
+  std::string relay_text = kChains;
+  relay_text.replace(
+      relay_text.find("  held: "), 0,
+      "  relay: {type: relay, on: 0.02, off: -0.02, on_value: 0.4, off_value: -0.4}\n");
+  relay_text.replace(relay_text.find("forces: {type: sum, signs: \"+-+++\"}"),
+                     std::string("forces: {type: sum, signs: \"+-+++\"}").size(),
+                     "forces: {type: sum, signs: \"+-+++-\"}");
+  relay_text += "  - v.y -> relay.u\n  - relay.y -> forces.u6\n";
+  const DiagramSpec relay = load_diagram_text(relay_text, "relay.yaml");
   const std::vector<Case> cases = {
       {"chains ode4", chains, 1000},
+      {"chains with a relay ode4", relay, 1000},
+      {"chains with a relay cvode-bdf", with_solver(relay, "{method: cvode-bdf}"), 1000},
       {"chains ode2", with_solver(chains, "{method: ode2}"), 1000},
       {"chains cvode-bdf", with_solver(chains, "{method: cvode-bdf}"), 300},
       {"chains arkode-esdirk", with_solver(chains, "{method: arkode-esdirk}"), 300},
