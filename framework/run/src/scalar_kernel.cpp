@@ -1,12 +1,20 @@
 #include "scalar_kernel.hpp"
 
 #include <algorithm>
+#include <bit>
 
 namespace tandem {
 
 namespace {
 
 using Code = ScalarKernel::Code;
+
+constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63;
+
+/// u, or -u when `sign_bit` is set: the product sign * u of a sum with signs +1 and -1.
+inline double signed_value(double u, std::uint64_t sign_bit) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(u) ^ sign_bit);
+}
 
 Code code_of(ScalarOperation::Kind kind, bool carried) {
   switch (kind) {
@@ -34,10 +42,12 @@ void ScalarKernel::add(const ScalarOperation& operation, const double* const* in
   step.factor = operation.factor;
   step.function = operation.function;
   step.output = output;
+  step.value = operation.input_count > 0 ? inputs[0] : nullptr;
   for (int i = 0; i < operation.input_count; ++i)
-    operands_.push_back({inputs[i], operation.kind == ScalarOperation::Kind::kSignedSum
-                                        ? operation.signs[i]
-                                        : 1.0});
+    operands_.push_back(
+        {inputs[i], operation.kind == ScalarOperation::Kind::kSignedSum && operation.signs[i] < 0.0
+                        ? kSignBit
+                        : 0});
   steps_.push_back(step);
 }
 
@@ -65,31 +75,33 @@ void ScalarKernel::compute() const {
   const Operand* const operands = operands_.data();
   // Each case computes as its block does (gain.cpp, math_function.cpp, sum.cpp, integrator.cpp).
   for (const Step& step : steps_) {
-    const Operand* in = operands + step.first_operand;
     switch (step.code) {
       case Code::kScaleCarried:
         carried = step.factor * carried;
         break;
       case Code::kScaleLoaded:
-        carried = step.factor * *in[0].value;
+        carried = step.factor * *step.value;
         break;
       case Code::kFunctionCarried:
         carried = step.function(carried);
         break;
       case Code::kFunctionLoaded:
-        carried = step.function(*in[0].value);
+        carried = step.function(*step.value);
         break;
       case Code::kSumCarried: {
+        const Operand* in = operands + step.first_operand;
         const int chain = step.chain_port;
-        double y = in[0].sign * (chain == 0 ? carried : *in[0].value);
+        double y = signed_value(chain == 0 ? carried : *in[0].value, in[0].sign_bit);
         for (int i = 1; i < step.operand_count; ++i)
-          y += in[i].sign * (chain == i ? carried : *in[i].value);
+          y += signed_value(chain == i ? carried : *in[i].value, in[i].sign_bit);
         carried = y;
         break;
       }
       case Code::kSumLoaded: {
-        double y = in[0].sign * *in[0].value;
-        for (int i = 1; i < step.operand_count; ++i) y += in[i].sign * *in[i].value;
+        const Operand* in = operands + step.first_operand;
+        double y = signed_value(*in[0].value, in[0].sign_bit);
+        for (int i = 1; i < step.operand_count; ++i)
+          y += signed_value(*in[i].value, in[i].sign_bit);
         carried = y;
         break;
       }
@@ -99,6 +111,8 @@ void ScalarKernel::compute() const {
       case Code::kDerivativeCarried:
         (*step.derivative)[step.index] = carried;
         continue;  // it has no output; the next step may still carry the value
+      default:
+        __builtin_unreachable();  // every code is a case: no range test before the jump
     }
     *step.output = carried;
   }
@@ -131,7 +145,11 @@ bool fusable(const ScheduledCall& call, ScalarOperation& operation) {
   if (count != operation.input_count || count < 1) return false;
   for (int i = 0; i < count; ++i)
     if (call.context->input_width(i) != 1) return false;
-  return operation.kind != ScalarOperation::Kind::kSignedSum || operation.signs != nullptr;
+  if (operation.kind != ScalarOperation::Kind::kSignedSum) return true;
+  if (operation.signs == nullptr) return false;
+  for (int i = 0; i < count; ++i)  // the kernel negates by the sign bit
+    if (operation.signs[i] != 1.0 && operation.signs[i] != -1.0) return false;
+  return true;
 }
 
 /// The first input of `call` that its output() reads (direct feedthrough) at `value`, or -1.

@@ -7,6 +7,7 @@
 // output, so that what the other blocks, the log and the metrics read is unchanged. On the
 // minor steps it also writes an integrator's derivative from the register.
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -18,10 +19,13 @@ namespace tandem {
 /// not -1 reads the previous step's output there from a register.
 class ScalarKernel {
  public:
-  /// One input of a step read from memory, with its sign (signed sums; 1 otherwise).
+  /// One input of a step read from memory, with its sign as the bit that negates it (signed
+  /// sums): -1 * u is exactly u with its sign bit flipped, so the kernel adds u ^ sign_bit
+  /// where the sum block adds -1 * u, with a cheaper operation on the chain's path and the same
+  /// bits for every number.
   struct Operand {
     const double* value = nullptr;
-    double sign = 1.0;
+    std::uint64_t sign_bit = 0;
   };
   /// What a step computes: its operation, with its input `chain_port` carried or all loaded.
   /// One code for each, chosen when the step is added, so that the loop tests nothing else (an
@@ -42,6 +46,9 @@ class ScalarKernel {
     int chain_port = -1;  ///< the input that is the previous step's output (-1: none)
     int first_operand = 0;
     int operand_count = 0;
+    /// The loaded input of a scale or a function (its only operand), kept in the step so that
+    /// the loop reads it without the operand list.
+    const double* value = nullptr;
     double factor = 1.0;
     double (*function)(double) = nullptr;
     double* output = nullptr;
