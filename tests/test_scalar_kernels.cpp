@@ -75,10 +75,10 @@ bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-/// A damped oscillator with friction whose acceleration is a chain with the carried value at
-/// every kind of place: the first and the middle input of a sum, a function, gains; `probe`
-/// reads the chain's middle (so the chain must end before it), `branch` reads v twice
-/// (x' = v), and a sampled part runs every third tick.
+/// An oscillator with friction and drag whose acceleration is a chain with the carried value at
+/// every kind of place: the first and the middle input of a sum and of a product, a function,
+/// gains; `probe` reads the chain's middle (so the chain must end before it), `branch` reads v
+/// twice (x' = v), and a sampled part runs every third tick.
 const char* const kChains = R"(
 rate: 1000
 duration: 1
@@ -98,6 +98,9 @@ blocks:
   viscous: {type: gain, k: 0.3}
   probe: {type: sum, signs: "+-"}
   probe_scaled: {type: gain, k: 2.0}
+  drag_abs: {type: math_function, function: abs}
+  drag: {type: product, count: 3}
+  drag_gain: {type: gain, k: 0.05}
   accel: {type: gain, k: 0.5}
   branch: {type: sum, signs: "++"}
   branch_half: {type: gain, k: 0.5}
@@ -115,11 +118,16 @@ wires:
   - held_gain.y -> held_sum.u1
   - drive.y -> held_sum.u2
   - held_sum.y -> forces.u5
-  - v.y -> viscous.u
+  - drag.y -> viscous.u
   - forces.y -> accel.u
   - forces.y -> probe.u1
   - slip.y -> probe.u2
   - probe.y -> probe_scaled.u
+  - v.y -> drag_abs.u
+  - drag_gain.y -> drag.u1
+  - drag_abs.y -> drag.u2
+  - v.y -> drag.u3
+  - x.y -> drag_gain.u
   - accel.y -> v.u
   - v.y -> branch.u1
   - v.y -> branch.u2

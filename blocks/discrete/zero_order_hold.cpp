@@ -21,6 +21,12 @@ class ZeroOrderHold final : public Block {
   }
 
   void output(const Context& c) const override { c.output(0) = c.input(0); }
+  /// 1 * u is u, bit for bit: a kernel copies a one-element sample with the blocks around it.
+  bool scalar_operation(ScalarOperation& operation) const override {
+    operation.kind = ScalarOperation::Kind::kScale;
+    operation.factor = 1.0;
+    return true;
+  }
 };
 
 TANDEM_REGISTER_BLOCK(ZeroOrderHold)

@@ -31,6 +31,12 @@ class Product final : public Block {
     for (int i = 1; i < count_; ++i) y.array() *= c.input(i).array();
   }
 
+  bool scalar_operation(ScalarOperation& operation) const override {
+    operation.kind = ScalarOperation::Kind::kProduct;
+    operation.input_count = count_;
+    return true;
+  }
+
  private:
   int count_ = 2;
 };

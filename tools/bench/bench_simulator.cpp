@@ -334,21 +334,23 @@ BENCHMARK(BM_Figure8Direct)->Unit(benchmark::kMillisecond);
 /// diagrams/examples/impedance_friction.yaml on ode4 (18 generic blocks and the tracking error,
 /// no log): at each RK stage only the plant's blocks are computed; the reference, the
 /// controller's holds and the tracking error run once per tick. Arg 0: as written, minor steps
-/// pruned (the default); 1: every continuous block at every stage; 2: without its three
-/// metrics, which the hand-written loop does not compute (the same equations). Compare with
+/// pruned and scalar blocks fused into kernels (the defaults); 1: every continuous block at
+/// every stage; 2: without its three metrics, which the hand-written loop does not compute (the
+/// same equations); 3: as 2, with every block called (no kernels). Compare with
 /// BM_ImpedanceFrictionDirect.
 void BM_ImpedanceFriction(benchmark::State& state) {
   tandem::DiagramSpec spec = tandem::load_diagram_file(
       std::string(TANDEM_SOURCE_DIR) + "/diagrams/examples/impedance_friction.yaml");
   // RK4, as the hand-written loop (the diagram's own solver is ode2).
   spec.solver = tandem::load_diagram_text("blocks: {}\nsolver: {method: ode4}", "solver").solver;
-  if (state.range(0) == 2) spec.metrics.clear();
+  if (state.range(0) >= 2) spec.metrics.clear();
   tandem::SimulatorOptions options;
   options.write_log = false;
   options.minor_steps_compute_all = state.range(0) == 1;
+  options.fuse_scalar_blocks = state.range(0) != 3;
   run_diagram(state, spec, "x.y", options);
 }
-BENCHMARK(BM_ImpedanceFriction)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImpedanceFriction)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 /// The same equations by hand (impedance_friction_direct.hpp), the same RK4 at the same step.
 void BM_ImpedanceFrictionDirect(benchmark::State& state) {

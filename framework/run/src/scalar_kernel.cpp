@@ -22,6 +22,8 @@ Code code_of(ScalarOperation::Kind kind, bool carried) {
       return carried ? Code::kScaleCarried : Code::kScaleLoaded;
     case ScalarOperation::Kind::kFunction:
       return carried ? Code::kFunctionCarried : Code::kFunctionLoaded;
+    case ScalarOperation::Kind::kProduct:
+      return carried ? Code::kProductCarried : Code::kProductLoaded;
     case ScalarOperation::Kind::kState:
       return Code::kState;
     case ScalarOperation::Kind::kSignedSum:
@@ -36,6 +38,8 @@ void ScalarKernel::add(const ScalarOperation& operation, const double* const* in
                        double* output, int chain_port) {
   Step step;
   step.code = code_of(operation.kind, chain_port >= 0);
+  if (step.code == Code::kSumLoaded && operation.input_count == 2)
+    step.code = Code::kSumOfTwoLoaded;
   step.chain_port = chain_port;
   step.first_operand = static_cast<int>(operands_.size());
   step.operand_count = operation.input_count;
@@ -73,7 +77,8 @@ void ScalarKernel::add_derivative(double* const* derivative, int index) {
 void ScalarKernel::compute() const {
   double carried = 0.0;  // the previous step's output, kept in a register
   const Operand* const operands = operands_.data();
-  // Each case computes as its block does (gain.cpp, math_function.cpp, sum.cpp, integrator.cpp).
+  // Each case computes as its block does (gain.cpp, math_function.cpp, sum.cpp, product.cpp,
+  // integrator.cpp).
   for (const Step& step : steps_) {
     switch (step.code) {
       case Code::kScaleCarried:
@@ -97,11 +102,32 @@ void ScalarKernel::compute() const {
         carried = y;
         break;
       }
+      case Code::kSumOfTwoLoaded: {
+        const Operand* in = operands + step.first_operand;
+        carried =
+            signed_value(*in[0].value, in[0].sign_bit) + signed_value(*in[1].value, in[1].sign_bit);
+        break;
+      }
       case Code::kSumLoaded: {
         const Operand* in = operands + step.first_operand;
         double y = signed_value(*in[0].value, in[0].sign_bit);
         for (int i = 1; i < step.operand_count; ++i)
           y += signed_value(*in[i].value, in[i].sign_bit);
+        carried = y;
+        break;
+      }
+      case Code::kProductCarried: {
+        const Operand* in = operands + step.first_operand;
+        const int chain = step.chain_port;
+        double y = chain == 0 ? carried : *in[0].value;
+        for (int i = 1; i < step.operand_count; ++i) y *= chain == i ? carried : *in[i].value;
+        carried = y;
+        break;
+      }
+      case Code::kProductLoaded: {
+        const Operand* in = operands + step.first_operand;
+        double y = *in[0].value;
+        for (int i = 1; i < step.operand_count; ++i) y *= *in[i].value;
         carried = y;
         break;
       }

@@ -1,5 +1,5 @@
 #pragma once
-// Scalar blocks (gains, signed sums, functions of one variable, integrators' outputs) computed
+// Scalar blocks (gains, sums, products, functions of one variable, integrators' outputs) computed
 // by one kernel instead of one virtual call each. Each block stores its output and the next one
 // loads it; at every RK stage those hops through memory lie on the path from the state to its
 // derivative. The kernel keeps the value that flows down a chain of blocks in a register,
@@ -37,6 +37,9 @@ class ScalarKernel {
     kFunctionLoaded,
     kSumCarried,
     kSumLoaded,
+    kSumOfTwoLoaded,  ///< the commonest sum, u1 +- u2, without the loop
+    kProductCarried,
+    kProductLoaded,
     kState,              ///< the output is (*state)[index]
     kDerivativeCarried,  ///< (*derivative)[index] = the previous step's output; no output
   };

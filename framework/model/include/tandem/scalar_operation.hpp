@@ -1,6 +1,6 @@
 #pragma once
 /// What a block's output is when it is one elementary operation on scalars: the description a
-/// gain, a signed sum, a function of one variable or an integrator gives of itself
+/// gain, a signed sum, a product, a function of one variable or an integrator gives of itself
 /// (Block::scalar_operation),
 /// from which the simulator fuses chains of such blocks into one kernel on the solver's minor
 /// steps (framework/run/src/scalar_kernel.hpp).
@@ -14,6 +14,7 @@ struct ScalarOperation {
     kScale,      ///< y = factor * u1
     kFunction,   ///< y = function(u1)
     kSignedSum,  ///< y = signs[0] * u1, then y += signs[i] * u(i+1) for i = 1 .. n-1, in order
+    kProduct,    ///< y = u1, then y *= u(i+1) for i = 1 .. n-1, in order
     kState,      ///< y = the block's continuous state, one element; output() reads no input
   };
   Kind kind = Kind::kScale;
