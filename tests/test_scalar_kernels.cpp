@@ -173,6 +173,32 @@ TEST(ScalarKernels, RunsGiveTheSameBytesAsCallingEveryBlock) {
   }
 }
 
+TEST(ScalarKernels, AChainLongerThanOneKernelChainGivesTheSameBytes) {
+  // x' = -x through 300 gains of 1 and one of -1, with a side sum every 7 gains that reads the
+  // chain from memory: chains end at 64 blocks, and the ones that follow share the kernel.
+  std::string text =
+      "rate: 1000\nsolver: {method: ode4}\nblocks:\n  x: {type: integrator, x0: 1.0}\n";
+  std::string wires = "wires:\n  - x.y -> g0.u\n";
+  for (int i = 0; i < 300; ++i) {
+    text += "  g" + std::to_string(i) + ": {type: gain, k: " + (i == 150 ? "-1.0" : "1.0") + "}\n";
+    if (i > 0) wires += "  - g" + std::to_string(i - 1) + ".y -> g" + std::to_string(i) + ".u\n";
+    if (i % 7 == 3) {
+      text += "  side" + std::to_string(i) + ": {type: sum, signs: \"+-\"}\n";
+      wires += "  - g" + std::to_string(i) + ".y -> side" + std::to_string(i) + ".u1\n";
+      wires += "  - x.y -> side" + std::to_string(i) + ".u2\n";
+    }
+  }
+  wires += "  - g299.y -> x.u\n";
+  const DiagramSpec spec = load_diagram_text(text + wires, "long.yaml");
+  EXPECT_TRUE(same_bytes(trajectory(spec, true, 200), trajectory(spec, false, 200)));
+  SimulatorOptions options;
+  options.write_log = false;
+  Simulator sim(compile(spec), options);
+  sim.initialize();
+  for (int tick = 0; tick < 200; ++tick) sim.step();
+  EXPECT_NEAR(sim.signal("x.y")(0), std::exp(-0.2), 1e-10);
+}
+
 TEST(ScalarKernels, FusedBlocksAreCalledOnlyForTheFirstOutputs) {
   BlockRegistry registry = BlockRegistry::instance();
   register_block<CountingGain>(registry);

@@ -149,6 +149,10 @@ namespace {
 /// How far past a chain's last block its next one is looked for: bounds the search in a large
 /// diagram, where a block's reader is almost always near it in the execution order.
 constexpr std::size_t kLookahead = 64;
+/// The most blocks in one chain: each call passed on the way to a chain's next block is checked
+/// against every member, so long chains would make fusing quadratic in a large diagram (chains
+/// that follow each other still share a kernel).
+constexpr std::size_t kLongestChain = 64;
 
 /// The operation of `call`'s block when it can be part of a chain.
 bool fusable(const ScheduledCall& call, ScalarOperation& operation) {
@@ -273,20 +277,22 @@ std::vector<int> fuse_scalar_blocks(std::vector<ScheduledCall>& calls,
   };
   std::vector<Chain> chain_ending_at(calls.size());
   std::vector<char> taken(calls.size(), 0);
+  // Each call's operation, asked once (a large diagram has 10^5 of them).
+  std::vector<ScalarOperation> operations(calls.size());
+  std::vector<char> can_fuse(calls.size(), 0);
+  for (std::size_t i = 0; i < calls.size(); ++i) can_fuse[i] = fusable(calls[i], operations[i]);
   for (std::size_t first = 0; first < calls.size(); ++first) {
-    ScalarOperation operation;
-    if (taken[first] || !fusable(calls[first], operation)) continue;
+    if (taken[first] || !can_fuse[first]) continue;
     Chain chain{{first}, {-1}};
-    for (;;) {
+    while (chain.members.size() < kLongestChain) {
       const std::size_t tail = chain.members.back();
       const double* tail_output = calls[tail].context->output(0).data();
       std::size_t next = calls.size();
       int port = -1;
       const std::size_t end = std::min(calls.size(), tail + 1 + kLookahead);
       for (std::size_t j = tail + 1; j < end; ++j) {
-        ScalarOperation next_operation;
         port = port_reading(calls[j], tail_output);
-        if (!taken[j] && port >= 0 && fusable(calls[j], next_operation)) {
+        if (!taken[j] && port >= 0 && can_fuse[j]) {
           next = j;
           break;
         }
@@ -326,8 +332,7 @@ std::vector<int> fuse_scalar_blocks(std::vector<ScheduledCall>& calls,
     if (!kernel) kernel = std::make_unique<ScalarKernel>();
     for (std::size_t k = 0; k < chain.members.size(); ++k) {
       const ScheduledCall& call = calls[chain.members[k]];
-      ScalarOperation operation;
-      fusable(call, operation);
+      const ScalarOperation& operation = operations[chain.members[k]];
       double* output = call.context->output(0).data();
       if (operation.kind == ScalarOperation::Kind::kState) {
         kernel->add_state(&call.context->evaluation_point().state, call.context->state_offset(),
