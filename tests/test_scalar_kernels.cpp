@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scalar_kernel.hpp"
@@ -262,6 +263,179 @@ TEST(ScalarKernels, TheKernelPerformsTheBlocksOperationsInTheirOrder) {
   EXPECT_EQ(y2, e2);
   EXPECT_EQ(y3, e3);
   EXPECT_EQ(y4, e4);
+}
+
+/// As trajectory(), with every continuous block on the minor steps when `compute_all`.
+std::vector<double> trajectory_all(const DiagramSpec& spec, bool fuse, int ticks,
+                                   bool compute_all) {
+  auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
+  LoggedSignal all;
+  all.name = "all";
+  all.width = compiled->signal_size;
+  SignalRecorder recorder({all}, ticks + 1);
+  SimulatorOptions options;
+  options.write_log = false;
+  options.fuse_scalar_blocks = fuse;
+  options.minor_steps_compute_all = compute_all;
+  options.recorder = &recorder;
+  Simulator sim(compiled, options);
+  sim.initialize();
+  for (int tick = 0; tick < ticks; ++tick) sim.step();
+  return recorder.release();
+}
+
+/// A saturation (not fusable) and a unit delay (no feed-through) read a chain's middle, a sum
+/// reads a chain's first member at its last input, a sum of ten (the block's vector path), a
+/// product of one and a sum of one "-"; an integrator's input is another integrator's output,
+/// two integrators read one gain, and one integrator reads a sum read by another chain.
+const char* const kBarriers = R"(
+rate: 1000
+duration: 1
+solver: {method: ode4}
+blocks:
+  x: {type: integrator, x0: 0.3}
+  v: {type: integrator, x0: -0.1}
+  w: {type: integrator, x0: 0.0}
+  z: {type: integrator, x0: 0.0}
+  a: {type: gain, k: -3.0}
+  b: {type: math_function, function: sin}
+  clip: {type: saturation, lower: -0.2, upper: 0.2}
+  delayed: {type: unit_delay}
+  c: {type: sum, signs: "+-+"}
+  d: {type: gain, k: 1.5}
+  e: {type: product, count: 1}
+  f: {type: sum, signs: "-"}
+  many: {type: sum, signs: "+-+-+-+-+-"}
+  g: {type: gain, k: 0.25}
+wires:
+  - x.y -> a.u
+  - a.y -> b.u
+  - b.y -> clip.u
+  - b.y -> delayed.u
+  - clip.y -> c.u1
+  - b.y -> c.u2
+  - a.y -> c.u3
+  - c.y -> d.u
+  - d.y -> e.u1
+  - e.y -> f.u1
+  - f.y -> many.u1
+  - x.y -> many.u2
+  - v.y -> many.u3
+  - delayed.y -> many.u4
+  - b.y -> many.u5
+  - e.y -> many.u6
+  - a.y -> many.u7
+  - w.y -> many.u8
+  - z.y -> many.u9
+  - c.y -> many.u10
+  - many.y -> g.u
+  - g.y -> v.u
+  - v.y -> x.u
+  - x.y -> w.u
+  - g.y -> z.u
+)";
+
+TEST(ScalarKernels, BlocksBetweenChainMembersThatReadThemGiveTheSameBytes) {
+  const DiagramSpec spec = load_diagram_text(kBarriers, "barriers.yaml");
+  for (const std::string solver :
+       {"{method: ode4}", "{method: ode1}", "{method: ode5}", "{method: cvode-bdf}",
+        "{method: arkode-esdirk}", "{method: arkode-erk}"}) {
+    const DiagramSpec run = with_solver(spec, solver);
+    for (bool all : {false, true})
+      EXPECT_TRUE(
+          same_bytes(trajectory_all(run, true, 500, all), trajectory_all(run, false, 500, all)))
+          << solver << " compute_all " << all;
+  }
+}
+
+TEST(ScalarKernels, MultirateListsGiveTheSameBytes) {
+  // Holds every 2nd and 3rd tick (six per-tick lists) and, with periods of 509 and 521
+  // ticks (too many calls for the lists: the periods are tested per call), the same chains.
+  const std::string text = R"(
+rate: 1000
+duration: 2
+solver: {method: ode4}
+blocks:
+  x: {type: integrator, x0: 0.3}
+  v: {type: integrator, x0: 0.0}
+  s1: {type: zero_order_hold, period: P1}
+  s2: {type: zero_order_hold, period: P2}
+  k1: {type: gain, k: -2.0}
+  k2: {type: gain, k: 0.5}
+  mix: {type: sum, signs: "+-"}
+  hold_mix: {type: zero_order_hold, period: P1}
+  spring: {type: gain, k: -10.0}
+  force: {type: sum, signs: "++-"}
+  damp: {type: gain, k: 0.2}
+wires:
+  - x.y -> s1.u
+  - v.y -> s2.u
+  - s1.y -> k1.u
+  - s2.y -> k2.u
+  - k1.y -> mix.u1
+  - k2.y -> mix.u2
+  - mix.y -> hold_mix.u
+  - x.y -> spring.u
+  - spring.y -> force.u1
+  - hold_mix.y -> force.u2
+  - damp.y -> force.u3
+  - v.y -> damp.u
+  - force.y -> v.u
+  - v.y -> x.u
+)";
+  for (const auto& [p1, p2] :
+       {std::pair<std::string, std::string>{"0.002", "0.003"}, {"0.509", "0.521"}}) {
+    std::string t = text;
+    while (t.find("P1") != std::string::npos) t.replace(t.find("P1"), 2, p1);
+    while (t.find("P2") != std::string::npos) t.replace(t.find("P2"), 2, p2);
+    const DiagramSpec spec = load_diagram_text(t, "multirate.yaml");
+    for (const std::string solver : {"{method: ode4}", "{method: cvode-bdf}"}) {
+      const DiagramSpec run = with_solver(spec, solver);
+      EXPECT_TRUE(same_bytes(trajectory(run, true, 2000), trajectory(run, false, 2000)))
+          << p1 << " " << p2 << " " << solver;
+    }
+  }
+}
+
+TEST(ScalarKernels, TheBarriersDiagramIsFusedNotLeftAsItIs) {
+  // The chain through d still fuses (its kernel computes d after t = 0) in every list, so
+  // that the comparisons above compare kernels, not the lists left as they were.
+  BlockRegistry registry = BlockRegistry::instance();
+  register_block<CountingGain>(registry);
+  std::string text = kBarriers;
+  text.replace(text.find("d: {type: gain, k: 1.5}"), std::string("d: {type: gain, k: 1.5}").size(),
+               "d: {type: test_counting_gain, k: 1.5, slot: 2}");
+  for (bool all : {false, true}) {
+    CountingGain::calls[2] = 0;
+    SimulatorOptions options;
+    options.write_log = false;
+    options.minor_steps_compute_all = all;
+    Simulator sim(compile(load_diagram_text(text, "barriers.yaml"), registry), options);
+    sim.initialize();
+    for (int tick = 0; tick < 20; ++tick) sim.step();
+    EXPECT_EQ(CountingGain::calls[2], 1) << all;
+  }
+}
+
+TEST(ScalarKernels, EventsLocatedWithTheKernelsGiveTheSameBytes) {
+  // The barriers diagram with a relay on x: its crossings are evaluated with the minor steps'
+  // kernels (which write derivatives to a scratch buffer there), by each kind of solver.
+  std::string text = kBarriers;
+  text.replace(text.find("  g: {type: gain, k: 0.25}"), 0,
+               "  relay: {type: relay, on: 0.05, off: -0.05, on_value: 0.3, off_value: -0.3}\n"
+               "  push: {type: sum, signs: \"++\"}\n");
+  text.replace(text.find("  - many.y -> g.u"), std::string("  - many.y -> g.u").size(),
+               "  - many.y -> push.u1\n  - relay.y -> push.u2\n  - push.y -> g.u\n"
+               "  - x.y -> relay.u");
+  const DiagramSpec spec = load_diagram_text(text, "relay_barriers.yaml");
+  for (const std::string solver : {"{method: ode4}", "{method: cvode-bdf}",
+                                   "{method: arkode-esdirk}", "{method: arkode-erk}"}) {
+    const DiagramSpec run = with_solver(spec, solver);
+    for (bool all : {false, true})
+      EXPECT_TRUE(
+          same_bytes(trajectory_all(run, true, 1000, all), trajectory_all(run, false, 1000, all)))
+          << solver << " compute_all " << all;
+  }
 }
 
 }  // namespace
