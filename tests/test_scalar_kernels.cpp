@@ -6,11 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#if defined(__SSE3__) || defined(__x86_64__)
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+#endif
 
 #include "scalar_kernel.hpp"
 #include "tandem/embed/compiler.hpp"
@@ -284,6 +291,21 @@ std::vector<double> trajectory_all(const DiagramSpec& spec, bool fuse, int ticks
   return recorder.release();
 }
 
+/// What a run of `ticks` steps reports when it fails ("" if it does not).
+std::string failure_of(const DiagramSpec& spec, bool fuse, int ticks) {
+  SimulatorOptions options;
+  options.write_log = false;
+  options.fuse_scalar_blocks = fuse;
+  try {
+    Simulator sim(compile(spec), options);
+    sim.initialize();
+    for (int tick = 0; tick < ticks; ++tick) sim.step();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
 /// A saturation (not fusable) and a unit delay (no feed-through) read a chain's middle, a sum
 /// reads a chain's first member at its last input, a sum of ten (the block's vector path), a
 /// product of one and a sum of one "-"; an integrator's input is another integrator's output,
@@ -417,6 +439,30 @@ TEST(ScalarKernels, TheBarriersDiagramIsFusedNotLeftAsItIs) {
   }
 }
 
+TEST(ScalarKernels, ANotANumberThroughANegatedInputFailsAsCallingEveryBlock) {
+  // x goes below 0 at the second tick: sqrt gives NaN, which the sum subtracts. The block's
+  // -1 * NaN keeps the NaN's sign; the run fails naming the same signal with the same value.
+  const DiagramSpec spec = load_diagram_text(R"(
+rate: 1000
+solver: {method: ode4}
+blocks:
+  diff: {type: sum, signs: "+-"}
+  x: {type: integrator, x0: 0.0015}
+  slope: {type: constant, value: -1.0}
+  zero: {type: constant, value: 0.0}
+  root: {type: math_function, function: sqrt}
+wires:
+  - slope.y -> x.u
+  - x.y -> root.u
+  - zero.y -> diff.u1
+  - root.y -> diff.u2
+)",
+                                             "nan.yaml");
+  const std::string called = failure_of(spec, false, 5);
+  EXPECT_NE(called, "");
+  EXPECT_EQ(failure_of(spec, true, 5), called);
+}
+
 TEST(ScalarKernels, EventsLocatedWithTheKernelsGiveTheSameBytes) {
   // The barriers diagram with a relay on x: its crossings are evaluated with the minor steps'
   // kernels (which write derivatives to a scratch buffer there), by each kind of solver.
@@ -438,5 +484,59 @@ TEST(ScalarKernels, EventsLocatedWithTheKernelsGiveTheSameBytes) {
   }
 }
 
+#if defined(__x86_64__)
+/// The first element where `fused` and `called` differ in their bits, or "".
+std::string first_difference(const std::vector<double>& fused, const std::vector<double>& called) {
+  for (std::size_t i = 0; i < fused.size() && i < called.size(); ++i)
+    if (std::memcmp(&fused[i], &called[i], sizeof(double)) != 0) {
+      char text[160];
+      std::snprintf(text, sizeof text, "element %zu: fused %.17g, called %.17g", i, fused[i],
+                    called[i]);
+      return text;
+    }
+  return "";
+}
+
+TEST(ScalarKernels, DenormalsTreatedAsZeroGiveTheSameBytes) {
+  // With the MXCSR's flush-to-zero and denormals-are-zero bits (which a library built with
+  // -ffast-math sets when it is loaded, an FMU's or a plugin's): the sum's -1 * u reads a
+  // denormal u as 0 and gives -0 (u with its sign bit flipped would be -u), and the hold copies
+  // u (1 * u would give 0). The kernel performs the blocks' own operations, so it agrees.
+  const char* const negated = R"(
+rate: 1000
+solver: {method: ode4}
+blocks:
+  tiny: {type: step, time: 0.0, before: 0.0, after: 1.0e-310}
+  negated: {type: sum, signs: "-"}
+  one: {type: gain, k: 1.0}
+  x: {type: integrator, x0: 0.0}
+wires:
+  - tiny.y -> negated.u1
+  - negated.y -> one.u
+  - one.y -> x.u
+)";
+  const char* const held = R"(
+rate: 1000
+solver: {method: ode4}
+blocks:
+  tiny: {type: step, time: 0.0, before: 0.0, after: 1.0e-310}
+  held: {type: zero_order_hold}
+  one: {type: gain, k: 1.0}
+wires:
+  - tiny.y -> held.u
+  - held.y -> one.u
+)";
+  for (const char* text : {negated, held}) {
+    const DiagramSpec spec = load_diagram_text(text, "denormal.yaml");
+    const unsigned int mxcsr = _mm_getcsr();
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    const auto fused = trajectory(spec, true, 10);
+    const auto called = trajectory(spec, false, 10);
+    _mm_setcsr(mxcsr);
+    EXPECT_EQ(first_difference(fused, called), "") << text;
+  }
+}
+#endif
 }  // namespace
 }  // namespace tandem

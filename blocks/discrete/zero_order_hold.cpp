@@ -21,10 +21,9 @@ class ZeroOrderHold final : public Block {
   }
 
   void output(const Context& c) const override { c.output(0) = c.input(0); }
-  /// 1 * u is u, bit for bit: a kernel copies a one-element sample with the blocks around it.
+  /// A one-element sample is a copy, which a kernel makes with the blocks around it.
   bool scalar_operation(ScalarOperation& operation) const override {
-    operation.kind = ScalarOperation::Kind::kScale;
-    operation.factor = 1.0;
+    operation.kind = ScalarOperation::Kind::kCopy;
     return true;
   }
 };

@@ -1,7 +1,6 @@
 #include "scalar_kernel.hpp"
 
 #include <algorithm>
-#include <bit>
 
 namespace tandem {
 
@@ -9,17 +8,12 @@ namespace {
 
 using Code = ScalarKernel::Code;
 
-constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63;
-
-/// u, or -u when `sign_bit` is set: the product sign * u of a sum with signs +1 and -1.
-inline double signed_value(double u, std::uint64_t sign_bit) {
-  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(u) ^ sign_bit);
-}
-
 Code code_of(ScalarOperation::Kind kind, bool carried) {
   switch (kind) {
     case ScalarOperation::Kind::kScale:
       return carried ? Code::kScaleCarried : Code::kScaleLoaded;
+    case ScalarOperation::Kind::kCopy:
+      return carried ? Code::kCopyCarried : Code::kCopyLoaded;
     case ScalarOperation::Kind::kFunction:
       return carried ? Code::kFunctionCarried : Code::kFunctionLoaded;
     case ScalarOperation::Kind::kProduct:
@@ -48,10 +42,9 @@ void ScalarKernel::add(const ScalarOperation& operation, const double* const* in
   step.output = output;
   step.value = operation.input_count > 0 ? inputs[0] : nullptr;
   for (int i = 0; i < operation.input_count; ++i)
-    operands_.push_back(
-        {inputs[i], operation.kind == ScalarOperation::Kind::kSignedSum && operation.signs[i] < 0.0
-                        ? kSignBit
-                        : 0});
+    operands_.push_back({inputs[i], operation.kind == ScalarOperation::Kind::kSignedSum
+                                        ? operation.signs[i]
+                                        : 1.0});
   steps_.push_back(step);
 }
 
@@ -78,7 +71,7 @@ void ScalarKernel::compute() const {
   double carried = 0.0;  // the previous step's output, kept in a register
   const Operand* const operands = operands_.data();
   // Each case computes as its block does (gain.cpp, math_function.cpp, sum.cpp, product.cpp,
-  // integrator.cpp).
+  // zero_order_hold.cpp, integrator.cpp).
   for (const Step& step : steps_) {
     switch (step.code) {
       case Code::kScaleCarried:
@@ -86,6 +79,11 @@ void ScalarKernel::compute() const {
         break;
       case Code::kScaleLoaded:
         carried = step.factor * *step.value;
+        break;
+      case Code::kCopyCarried:
+        break;  // the previous step's output, stored again as this one's
+      case Code::kCopyLoaded:
+        carried = *step.value;
         break;
       case Code::kFunctionCarried:
         carried = step.function(carried);
@@ -96,23 +94,21 @@ void ScalarKernel::compute() const {
       case Code::kSumCarried: {
         const Operand* in = operands + step.first_operand;
         const int chain = step.chain_port;
-        double y = signed_value(chain == 0 ? carried : *in[0].value, in[0].sign_bit);
+        double y = in[0].sign * (chain == 0 ? carried : *in[0].value);
         for (int i = 1; i < step.operand_count; ++i)
-          y += signed_value(chain == i ? carried : *in[i].value, in[i].sign_bit);
+          y += in[i].sign * (chain == i ? carried : *in[i].value);
         carried = y;
         break;
       }
       case Code::kSumOfTwoLoaded: {
         const Operand* in = operands + step.first_operand;
-        carried =
-            signed_value(*in[0].value, in[0].sign_bit) + signed_value(*in[1].value, in[1].sign_bit);
+        carried = in[0].sign * *in[0].value + in[1].sign * *in[1].value;
         break;
       }
       case Code::kSumLoaded: {
         const Operand* in = operands + step.first_operand;
-        double y = signed_value(*in[0].value, in[0].sign_bit);
-        for (int i = 1; i < step.operand_count; ++i)
-          y += signed_value(*in[i].value, in[i].sign_bit);
+        double y = in[0].sign * *in[0].value;
+        for (int i = 1; i < step.operand_count; ++i) y += in[i].sign * *in[i].value;
         carried = y;
         break;
       }

@@ -7,7 +7,6 @@
 // output, so that what the other blocks, the log and the metrics read is unchanged. On the
 // minor steps it also writes an integrator's derivative from the register.
 
-#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -19,13 +18,13 @@ namespace tandem {
 /// not -1 reads the previous step's output there from a register.
 class ScalarKernel {
  public:
-  /// One input of a step read from memory, with its sign as the bit that negates it (signed
-  /// sums): -1 * u is exactly u with its sign bit flipped, so the kernel adds u ^ sign_bit
-  /// where the sum block adds -1 * u, with a cheaper operation on the chain's path and the same
-  /// bits for every number.
+  /// One input of a step read from memory, with its sign (signed sums; 1 otherwise). The
+  /// kernel multiplies by it as the sum block does: a flip of the sign bit would differ from
+  /// -1 * u for a NaN (x86 keeps a NaN operand's sign) and, with denormals treated as zero
+  /// (which a library built with -ffast-math may set), for a denormal.
   struct Operand {
     const double* value = nullptr;
-    std::uint64_t sign_bit = 0;
+    double sign = 1.0;
   };
   /// What a step computes: its operation, with its input `chain_port` carried or all loaded.
   /// One code for each, chosen when the step is added, so that the loop tests nothing else (an
@@ -33,6 +32,8 @@ class ScalarKernel {
   enum class Code : unsigned char {
     kScaleCarried,
     kScaleLoaded,
+    kCopyCarried,
+    kCopyLoaded,
     kFunctionCarried,
     kFunctionLoaded,
     kSumCarried,

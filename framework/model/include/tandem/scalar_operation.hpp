@@ -1,6 +1,7 @@
 #pragma once
 /// What a block's output is when it is one elementary operation on scalars: the description a
-/// gain, a signed sum, a product, a function of one variable or an integrator gives of itself
+/// gain, a signed sum, a product, a copy (a zero-order hold's sample), a function of one variable
+/// or an integrator gives of itself
 /// (Block::scalar_operation),
 /// from which the simulator fuses chains of such blocks into one kernel on the solver's minor
 /// steps (framework/run/src/scalar_kernel.hpp).
@@ -12,6 +13,7 @@ namespace tandem {
 struct ScalarOperation {
   enum class Kind {
     kScale,      ///< y = factor * u1
+    kCopy,       ///< y = u1, copied (not 1 * u1: with denormals flushed to zero they differ)
     kFunction,   ///< y = function(u1)
     kSignedSum,  ///< y = signs[0] * u1, then y += signs[i] * u(i+1) for i = 1 .. n-1, in order
     kProduct,    ///< y = u1, then y *= u(i+1) for i = 1 .. n-1, in order
@@ -22,7 +24,7 @@ struct ScalarOperation {
   double (*function)(double) = nullptr;
   /// kSignedSum: n signs (+1 or -1), owned by the block, which outlives the kernel.
   const double* signs = nullptr;
-  /// n: the number of inputs output() reads (1 for kScale and kFunction, 0 for kState).
+  /// n: the number of inputs output() reads (1 for kScale, kCopy and kFunction, 0 for kState).
   int input_count = 1;
   /// kState: derivatives() writes input 1 as the state's derivative (an integrator, x' = u),
   /// which a kernel may then do itself.
