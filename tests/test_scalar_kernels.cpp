@@ -526,7 +526,24 @@ wires:
   - tiny.y -> held.u
   - held.y -> one.u
 )";
-  for (const char* text : {negated, held}) {
+  // And a denormal subtracted from a chain's value (the kernel's y - u for the sum's y + -1 * u).
+  const char* const subtracted = R"(
+rate: 1000
+solver: {method: ode4}
+blocks:
+  tiny: {type: step, time: 0.0, before: 0.0, after: 1.0e-310}
+  x: {type: integrator, x0: 0.0}
+  twice: {type: gain, k: 2.0}
+  less: {type: sum, signs: "+-"}
+  one: {type: gain, k: 1.0}
+wires:
+  - x.y -> twice.u
+  - twice.y -> less.u1
+  - tiny.y -> less.u2
+  - less.y -> one.u
+  - one.y -> x.u
+)";
+  for (const char* text : {negated, held, subtracted}) {
     const DiagramSpec spec = load_diagram_text(text, "denormal.yaml");
     const unsigned int mxcsr = _mm_getcsr();
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);

@@ -95,8 +95,13 @@ void ScalarKernel::compute() const {
         const Operand* in = operands + step.first_operand;
         const int chain = step.chain_port;
         double y = in[0].sign * (chain == 0 ? carried : *in[0].value);
-        for (int i = 1; i < step.operand_count; ++i)
-          y += in[i].sign * (chain == i ? carried : *in[i].value);
+        // y + -1 * u is y - u on x86 in every mode: exactly so in every rounding mode, a
+        // denormal u read as zero by both when denormals are treated as zero, a NaN u kept with
+        // its sign by both. One operation fewer on the chain's path than the product.
+        for (int i = 1; i < step.operand_count; ++i) {
+          const double u = chain == i ? carried : *in[i].value;
+          y = in[i].sign < 0.0 ? y - u : y + u;
+        }
         carried = y;
         break;
       }
