@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "impedance_friction_direct.hpp"
+#include "signal_trajectory.hpp"
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/loader.hpp"
 #include "tandem/embed/signal_recorder.hpp"
@@ -46,30 +47,12 @@ class CallCounter final : public Block {
   int slot_ = 0;
 };
 
-/// The whole signal buffer at t = 0 and at every major step of a run of `spec`.
+/// The whole signal buffer of a run of `spec`, with every continuous block on the minor steps
+/// when `compute_all`.
 std::vector<double> trajectory(const DiagramSpec& spec, bool compute_all, int ticks) {
-  auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
-  LoggedSignal all;
-  all.name = "all";
-  all.width = compiled->signal_size;
-  SignalRecorder recorder({all}, ticks + 1);
   SimulatorOptions options;
-  options.write_log = false;
   options.minor_steps_compute_all = compute_all;
-  options.recorder = &recorder;
-  Simulator sim(compiled, options);
-  sim.initialize();
-  for (int tick = 0; tick < ticks; ++tick) sim.step();
-  return recorder.release();
-}
-
-DiagramSpec with_solver(DiagramSpec spec, const std::string& solver) {
-  spec.solver = load_diagram_text("blocks: {}\nsolver: " + solver, "solver").solver;
-  return spec;
-}
-
-bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  return signal_trajectory(spec, ticks, options);
 }
 
 TEST(MinorSteps, FixedStepResultsAreTheSameBytesAsComputingEveryBlock) {

@@ -20,6 +20,7 @@
 #endif
 
 #include "scalar_kernel.hpp"
+#include "signal_trajectory.hpp"
 #include "tandem/embed/compiler.hpp"
 #include "tandem/embed/loader.hpp"
 #include "tandem/embed/signal_recorder.hpp"
@@ -57,30 +58,11 @@ class CountingGain final : public Block {
   int slot_ = 0;
 };
 
-/// The whole signal buffer at t = 0 and after each of `ticks` major steps of `spec`.
+/// The whole signal buffer of a run of `spec`, its scalar blocks fused into kernels or not.
 std::vector<double> trajectory(const DiagramSpec& spec, bool fuse, int ticks) {
-  auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
-  LoggedSignal all;
-  all.name = "all";
-  all.width = compiled->signal_size;
-  SignalRecorder recorder({all}, ticks + 1);
   SimulatorOptions options;
-  options.write_log = false;
   options.fuse_scalar_blocks = fuse;
-  options.recorder = &recorder;
-  Simulator sim(compiled, options);
-  sim.initialize();
-  for (int tick = 0; tick < ticks; ++tick) sim.step();
-  return recorder.release();
-}
-
-DiagramSpec with_solver(DiagramSpec spec, const std::string& solver) {
-  spec.solver = load_diagram_text("blocks: {}\nsolver: " + solver, "solver").solver;
-  return spec;
-}
-
-bool same_bytes(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  return signal_trajectory(spec, ticks, options);
 }
 
 /// An oscillator with friction and drag whose acceleration is a chain with the carried value at
@@ -275,20 +257,10 @@ TEST(ScalarKernels, TheKernelPerformsTheBlocksOperationsInTheirOrder) {
 /// As trajectory(), with every continuous block on the minor steps when `compute_all`.
 std::vector<double> trajectory_all(const DiagramSpec& spec, bool fuse, int ticks,
                                    bool compute_all) {
-  auto compiled = std::make_shared<const CompiledDiagram>(compile(spec));
-  LoggedSignal all;
-  all.name = "all";
-  all.width = compiled->signal_size;
-  SignalRecorder recorder({all}, ticks + 1);
   SimulatorOptions options;
-  options.write_log = false;
   options.fuse_scalar_blocks = fuse;
   options.minor_steps_compute_all = compute_all;
-  options.recorder = &recorder;
-  Simulator sim(compiled, options);
-  sim.initialize();
-  for (int tick = 0; tick < ticks; ++tick) sim.step();
-  return recorder.release();
+  return signal_trajectory(spec, ticks, options);
 }
 
 /// What a run of `ticks` steps reports when it fails ("" if it does not).
