@@ -178,7 +178,7 @@ bool fusable(const ScheduledCall& call, ScalarOperation& operation) {
     if (call.context->input_width(i) != 1) return false;
   if (operation.kind != ScalarOperation::Kind::kSignedSum) return true;
   if (operation.signs == nullptr) return false;
-  for (int i = 0; i < count; ++i)  // the kernel negates by the sign bit
+  for (int i = 0; i < count; ++i)  // a carried sum subtracts where the sign is -1
     if (operation.signs[i] != 1.0 && operation.signs[i] != -1.0) return false;
   return true;
 }

@@ -50,8 +50,8 @@ class ScalarKernel {
     int chain_port = -1;  ///< the input that is the previous step's output (-1: none)
     int first_operand = 0;
     int operand_count = 0;
-    /// The loaded input of a scale or a function (its only operand), kept in the step so that
-    /// the loop reads it without the operand list.
+    /// The loaded input of a scale, a copy or a function (its only operand), kept in the step
+    /// so that the loop reads it without the operand list.
     const double* value = nullptr;
     double factor = 1.0;
     double (*function)(double) = nullptr;
@@ -84,6 +84,15 @@ class ScalarKernel {
   std::vector<Step> steps_;
   std::vector<Operand> operands_;
 };
+
+/// Computes what `call` stands for in a list of outputs: its kernel's steps, or its block's
+/// output().
+inline void compute_output(const ScheduledCall& call) {
+  if (call.kernel != nullptr)
+    call.kernel->compute();
+  else
+    call.block->output(*call.context);
+}
 
 /// Replaces, in `calls` (a list of output calls in execution order), each run of two or more
 /// fusable blocks by one call of a ScalarKernel appended to `kernels`. A block is fusable when

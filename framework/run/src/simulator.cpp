@@ -213,10 +213,7 @@ void Simulator::compute_outputs(const std::vector<ScheduledCall>& calls) {
   try {
     for (const ScheduledCall& call : calls) {
       current = &call;
-      if (call.kernel != nullptr)
-        call.kernel->compute();
-      else if (call.hits(tick_))
-        call.block->output(*call.context);
+      if (call.hits(tick_)) compute_output(call);  // a kernel's call has period 1
     }
   } catch (...) {
     block_failed(current->index, "output");
@@ -406,10 +403,7 @@ bool Simulator::evaluate_crossings(double t, const double* x, double* g) {
     point_.minor_step = true;
     for (const ScheduledCall& call : schedule_->minor_outputs()) {
       current = &call;
-      if (call.kernel != nullptr)
-        call.kernel->compute();
-      else
-        call.block->output(*call.context);
+      compute_output(call);
     }
     point_.minor_step = false;
     hook = "zero_crossings";
@@ -603,10 +597,7 @@ bool Simulator::evaluate_derivatives(double t, const double* x, double* xdot) {
       point_.minor_step = true;
       for (const ScheduledCall& call : schedule_->minor_outputs()) {
         current = &call;
-        if (call.kernel != nullptr)
-          call.kernel->compute();
-        else
-          call.block->output(*call.context);
+        compute_output(call);
       }
       point_.minor_step = false;
     }
